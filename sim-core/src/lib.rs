@@ -1,0 +1,49 @@
+//! # omnimod-sim
+//!
+//! The kinematics of the modular omnidirectional robot of Lucio-Reyna et al.,
+//! "Development of an Omnidirectional Modular Robot": differential-drive modules
+//! with two Mecanum wheels that dock into chains of 2n-wheel robots.
+//!
+//! Pure maths: no clocks (every step takes `dt`), no global state, no I/O,
+//! deterministic. Units are mm, s and rad. Wheel speeds follow the paper's
+//! mirrored-motor convention: a positive speed drives a left wheel towards
+//! `+x_R` and a right wheel towards `-x_R`.
+//!
+//! ```
+//! use omnimod_sim::{Chain, Kinematics, ModuleType, MotorLimit, Twist};
+//! let chain = Chain::with_types(&[ModuleType::I, ModuleType::II])?;
+//! let kin = Kinematics::new(chain);
+//! assert!(kin.mobility().holonomic());
+//! let strafe = kin.inverse(Twist::new(0.0, 50.0, 0.0), &MotorLimit::default())?;
+//! let back = kin.forward(&strafe.wheel_speeds)?;
+//! assert!((back.twist.vy - 50.0).abs() < 1e-9);
+//! # Ok::<(), omnimod_sim::ModelError>(())
+//! ```
+
+mod chain;
+mod error;
+mod integrate;
+mod jacobian;
+mod kinematics;
+pub mod linalg;
+mod module;
+mod motor;
+mod routine;
+mod run;
+pub mod scenario;
+mod twist;
+
+pub use chain::{Chain, Geometry, MAX_MODULES};
+pub use error::ModelError;
+pub use integrate::Integrator;
+pub use jacobian::{Jacobian, Mobility, RANK_TOLERANCE};
+pub use kinematics::{ForwardResult, Kinematics, WheelCommand};
+pub use module::{ModuleType, Side, Wheel};
+pub use motor::{MotorLimit, Saturation};
+pub use routine::{Command, PAPER_SEGMENT_S, Preset, Segment};
+pub use run::{Motion, RunConfig, Sample, SegmentReport, step_count};
+pub use scenario::{Scenario, ScenarioError};
+pub use twist::{Pose, Twist};
+
+/// Re-exported so callers can build and read vectors without naming glam's version.
+pub use glam;

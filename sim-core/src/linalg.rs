@@ -1,0 +1,110 @@
+//! The little linear algebra the Jacobian needs: a thin SVD of a tall `m x 3`
+//! matrix and Gram-Schmidt. Written out so sim-core depends on glam alone and
+//! every result is bit-for-bit deterministic.
+
+use glam::DVec3;
+
+/// Thin singular value decomposition `A = U diag(sigma) V^T` of an `m x 3` matrix.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Svd {
+    /// Singular values, largest first.
+    pub sigma: [f64; 3],
+    /// Left singular vectors (length m); a zero vector where `sigma` is exactly 0.
+    pub u: [Vec<f64>; 3],
+    /// Right singular vectors, orthonormal, each with its largest entry positive.
+    pub v: [DVec3; 3],
+}
+
+/// One-sided (Hestenes) Jacobi SVD. Unlike an eigen-decomposition of `A^T A`,
+/// it does not square the condition number, so a small singular value is found
+/// to full relative accuracy even when the columns mix mm and rad scales.
+#[must_use]
+pub fn svd(rows: &[DVec3]) -> Svd {
+    let mut cols: [Vec<f64>; 3] = [0, 1, 2].map(|j| rows.iter().map(|r| r[j]).collect());
+    let mut v = [DVec3::X, DVec3::Y, DVec3::Z];
+    for _sweep in 0..64 {
+        let mut rotated = false;
+        for (i, j) in [(0, 1), (0, 2), (1, 2)] {
+            let alpha = dot(&cols[i], &cols[i]);
+            let beta = dot(&cols[j], &cols[j]);
+            let gamma = dot(&cols[i], &cols[j]);
+            if gamma == 0.0 || gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() {
+                continue;
+            }
+            rotated = true;
+            let zeta = (beta - alpha) / (2.0 * gamma);
+            let t = zeta.signum() / (zeta.abs() + zeta.mul_add(zeta, 1.0).sqrt());
+            let c = 1.0 / t.mul_add(t, 1.0).sqrt();
+            let s = c * t;
+            let (left, right) = cols.split_at_mut(j);
+            for (x, y) in left[i].iter_mut().zip(right[0].iter_mut()) {
+                (*x, *y) = (c * *x - s * *y, s * *x + c * *y);
+            }
+            (v[i], v[j]) = (v[i] * c - v[j] * s, v[i] * s + v[j] * c);
+        }
+        if !rotated {
+            break;
+        }
+    }
+    let norms = [0, 1, 2].map(|i| dot(&cols[i], &cols[i]).sqrt());
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| norms[b].total_cmp(&norms[a]));
+    let sigma = order.map(|i| norms[i]);
+    let mut u: [Vec<f64>; 3] = order.map(|i| {
+        let n = norms[i];
+        cols[i].iter().map(|x| if n > 0.0 { x / n } else { 0.0 }).collect()
+    });
+    let mut v = order.map(|i| v[i]);
+    for (ui, vi) in u.iter_mut().zip(v.iter_mut()) {
+        if largest_entry(&vi.to_array()) < 0.0 {
+            *vi = -*vi;
+            ui.iter_mut().for_each(|x| *x = -*x);
+        }
+    }
+    Svd { sigma, u, v }
+}
+
+/// The entry of largest magnitude, with its sign.
+fn largest_entry(v: &[f64]) -> f64 {
+    v.iter()
+        .fold(0.0_f64, |m, x| if x.abs() > m.abs() { *x } else { m })
+}
+
+/// Dot product of two equally long slices.
+#[must_use]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Given orthonormal vectors `basis` in R^m, an orthonormal basis of their
+/// orthogonal complement, by modified Gram-Schmidt (two passes) over the
+/// standard basis. Each vector's largest entry is positive, so bases shown to a
+/// student do not flip sign between runs.
+#[must_use]
+pub fn orthogonal_complement(basis: &[Vec<f64>], m: usize) -> Vec<Vec<f64>> {
+    let mut all: Vec<Vec<f64>> = basis.to_vec();
+    let mut out = Vec::new();
+    for i in 0..m {
+        if all.len() >= m {
+            break;
+        }
+        let mut e = vec![0.0; m];
+        e[i] = 1.0;
+        for _pass in 0..2 {
+            for b in &all {
+                let d = dot(&e, b);
+                e.iter_mut().zip(b).for_each(|(x, y)| *x -= d * y);
+            }
+        }
+        let norm = dot(&e, &e).sqrt();
+        // A standard vector nearly inside the span adds nothing well conditioned;
+        // while the span is not full, some e_i keeps at least 1/sqrt(m) outside it.
+        if norm > 0.5 / (m as f64).sqrt() {
+            let sign = if largest_entry(&e) < 0.0 { -1.0 } else { 1.0 };
+            e.iter_mut().for_each(|x| *x *= sign / norm);
+            all.push(e.clone());
+            out.push(e);
+        }
+    }
+    out
+}

@@ -1,0 +1,161 @@
+//! Running a routine: the kinematic model integrated segment by segment.
+
+use serde::Serialize;
+
+use crate::error::ModelError;
+use crate::integrate::Integrator;
+use crate::kinematics::Kinematics;
+use crate::motor::{MotorLimit, Saturation};
+use crate::routine::{Command, Segment};
+use crate::twist::{Pose, Twist};
+
+/// How a routine is run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RunConfig {
+    /// Fixed step (s); a segment's last step is shortened to end exactly on time.
+    pub dt: f64,
+    pub integrator: Integrator,
+    pub motor_limit: MotorLimit,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        Self {
+            dt: 0.01,
+            integrator: Integrator::Rk4,
+            motor_limit: MotorLimit {
+                enforce: false,
+                ..MotorLimit::default()
+            },
+        }
+    }
+}
+
+/// The state after one step, for plots and CSV.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Sample {
+    pub t: f64,
+    pub pose: Pose,
+    /// The body twist performed during the step that ended here (robot frame).
+    pub twist: Twist,
+    pub wheel_speeds: Vec<f64>,
+}
+
+/// What one segment did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SegmentReport {
+    pub end_pose: Pose,
+    /// The twist the wheels produced (the commanded one, unless saturated or unrealisable).
+    pub twist: Twist,
+    pub wheel_speeds: Vec<f64>,
+    /// Wheel speeds no rigid motion produces (zero unless a wheel command makes the wheels fight).
+    pub residual: Vec<f64>,
+    pub saturation: Saturation,
+}
+
+/// The constant motion a segment's command produces.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    pub twist: Twist,
+    pub wheel_speeds: Vec<f64>,
+    pub residual: Vec<f64>,
+    pub saturation: Saturation,
+}
+
+impl Kinematics {
+    /// What a command makes this chain do: wheel speeds after the motor limit and the body twist.
+    pub fn motion(&self, command: &Command, limit: &MotorLimit) -> Result<Motion, ModelError> {
+        let (wheel_speeds, saturation) = match command {
+            Command::Twist(t) => {
+                let c = self.inverse(*t, limit)?;
+                (c.wheel_speeds, c.saturation)
+            }
+            Command::Wheels(w) => {
+                let mut w = w.clone();
+                if w.len() != self.chain().wheel_count() {
+                    return Err(ModelError::WheelCount {
+                        expected: self.chain().wheel_count(),
+                        got: w.len(),
+                    });
+                }
+                let s = limit.apply(&mut w);
+                (w, s)
+            }
+        };
+        let fk = self.forward(&wheel_speeds)?;
+        Ok(Motion {
+            twist: fk.twist,
+            wheel_speeds,
+            residual: fk.residual,
+            saturation,
+        })
+    }
+
+    /// Runs `routine` from `start`, calling `on_sample` at t = 0 and after every step.
+    /// Memory does not grow with the run's length: samples go to the callback.
+    pub fn run(
+        &self,
+        start: Pose,
+        routine: &[Segment],
+        config: &RunConfig,
+        mut on_sample: impl FnMut(&Sample),
+    ) -> Result<Vec<SegmentReport>, ModelError> {
+        if !(config.dt.is_finite() && config.dt > 0.0) {
+            return Err(ModelError::NotFinite {
+                what: "dt",
+                value: config.dt,
+            });
+        }
+        let mut pose = start;
+        let mut t = 0.0;
+        let mut reports = Vec::with_capacity(routine.len());
+        let mut sample = Sample {
+            t,
+            pose,
+            twist: Twist::ZERO,
+            wheel_speeds: vec![0.0; self.chain().wheel_count()],
+        };
+        on_sample(&sample);
+        for segment in routine {
+            let motion = self.motion(&segment.command, &config.motor_limit)?;
+            let steps = step_count(segment.duration, config.dt);
+            let t0 = t;
+            for i in 1..=steps {
+                // Times from the segment start, not accumulated, so rounding does not drift.
+                let t_next = if i == steps {
+                    t0 + segment.duration
+                } else {
+                    t0 + i as f64 * config.dt
+                };
+                pose = config.integrator.step(pose, motion.twist, t_next - t);
+                t = t_next;
+                sample.t = t;
+                sample.pose = pose;
+                sample.twist = motion.twist;
+                sample.wheel_speeds.clone_from(&motion.wheel_speeds);
+                on_sample(&sample);
+            }
+            reports.push(SegmentReport {
+                end_pose: pose,
+                twist: motion.twist,
+                wheel_speeds: motion.wheel_speeds,
+                residual: motion.residual,
+                saturation: motion.saturation,
+            });
+        }
+        Ok(reports)
+    }
+}
+
+/// Steps of at most `dt` that cover `duration`; a remainder under a millionth of a
+/// step is rounding, not a step of its own.
+#[must_use]
+pub fn step_count(duration: f64, dt: f64) -> usize {
+    if duration <= 0.0 {
+        return 0;
+    }
+    let n = duration / dt;
+    let whole = n.floor();
+    let steps = if n - whole < 1e-6 { whole } else { whole + 1.0 };
+    steps.max(1.0) as usize
+}

@@ -1,0 +1,201 @@
+//! The `omnimod-sim` binary as a teacher's script uses it: JSON out, one-line errors.
+#![allow(clippy::unwrap_used, clippy::float_cmp)]
+
+use std::process::Command;
+
+use serde_json::Value;
+
+fn cli(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_omnimod-sim")).args(args).output().unwrap()
+}
+
+/// Runs a command that must succeed and returns its one JSON object.
+fn ok(args: &[&str]) -> Value {
+    let out = cli(args);
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(text.lines().count(), 1, "one object on one line: {text}");
+    serde_json::from_str(&text).unwrap()
+}
+
+/// Runs a command that must fail and returns its one-line error.
+fn fails(args: &[&str]) -> String {
+    let out = cli(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?} should exit 2");
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.lines().count(), 1, "one line: {err}");
+    assert!(err.starts_with("omnimod-sim: error: "), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    err
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+#[test]
+fn jacobian_prints_every_field() {
+    let v = ok(&["jacobian", "--chain", "I,II,II"]);
+    assert_eq!(v["chain"], serde_json::json!(["I", "II", "II"]));
+    assert_eq!(v["rows"].as_array().unwrap().len(), 6);
+    assert!(v["rows"].as_array().unwrap().iter().all(|r| r.as_array().unwrap().len() == 3));
+    assert_eq!(v["rank"], 3);
+    assert_eq!(v["holonomic"], true);
+    assert_eq!(floats(&v["singular_values"]).len(), 3);
+    assert_eq!(v["null_j"].as_array().unwrap().len(), 0);
+    let null_jt = v["null_jt"].as_array().unwrap();
+    assert_eq!(null_jt.len(), 3);
+    assert!(null_jt.iter().all(|r| r.as_array().unwrap().len() == 6));
+    // The first row is -1/r (-1, 1, w + x_1) with the defaults.
+    let row = floats(&v["rows"][0]);
+    assert!((row[2] + (66.0 + 132.0) / 27.3).abs() < 1e-12, "{row:?}");
+}
+
+#[test]
+fn jacobian_finds_the_rank_2_order_and_the_lone_module() {
+    let v = ok(&["jacobian", "--chain", "II,I"]);
+    assert_eq!(v["rank"], 2);
+    assert_eq!(v["holonomic"], false);
+    let null = floats(&v["null_j"][0]);
+    assert!((null[2] - 1.0).abs() < 1e-9, "rotation on the spot: {null:?}");
+    let v = ok(&["jacobian", "--chain", "I"]);
+    assert_eq!(v["rank"], 2);
+    assert_eq!(v["null_jt"].as_array().unwrap().len(), 0);
+    // Changing the pitch breaks the II-I coincidence.
+    assert_eq!(ok(&["jacobian", "--chain", "II,I", "--p", "140"])["rank"], 3);
+}
+
+#[test]
+fn geometry_flags_change_the_rows() {
+    let v = ok(&["jacobian", "--chain", "I", "--r", "10", "--w", "50"]);
+    let row = floats(&v["rows"][0]);
+    assert!((row[0] - 0.1).abs() < 1e-12 && (row[2] + 5.0).abs() < 1e-12, "{row:?}");
+}
+
+#[test]
+fn ik_scales_to_the_motor_limit() {
+    let v = ok(&["ik", "--chain", "I,II", "--twist", "0,120,0"]);
+    let limit = 30.0 * std::f64::consts::TAU / 60.0;
+    let w = floats(&v["wheel_speeds"]);
+    assert_eq!(w.len(), 4);
+    let scale = v["saturation_scale"].as_f64().unwrap();
+    assert!((scale - limit / (120.0 / 27.3)).abs() < 1e-12, "{scale}");
+    assert!(w.iter().all(|s| (s.abs() - limit).abs() < 1e-12));
+    let v = ok(&["ik", "--chain", "I,II", "--twist", "0,120,0", "--max-rpm", "100"]);
+    assert_eq!(v["saturation_scale"], 1.0);
+    assert!((floats(&v["wheel_speeds"])[0] + 120.0 / 27.3).abs() < 1e-12);
+    // Negative numbers are values, not flags.
+    let v = ok(&["ik", "--chain", "I", "--twist", "-10,0,0"]);
+    assert!(floats(&v["wheel_speeds"])[0] < 0.0);
+}
+
+#[test]
+fn fk_returns_twist_and_residual() {
+    let v = ok(&["fk", "--chain", "I,II", "--wheels", "1,1,1,1"]);
+    let t = floats(&v["twist"]);
+    assert_eq!(t.len(), 3);
+    assert!(t[0].abs() < 1e-12 && t[1].abs() < 1e-12);
+    assert_eq!(floats(&v["residual"]).len(), 4);
+    // The wheels fight: equal speeds on every wheel are not all rigid motion.
+    let v = ok(&["fk", "--chain", "I,II", "--wheels", "1,-1,-1,1"]);
+    assert!(floats(&v["residual"]).iter().any(|r| r.abs() > 0.1), "{v}");
+}
+
+#[test]
+fn run_presets_and_integrators_agree() {
+    let rk4 = ok(&["run", "--preset", "paper-3"]);
+    let exact = ok(&["run", "--preset", "paper-3", "--integrator", "exact", "--dt", "0.5"]);
+    let (a, b) = (rk4["segments"].as_array().unwrap(), exact["segments"].as_array().unwrap());
+    assert_eq!(a.len(), 4);
+    for (x, y) in a.iter().zip(b) {
+        let (p, q) = (floats(&x["end_pose"]), floats(&y["end_pose"]));
+        assert!((p[0] - q[0]).hypot(p[1] - q[1]) < 1e-6, "{p:?} vs {q:?}");
+        assert_eq!(floats(&x["wheel_speeds"]).len(), 6);
+    }
+    let short = ok(&["run", "--preset", "paper-3", "--segment-s", "1"]);
+    let theta = floats(&short["segments"][0]["end_pose"])[2];
+    assert!((theta + 0.45).abs() < 1e-12);
+    let limited = ok(&["run", "--preset", "paper-2", "--max-rpm", "30"]);
+    assert!(limited["segments"][0]["saturation_scale"].as_f64().unwrap() < 1.0);
+}
+
+#[test]
+fn run_reads_a_scenario_and_writes_csv() {
+    let dir = std::env::temp_dir().join(format!("omnimod-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scenario = dir.join("s.json");
+    std::fs::write(&scenario, omnimod_sim::Scenario::preset(omnimod_sim::Preset::Paper1, 2.0).to_json()).unwrap();
+    let csv = dir.join("run.csv");
+    let v = ok(&["run", "--scenario", scenario.to_str().unwrap(), "--csv", csv.to_str().unwrap(), "--dt", "0.1"]);
+    assert_eq!(v["segments"].as_array().unwrap().len(), 4);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next().unwrap(), "t,x,y,theta,vx,vy,omega,wheel_1,wheel_2");
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 81, "8 s at 0.1 s plus t = 0");
+    assert!(rows.iter().all(|r| r.len() == 9));
+    let last = rows.last().unwrap();
+    assert!((last[0] - 8.0).abs() < 1e-12);
+    let end = floats(&v["segments"][3]["end_pose"]);
+    assert!((last[1] - end[0]).abs() < 1e-9 && (last[3] - end[2]).abs() < 1e-12);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_input_gets_one_line_and_exit_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&[], "no command"),
+        (&["dance"], "unknown command 'dance'"),
+        (&["jacobian"], "'jacobian' needs --chain"),
+        (&["jacobian", "--chain", "I,III"], "unknown module type 'III'"),
+        (&["jacobian", "--chain", ""], "unknown module type ''"),
+        (&["jacobian", "--chain", &["I"; 65].join(",")], "1 to 64 modules, got 65"),
+        (&["jacobian", "--chain", "I", "--r", "nan"], "--r: NaN is not a finite number"),
+        (&["jacobian", "--chain", "I", "--r", "1e400"], "not a finite number"),
+        (&["jacobian", "--chain", "I", "--w", "-5"], "geometry w must be between"),
+        (&["jacobian", "--chain", "I", "--twist", "1,2,3"], "'jacobian' takes no flag --twist"),
+        (&["jacobian", "--chain", "I", "--chain", "II"], "--chain is given twice"),
+        (&["ik", "--chain", "I", "--twist", "1,2"], "--twist needs 3 numbers"),
+        (&["ik", "--chain", "I", "--twist", "1,x,3"], "--twist: 'x' is not a number"),
+        (&["ik", "--chain", "I", "--twist", "1,2,3", "--max-rpm", "0"], "--max-rpm: the motor limit must be a positive"),
+        (&["ik", "--chain", "I", "--twist"], "--twist needs a value"),
+        (&["fk", "--chain", "I,II", "--wheels", "1,2,3"], "this chain has 4 wheels, got 3"),
+        (&["run"], "'run' needs --scenario FILE or --preset"),
+        (&["run", "--preset", "paper-5"], "unknown preset 'paper-5'"),
+        (&["run", "--preset", "paper-1", "--scenario", "x.json"], "not both"),
+        (&["run", "--preset", "paper-1", "--dt", "0"], "dt: must be between"),
+        (&["run", "--preset", "paper-1", "--segment-s", "-2"], "--segment-s must be more than 0"),
+        (&["run", "--preset", "paper-1", "--integrator", "euler"], "unknown integrator 'euler'"),
+        (&["run", "--scenario", "/nonexistent/omnimod.json"], "--scenario /nonexistent/omnimod.json:"),
+        (&["run", "--preset", "paper-1", "--csv", "/nonexistent/dir/out.csv"], "--csv /nonexistent/dir/out.csv:"),
+        (&["run", "--preset", "paper-1", "stray"], "unexpected argument 'stray'"),
+    ];
+    for (args, expected) in cases {
+        let err = fails(args);
+        assert!(err.contains(expected), "{args:?}: expected {expected:?} in {err:?}");
+    }
+}
+
+#[test]
+fn a_bad_scenario_file_names_the_field() {
+    let dir = std::env::temp_dir().join(format!("omnimod-cli-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.json");
+    std::fs::write(&path, r#"{"version": 1, "chain": ["I"], "routine": [{"twist": {"vx": 1, "vy": 0, "omega": 0}, "duration": -4}]}"#).unwrap();
+    let err = fails(&["run", "--scenario", path.to_str().unwrap()]);
+    assert!(err.contains("routine[0].duration: must be between 0 and 3600 s, got -4"), "{err}");
+    std::fs::write(&path, vec![b' '; omnimod_sim::scenario::limits::FILE_BYTES + 10]).unwrap();
+    assert!(fails(&["run", "--scenario", path.to_str().unwrap()]).contains("more than 1048576 bytes"));
+    std::fs::write(&path, [0xff, 0xfe, 0x00]).unwrap();
+    fails(&["run", "--scenario", path.to_str().unwrap()]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn help_and_version() {
+    let out = cli(&["help"]);
+    assert!(out.status.success());
+    assert!(String::from_utf8(out.stdout).unwrap().contains("omnimod-sim jacobian --chain"));
+    assert!(cli(&["--version"]).status.success());
+}
