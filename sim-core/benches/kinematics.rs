@@ -10,7 +10,10 @@ fn main() {
     divan::main();
 }
 
-const LIMIT: MotorLimit = MotorLimit { max_rpm: 30.0, enforce: true };
+const LIMIT: MotorLimit = MotorLimit {
+    max_rpm: 30.0,
+    enforce: true,
+};
 
 #[divan::bench(args = [1, 4, 64])]
 fn ik_and_rk4_step(bencher: divan::Bencher<'_, '_>, modules: usize) {

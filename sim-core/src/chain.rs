@@ -82,7 +82,13 @@ impl Chain {
         let n = n.clamp(1, MAX_MODULES);
         let front = n.div_ceil(2);
         let modules = (0..n)
-            .map(|k| if k < front { ModuleType::I } else { ModuleType::II })
+            .map(|k| {
+                if k < front {
+                    ModuleType::I
+                } else {
+                    ModuleType::II
+                }
+            })
             .collect();
         Self {
             modules,

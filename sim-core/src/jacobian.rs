@@ -44,7 +44,13 @@ impl Jacobian {
     /// Stacks the wheels' rows in the chain's wheel order.
     #[must_use]
     pub fn of(chain: &Chain) -> Self {
-        Self::from_rows(chain.wheels().iter().map(crate::Wheel::jacobian_row).collect())
+        Self::from_rows(
+            chain
+                .wheels()
+                .iter()
+                .map(crate::Wheel::jacobian_row)
+                .collect(),
+        )
     }
 
     /// A Jacobian from explicit rows (one per wheel).
@@ -76,7 +82,7 @@ impl Jacobian {
     #[must_use]
     pub fn mobility(&self) -> Mobility {
         let rank = self.rank();
-        let null_j = self.svd.v[rank..].iter().map(|v| v.to_array()).collect();
+        let null_j = self.svd.v[rank..].iter().map(DVec3::to_array).collect();
         let null_jt = linalg::orthogonal_complement(&self.svd.u[..rank], self.rows.len());
         Mobility {
             rank,
@@ -92,7 +98,9 @@ impl Jacobian {
     pub fn least_squares(&self, wheel_speeds: &[f64]) -> DVec3 {
         let rank = self.rank();
         (0..rank)
-            .map(|i| self.svd.v[i] * (linalg::dot(&self.svd.u[i], wheel_speeds) / self.svd.sigma[i]))
+            .map(|i| {
+                self.svd.v[i] * (linalg::dot(&self.svd.u[i], wheel_speeds) / self.svd.sigma[i])
+            })
             .sum()
     }
 }

@@ -77,7 +77,11 @@ impl Kinematics {
         if !twist.is_finite() {
             return Err(ModelError::NotFinite {
                 what: "twist",
-                value: twist.to_array().into_iter().find(|v| !v.is_finite()).unwrap_or(f64::NAN),
+                value: twist
+                    .to_array()
+                    .into_iter()
+                    .find(|v| !v.is_finite())
+                    .unwrap_or(f64::NAN),
             });
         }
         let mut wheel_speeds = self.jacobian.apply(twist.to_vec());
@@ -103,7 +107,12 @@ impl Kinematics {
                 value: *bad,
             });
         }
-        let xi: DVec3 = self.forward.iter().zip(wheel_speeds).map(|(c, w)| *c * *w).sum();
+        let xi: DVec3 = self
+            .forward
+            .iter()
+            .zip(wheel_speeds)
+            .map(|(c, w)| *c * *w)
+            .sum();
         let residual = self
             .jacobian
             .apply(xi)
@@ -120,7 +129,11 @@ impl Kinematics {
     /// The twist the robot really performs when commanded `twist`: inverse then forward
     /// kinematics. Equal to `twist` (times the saturation scale) for a holonomic chain;
     /// a lone module turns instead of strafing.
-    pub fn achieved(&self, twist: Twist, limit: &MotorLimit) -> Result<(Twist, WheelCommand), ModelError> {
+    pub fn achieved(
+        &self,
+        twist: Twist,
+        limit: &MotorLimit,
+    ) -> Result<(Twist, WheelCommand), ModelError> {
         let command = self.inverse(twist, limit)?;
         let result = self.forward(&command.wheel_speeds)?;
         Ok((result.twist, command))

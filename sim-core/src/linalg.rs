@@ -52,7 +52,10 @@ pub fn svd(rows: &[DVec3]) -> Svd {
     let sigma = order.map(|i| norms[i]);
     let mut u: [Vec<f64>; 3] = order.map(|i| {
         let n = norms[i];
-        cols[i].iter().map(|x| if n > 0.0 { x / n } else { 0.0 }).collect()
+        cols[i]
+            .iter()
+            .map(|x| if n > 0.0 { x / n } else { 0.0 })
+            .collect()
     });
     let mut v = order.map(|i| v[i]);
     for (ui, vi) in u.iter_mut().zip(v.iter_mut()) {

@@ -55,7 +55,10 @@ impl MotorLimit {
     pub fn apply(&self, speeds: &mut [f64]) -> Saturation {
         let limit = self.max_wheel_speed();
         // A hair of tolerance so a command computed to sit exactly at the limit is not flagged.
-        let over_limit: Vec<bool> = speeds.iter().map(|s| s.abs() > limit * (1.0 + 1e-12)).collect();
+        let over_limit: Vec<bool> = speeds
+            .iter()
+            .map(|s| s.abs() > limit * (1.0 + 1e-12))
+            .collect();
         let fastest = speeds.iter().fold(0.0_f64, |m, s| m.max(s.abs()));
         let scale = if self.enforce && fastest > limit {
             limit / fastest

@@ -183,7 +183,10 @@ fn check_range(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), 
         return Err(invalid(field, format!("must be a finite number, got {v}")));
     }
     if v < lo || v > hi {
-        return Err(invalid(field, format!("must be between {lo} and {hi} {unit}, got {v}")));
+        return Err(invalid(
+            field,
+            format!("must be between {lo} and {hi} {unit}, got {v}"),
+        ));
     }
     Ok(())
 }
@@ -193,12 +196,18 @@ impl RawScenario {
         if self.version != SCENARIO_VERSION {
             return Err(invalid(
                 "version",
-                format!("this build reads version {SCENARIO_VERSION}, the file is version {}", self.version),
+                format!(
+                    "this build reads version {SCENARIO_VERSION}, the file is version {}",
+                    self.version
+                ),
             ));
         }
         let n = self.chain.len();
         if n == 0 || n > MAX_MODULES {
-            return Err(invalid("chain", format!("must have 1 to {MAX_MODULES} modules, got {n}")));
+            return Err(invalid(
+                "chain",
+                format!("must have 1 to {MAX_MODULES} modules, got {n}"),
+            ));
         }
         let g = self.geometry;
         let (lo, hi) = (*Geometry::RANGE.start(), *Geometry::RANGE.end());
@@ -206,15 +215,43 @@ impl RawScenario {
         check_range("geometry.w", g.w, lo, hi, "mm")?;
         check_range("geometry.p", g.p, lo, hi, "mm")?;
         let p = self.start_pose;
-        check_range("start_pose.x", p.x, -limits::POSITION, limits::POSITION, "mm")?;
-        check_range("start_pose.y", p.y, -limits::POSITION, limits::POSITION, "mm")?;
-        check_range("start_pose.theta", p.theta, -limits::HEADING, limits::HEADING, "rad")?;
-        check_range("motor_limit.max_rpm", self.motor_limit.max_rpm, 1e-3, MotorLimit::MAX_RPM, "rpm")?;
+        check_range(
+            "start_pose.x",
+            p.x,
+            -limits::POSITION,
+            limits::POSITION,
+            "mm",
+        )?;
+        check_range(
+            "start_pose.y",
+            p.y,
+            -limits::POSITION,
+            limits::POSITION,
+            "mm",
+        )?;
+        check_range(
+            "start_pose.theta",
+            p.theta,
+            -limits::HEADING,
+            limits::HEADING,
+            "rad",
+        )?;
+        check_range(
+            "motor_limit.max_rpm",
+            self.motor_limit.max_rpm,
+            1e-3,
+            MotorLimit::MAX_RPM,
+            "rpm",
+        )?;
         check_range("dt", self.dt, limits::DT_MIN, limits::DT_MAX, "s")?;
         if self.routine.len() > limits::SEGMENTS {
             return Err(invalid(
                 "routine",
-                format!("has {} segments; at most {}", self.routine.len(), limits::SEGMENTS),
+                format!(
+                    "has {} segments; at most {}",
+                    self.routine.len(),
+                    limits::SEGMENTS
+                ),
             ));
         }
         let routine = self
@@ -225,13 +262,23 @@ impl RawScenario {
             .collect::<Result<Vec<_>, _>>()?;
         let total: f64 = routine.iter().map(|s| s.duration).sum();
         if total > limits::ROUTINE_S {
-            return Err(invalid("routine", format!("lasts {total} s; at most {} s", limits::ROUTINE_S)));
+            return Err(invalid(
+                "routine",
+                format!("lasts {total} s; at most {} s", limits::ROUTINE_S),
+            ));
         }
-        let steps = routine.iter().map(|s| (s.duration / self.dt).ceil()).sum::<f64>();
+        let steps = routine
+            .iter()
+            .map(|s| (s.duration / self.dt).ceil())
+            .sum::<f64>();
         if steps > limits::STEPS {
             return Err(invalid(
                 "dt",
-                format!("{} s steps over {total} s make {steps:.0} steps; at most {:.0}", self.dt, limits::STEPS),
+                format!(
+                    "{} s steps over {total} s make {steps:.0} steps; at most {:.0}",
+                    self.dt,
+                    limits::STEPS
+                ),
             ));
         }
         let chain = Chain::new(self.chain, g).map_err(|e| invalid("chain", e.to_string()))?;
@@ -250,15 +297,39 @@ impl RawScenario {
 
 impl RawSegment {
     fn validate(self, at: &str, wheels: usize) -> Result<Segment, ScenarioError> {
-        check_range(&format!("{at}.duration"), self.duration, 0.0, limits::SEGMENT_S, "s")?;
+        check_range(
+            &format!("{at}.duration"),
+            self.duration,
+            0.0,
+            limits::SEGMENT_S,
+            "s",
+        )?;
         if self.duration == 0.0 {
             return Err(invalid(format!("{at}.duration"), "must be positive, got 0"));
         }
         let command = match (self.twist, self.wheels) {
             (Some(t), None) => {
-                check_range(&format!("{at}.twist.vx"), t.vx, -limits::SPEED, limits::SPEED, "mm/s")?;
-                check_range(&format!("{at}.twist.vy"), t.vy, -limits::SPEED, limits::SPEED, "mm/s")?;
-                check_range(&format!("{at}.twist.omega"), t.omega, -limits::TURN_RATE, limits::TURN_RATE, "rad/s")?;
+                check_range(
+                    &format!("{at}.twist.vx"),
+                    t.vx,
+                    -limits::SPEED,
+                    limits::SPEED,
+                    "mm/s",
+                )?;
+                check_range(
+                    &format!("{at}.twist.vy"),
+                    t.vy,
+                    -limits::SPEED,
+                    limits::SPEED,
+                    "mm/s",
+                )?;
+                check_range(
+                    &format!("{at}.twist.omega"),
+                    t.omega,
+                    -limits::TURN_RATE,
+                    limits::TURN_RATE,
+                    "rad/s",
+                )?;
                 Command::Twist(t)
             }
             (None, Some(w)) => {
@@ -269,11 +340,19 @@ impl RawSegment {
                     ));
                 }
                 for (j, v) in w.iter().enumerate() {
-                    check_range(&format!("{at}.wheels[{j}]"), *v, -limits::WHEEL_SPEED, limits::WHEEL_SPEED, "rad/s")?;
+                    check_range(
+                        &format!("{at}.wheels[{j}]"),
+                        *v,
+                        -limits::WHEEL_SPEED,
+                        limits::WHEEL_SPEED,
+                        "rad/s",
+                    )?;
                 }
                 Command::Wheels(w)
             }
-            (Some(_), Some(_)) => return Err(invalid(at, "give either \"twist\" or \"wheels\", not both")),
+            (Some(_), Some(_)) => {
+                return Err(invalid(at, "give either \"twist\" or \"wheels\", not both"));
+            }
             (None, None) => return Err(invalid(at, "needs a \"twist\" or \"wheels\" command")),
         };
         Ok(Segment {

@@ -6,13 +6,20 @@ use std::process::Command;
 use serde_json::Value;
 
 fn cli(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_omnimod-sim")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_omnimod-sim"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 /// Runs a command that must succeed and returns its one JSON object.
 fn ok(args: &[&str]) -> Value {
     let out = cli(args);
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(text.lines().count(), 1, "one object on one line: {text}");
     serde_json::from_str(&text).unwrap()
@@ -31,7 +38,11 @@ fn fails(args: &[&str]) -> String {
 }
 
 fn floats(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
 }
 
 #[test]
@@ -39,7 +50,13 @@ fn jacobian_prints_every_field() {
     let v = ok(&["jacobian", "--chain", "I,II,II"]);
     assert_eq!(v["chain"], serde_json::json!(["I", "II", "II"]));
     assert_eq!(v["rows"].as_array().unwrap().len(), 6);
-    assert!(v["rows"].as_array().unwrap().iter().all(|r| r.as_array().unwrap().len() == 3));
+    assert!(
+        v["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|r| r.as_array().unwrap().len() == 3)
+    );
     assert_eq!(v["rank"], 3);
     assert_eq!(v["holonomic"], true);
     assert_eq!(floats(&v["singular_values"]).len(), 3);
@@ -58,19 +75,28 @@ fn jacobian_finds_the_rank_2_order_and_the_lone_module() {
     assert_eq!(v["rank"], 2);
     assert_eq!(v["holonomic"], false);
     let null = floats(&v["null_j"][0]);
-    assert!((null[2] - 1.0).abs() < 1e-9, "rotation on the spot: {null:?}");
+    assert!(
+        (null[2] - 1.0).abs() < 1e-9,
+        "rotation on the spot: {null:?}"
+    );
     let v = ok(&["jacobian", "--chain", "I"]);
     assert_eq!(v["rank"], 2);
     assert_eq!(v["null_jt"].as_array().unwrap().len(), 0);
     // Changing the pitch breaks the II-I coincidence.
-    assert_eq!(ok(&["jacobian", "--chain", "II,I", "--p", "140"])["rank"], 3);
+    assert_eq!(
+        ok(&["jacobian", "--chain", "II,I", "--p", "140"])["rank"],
+        3
+    );
 }
 
 #[test]
 fn geometry_flags_change_the_rows() {
     let v = ok(&["jacobian", "--chain", "I", "--r", "10", "--w", "50"]);
     let row = floats(&v["rows"][0]);
-    assert!((row[0] - 0.1).abs() < 1e-12 && (row[2] + 5.0).abs() < 1e-12, "{row:?}");
+    assert!(
+        (row[0] - 0.1).abs() < 1e-12 && (row[2] + 5.0).abs() < 1e-12,
+        "{row:?}"
+    );
 }
 
 #[test]
@@ -82,7 +108,15 @@ fn ik_scales_to_the_motor_limit() {
     let scale = v["saturation_scale"].as_f64().unwrap();
     assert!((scale - limit / (120.0 / 27.3)).abs() < 1e-12, "{scale}");
     assert!(w.iter().all(|s| (s.abs() - limit).abs() < 1e-12));
-    let v = ok(&["ik", "--chain", "I,II", "--twist", "0,120,0", "--max-rpm", "100"]);
+    let v = ok(&[
+        "ik",
+        "--chain",
+        "I,II",
+        "--twist",
+        "0,120,0",
+        "--max-rpm",
+        "100",
+    ]);
     assert_eq!(v["saturation_scale"], 1.0);
     assert!((floats(&v["wheel_speeds"])[0] + 120.0 / 27.3).abs() < 1e-12);
     // Negative numbers are values, not flags.
@@ -105,8 +139,19 @@ fn fk_returns_twist_and_residual() {
 #[test]
 fn run_presets_and_integrators_agree() {
     let rk4 = ok(&["run", "--preset", "paper-3"]);
-    let exact = ok(&["run", "--preset", "paper-3", "--integrator", "exact", "--dt", "0.5"]);
-    let (a, b) = (rk4["segments"].as_array().unwrap(), exact["segments"].as_array().unwrap());
+    let exact = ok(&[
+        "run",
+        "--preset",
+        "paper-3",
+        "--integrator",
+        "exact",
+        "--dt",
+        "0.5",
+    ]);
+    let (a, b) = (
+        rk4["segments"].as_array().unwrap(),
+        exact["segments"].as_array().unwrap(),
+    );
     assert_eq!(a.len(), 4);
     for (x, y) in a.iter().zip(b) {
         let (p, q) = (floats(&x["end_pose"]), floats(&y["end_pose"]));
@@ -125,14 +170,31 @@ fn run_reads_a_scenario_and_writes_csv() {
     let dir = std::env::temp_dir().join(format!("omnimod-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let scenario = dir.join("s.json");
-    std::fs::write(&scenario, omnimod_sim::Scenario::preset(omnimod_sim::Preset::Paper1, 2.0).to_json()).unwrap();
+    std::fs::write(
+        &scenario,
+        omnimod_sim::Scenario::preset(omnimod_sim::Preset::Paper1, 2.0).to_json(),
+    )
+    .unwrap();
     let csv = dir.join("run.csv");
-    let v = ok(&["run", "--scenario", scenario.to_str().unwrap(), "--csv", csv.to_str().unwrap(), "--dt", "0.1"]);
+    let v = ok(&[
+        "run",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--dt",
+        "0.1",
+    ]);
     assert_eq!(v["segments"].as_array().unwrap().len(), 4);
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next().unwrap(), "t,x,y,theta,vx,vy,omega,wheel_1,wheel_2");
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t,x,y,theta,vx,vy,omega,wheel_1,wheel_2"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
     assert_eq!(rows.len(), 81, "8 s at 0.1 s plus t = 0");
     assert!(rows.iter().all(|r| r.len() == 9));
     let last = rows.last().unwrap();
@@ -148,32 +210,95 @@ fn bad_input_gets_one_line_and_exit_2() {
         (&[], "no command"),
         (&["dance"], "unknown command 'dance'"),
         (&["jacobian"], "'jacobian' needs --chain"),
-        (&["jacobian", "--chain", "I,III"], "unknown module type 'III'"),
+        (
+            &["jacobian", "--chain", "I,III"],
+            "unknown module type 'III'",
+        ),
         (&["jacobian", "--chain", ""], "unknown module type ''"),
-        (&["jacobian", "--chain", &["I"; 65].join(",")], "1 to 64 modules, got 65"),
-        (&["jacobian", "--chain", "I", "--r", "nan"], "--r: NaN is not a finite number"),
-        (&["jacobian", "--chain", "I", "--r", "1e400"], "not a finite number"),
-        (&["jacobian", "--chain", "I", "--w", "-5"], "geometry w must be between"),
-        (&["jacobian", "--chain", "I", "--twist", "1,2,3"], "'jacobian' takes no flag --twist"),
-        (&["jacobian", "--chain", "I", "--chain", "II"], "--chain is given twice"),
-        (&["ik", "--chain", "I", "--twist", "1,2"], "--twist needs 3 numbers"),
-        (&["ik", "--chain", "I", "--twist", "1,x,3"], "--twist: 'x' is not a number"),
-        (&["ik", "--chain", "I", "--twist", "1,2,3", "--max-rpm", "0"], "--max-rpm: the motor limit must be a positive"),
+        (
+            &["jacobian", "--chain", &["I"; 65].join(",")],
+            "1 to 64 modules, got 65",
+        ),
+        (
+            &["jacobian", "--chain", "I", "--r", "nan"],
+            "--r: NaN is not a finite number",
+        ),
+        (
+            &["jacobian", "--chain", "I", "--r", "1e400"],
+            "not a finite number",
+        ),
+        (
+            &["jacobian", "--chain", "I", "--w", "-5"],
+            "geometry w must be between",
+        ),
+        (
+            &["jacobian", "--chain", "I", "--twist", "1,2,3"],
+            "'jacobian' takes no flag --twist",
+        ),
+        (
+            &["jacobian", "--chain", "I", "--chain", "II"],
+            "--chain is given twice",
+        ),
+        (
+            &["ik", "--chain", "I", "--twist", "1,2"],
+            "--twist needs 3 numbers",
+        ),
+        (
+            &["ik", "--chain", "I", "--twist", "1,x,3"],
+            "--twist: 'x' is not a number",
+        ),
+        (
+            &["ik", "--chain", "I", "--twist", "1,2,3", "--max-rpm", "0"],
+            "--max-rpm: the motor limit must be a positive",
+        ),
         (&["ik", "--chain", "I", "--twist"], "--twist needs a value"),
-        (&["fk", "--chain", "I,II", "--wheels", "1,2,3"], "this chain has 4 wheels, got 3"),
+        (
+            &["fk", "--chain", "I,II", "--wheels", "1,2,3"],
+            "this chain has 4 wheels, got 3",
+        ),
         (&["run"], "'run' needs --scenario FILE or --preset"),
         (&["run", "--preset", "paper-5"], "unknown preset 'paper-5'"),
-        (&["run", "--preset", "paper-1", "--scenario", "x.json"], "not both"),
-        (&["run", "--preset", "paper-1", "--dt", "0"], "dt: must be between"),
-        (&["run", "--preset", "paper-1", "--segment-s", "-2"], "--segment-s must be more than 0"),
-        (&["run", "--preset", "paper-1", "--integrator", "euler"], "unknown integrator 'euler'"),
-        (&["run", "--scenario", "/nonexistent/omnimod.json"], "--scenario /nonexistent/omnimod.json:"),
-        (&["run", "--preset", "paper-1", "--csv", "/nonexistent/dir/out.csv"], "--csv /nonexistent/dir/out.csv:"),
-        (&["run", "--preset", "paper-1", "stray"], "unexpected argument 'stray'"),
+        (
+            &["run", "--preset", "paper-1", "--scenario", "x.json"],
+            "not both",
+        ),
+        (
+            &["run", "--preset", "paper-1", "--dt", "0"],
+            "dt: must be between",
+        ),
+        (
+            &["run", "--preset", "paper-1", "--segment-s", "-2"],
+            "--segment-s must be more than 0",
+        ),
+        (
+            &["run", "--preset", "paper-1", "--integrator", "euler"],
+            "unknown integrator 'euler'",
+        ),
+        (
+            &["run", "--scenario", "/nonexistent/omnimod.json"],
+            "--scenario /nonexistent/omnimod.json:",
+        ),
+        (
+            &[
+                "run",
+                "--preset",
+                "paper-1",
+                "--csv",
+                "/nonexistent/dir/out.csv",
+            ],
+            "--csv /nonexistent/dir/out.csv:",
+        ),
+        (
+            &["run", "--preset", "paper-1", "stray"],
+            "unexpected argument 'stray'",
+        ),
     ];
     for (args, expected) in cases {
         let err = fails(args);
-        assert!(err.contains(expected), "{args:?}: expected {expected:?} in {err:?}");
+        assert!(
+            err.contains(expected),
+            "{args:?}: expected {expected:?} in {err:?}"
+        );
     }
 }
 
@@ -184,9 +309,18 @@ fn a_bad_scenario_file_names_the_field() {
     let path = dir.join("bad.json");
     std::fs::write(&path, r#"{"version": 1, "chain": ["I"], "routine": [{"twist": {"vx": 1, "vy": 0, "omega": 0}, "duration": -4}]}"#).unwrap();
     let err = fails(&["run", "--scenario", path.to_str().unwrap()]);
-    assert!(err.contains("routine[0].duration: must be between 0 and 3600 s, got -4"), "{err}");
-    std::fs::write(&path, vec![b' '; omnimod_sim::scenario::limits::FILE_BYTES + 10]).unwrap();
-    assert!(fails(&["run", "--scenario", path.to_str().unwrap()]).contains("more than 1048576 bytes"));
+    assert!(
+        err.contains("routine[0].duration: must be between 0 and 3600 s, got -4"),
+        "{err}"
+    );
+    std::fs::write(
+        &path,
+        vec![b' '; omnimod_sim::scenario::limits::FILE_BYTES + 10],
+    )
+    .unwrap();
+    assert!(
+        fails(&["run", "--scenario", path.to_str().unwrap()]).contains("more than 1048576 bytes")
+    );
     std::fs::write(&path, [0xff, 0xfe, 0x00]).unwrap();
     fails(&["run", "--scenario", path.to_str().unwrap()]);
     std::fs::remove_dir_all(&dir).unwrap();
@@ -196,6 +330,10 @@ fn a_bad_scenario_file_names_the_field() {
 fn help_and_version() {
     let out = cli(&["help"]);
     assert!(out.status.success());
-    assert!(String::from_utf8(out.stdout).unwrap().contains("omnimod-sim jacobian --chain"));
+    assert!(
+        String::from_utf8(out.stdout)
+            .unwrap()
+            .contains("omnimod-sim jacobian --chain")
+    );
     assert!(cli(&["--version"]).status.success());
 }

@@ -2,24 +2,30 @@
 //! as resolved in `shared/spec/MODEL.md`.
 #![allow(clippy::unwrap_used, clippy::float_cmp)]
 
+use ModuleType::{I, II};
 use omnimod_sim::glam::DVec3;
 use omnimod_sim::{
     Chain, Geometry, Integrator, Kinematics, ModuleType, MotorLimit, Pose, Preset, RunConfig, Twist,
 };
-use ModuleType::{I, II};
 
 const D: f64 = 66.0;
 const R: f64 = 27.3;
 
 /// `-1/r * printed`, the form every matrix of the paper is printed in.
 fn scaled(printed: &[[f64; 3]]) -> Vec<DVec3> {
-    printed.iter().map(|r| DVec3::from_array(*r) * (-1.0 / R)).collect()
+    printed
+        .iter()
+        .map(|r| DVec3::from_array(*r) * (-1.0 / R))
+        .collect()
 }
 
 fn assert_rows(actual: &[DVec3], expected: &[DVec3], tol: f64) {
     assert_eq!(actual.len(), expected.len());
     for (i, (a, e)) in actual.iter().zip(expected).enumerate() {
-        assert!((*a - *e).abs().max_element() < tol, "row {i}: got {a}, expected {e}");
+        assert!(
+            (*a - *e).abs().max_element() < tol,
+            "row {i}: got {a}, expected {e}"
+        );
     }
 }
 
@@ -64,7 +70,10 @@ fn wheel_positions_match_the_papers_alpha_and_l_for_13_and_14() {
     let w = three[0].position;
     assert!((w.y.atan2(w.x) - 0.5_f64.atan()).abs() < 1e-12);
     assert!((w.length() - (D * D + 0.25 * D * D).sqrt()).abs() < 1e-9);
-    assert!((three[2].position.y.atan2(three[2].position.x) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    assert!(
+        (three[2].position.y.atan2(three[2].position.x) - std::f64::consts::FRAC_PI_2).abs()
+            < 1e-12
+    );
     let four = chain(&[I, I, II, II], D / 2.0, D).wheels();
     let w = four[0].position;
     assert!((w.y.atan2(w.x) - (1.0_f64 / 3.0).atan()).abs() < 1e-12);
@@ -76,9 +85,17 @@ fn wheel_positions_match_the_papers_alpha_and_l_for_13_and_14() {
 fn equations_10_and_11_lone_modules_use_d_not_sqrt2_d() {
     // The paper prints sqrt(2) d in the rotation column; wheels at distance d give d.
     let one = Kinematics::new(chain(&[I], D, 2.0 * D));
-    assert_rows(one.jacobian().rows(), &scaled(&[[-1.0, 1.0, D], [1.0, 1.0, D]]), 1e-9);
+    assert_rows(
+        one.jacobian().rows(),
+        &scaled(&[[-1.0, 1.0, D], [1.0, 1.0, D]]),
+        1e-9,
+    );
     let two = Kinematics::new(chain(&[II], D, 2.0 * D));
-    assert_rows(two.jacobian().rows(), &scaled(&[[-1.0, -1.0, D], [1.0, -1.0, D]]), 1e-9);
+    assert_rows(
+        two.jacobian().rows(),
+        &scaled(&[[-1.0, -1.0, D], [1.0, -1.0, D]]),
+        1e-9,
+    );
 }
 
 #[test]
@@ -107,9 +124,20 @@ fn equation_12_is_a_relabelled_sign_flipped_version_of_the_rows_its_parameters_g
 #[test]
 fn positive_wheel_speed_drives_left_forward_and_right_backward() {
     let k = Kinematics::new(Chain::paper(1));
-    let forward = k.inverse(Twist::new(50.0, 0.0, 0.0), &MotorLimit::new(1e4, false).unwrap()).unwrap();
-    assert!(forward.wheel_speeds[0] > 0.0, "left wheel forward is positive");
-    assert!(forward.wheel_speeds[1] < 0.0, "right wheel forward is negative");
+    let forward = k
+        .inverse(
+            Twist::new(50.0, 0.0, 0.0),
+            &MotorLimit::new(1e4, false).unwrap(),
+        )
+        .unwrap();
+    assert!(
+        forward.wheel_speeds[0] > 0.0,
+        "left wheel forward is positive"
+    );
+    assert!(
+        forward.wheel_speeds[1] < 0.0,
+        "right wheel forward is negative"
+    );
     assert!((forward.wheel_speeds[0] - 50.0 / 27.3).abs() < 1e-12);
 }
 
@@ -121,7 +149,10 @@ fn lone_module_is_rank_2_free_to_turn_about_q() {
         assert_eq!(m.rank, 2, "{ty}");
         assert!(!m.holonomic());
         let (q, free) = k.free_motion().unwrap();
-        assert!((q.x - qx).abs() < 1e-9 && q.y.abs() < 1e-9, "{ty}: Q at {q}");
+        assert!(
+            (q.x - qx).abs() < 1e-9 && q.y.abs() < 1e-9,
+            "{ty}: Q at {q}"
+        );
         // The free twist is in null(J): the wheels neither make nor stop it.
         let speeds = k.jacobian().apply(free.to_vec());
         assert!(speeds.iter().all(|s| s.abs() < 1e-12), "{speeds:?}");
@@ -147,27 +178,49 @@ fn lone_module_told_to_strafe_turns_instead() {
     let limit = MotorLimit::new(1e4, false).unwrap();
     let (done, _) = k.achieved(Twist::new(0.0, 66.0, 0.0), &limit).unwrap();
     assert!(done.vy.abs() < 1e-12 && done.vx.abs() < 1e-12);
-    assert!((done.omega - 1.0).abs() < 1e-12, "vy/w = 1 rad/s, got {}", done.omega);
+    assert!(
+        (done.omega - 1.0).abs() < 1e-12,
+        "vy/w = 1 rad/s, got {}",
+        done.omega
+    );
 }
 
 #[test]
 fn module_order_changes_the_rank() {
     let g = Geometry::default(); // p = 2w: the II-I pair's two points Q coincide
-    let rank = |t: &[ModuleType]| Kinematics::new(Chain::new(t.to_vec(), g).unwrap()).mobility().rank;
+    let rank = |t: &[ModuleType]| {
+        Kinematics::new(Chain::new(t.to_vec(), g).unwrap())
+            .mobility()
+            .rank
+    };
     assert_eq!(rank(&[I, II]), 3);
     assert_eq!(rank(&[I, I]), 3);
     assert_eq!(rank(&[II, II]), 3);
-    assert_eq!(rank(&[II, I]), 2, "II in front of I cannot be turned by its wheels");
+    assert_eq!(
+        rank(&[II, I]),
+        2,
+        "II in front of I cannot be turned by its wheels"
+    );
     let k = Kinematics::new(Chain::new(vec![II, I], g).unwrap());
     let null = DVec3::from_array(k.mobility().null_j[0]);
-    assert!((null - DVec3::Z).length() < 1e-9, "the free motion is rotation on the spot: {null}");
+    assert!(
+        (null - DVec3::Z).length() < 1e-9,
+        "the free motion is rotation on the spot: {null}"
+    );
     // Off the p = 2w coincidence the same order is holonomic.
     let other = Geometry { p: 140.0, ..g };
-    assert_eq!(Kinematics::new(Chain::new(vec![II, I], other).unwrap()).mobility().rank, 3);
+    assert_eq!(
+        Kinematics::new(Chain::new(vec![II, I], other).unwrap())
+            .mobility()
+            .rank,
+        3
+    );
     // Three or more modules: every order is holonomic.
     for n in 3..=5 {
         for bits in 0..(1u32 << n) {
-            let types: Vec<_> = (0..n).map(|k| if bits >> k & 1 == 0 { I } else { II }).collect();
+            let types: Vec<_> = (0..n)
+                .map(|k| if bits >> k & 1 == 0 { I } else { II })
+                .collect();
             assert_eq!(rank(&types), 3, "{types:?}");
         }
     }
@@ -181,7 +234,13 @@ fn null_spaces_have_the_right_dimensions() {
         assert_eq!(m.null_j.len(), 3 - m.rank);
         assert_eq!(m.null_jt.len(), 2 * n - m.rank);
         for v in &m.null_jt {
-            let jt: DVec3 = k.jacobian().rows().iter().zip(v).map(|(r, x)| *r * *x).sum();
+            let jt: DVec3 = k
+                .jacobian()
+                .rows()
+                .iter()
+                .zip(v)
+                .map(|(r, x)| *r * *x)
+                .sum();
             assert!(jt.length() < 1e-12, "J^T v = {jt}");
         }
     }
@@ -195,9 +254,14 @@ fn rk4_matches_the_exact_solution_to_1e6_mm_on_the_four_presets() {
         let mut rk4 = Vec::new();
         let mut exact = Vec::new();
         let config = RunConfig::default();
-        k.run(Pose::ORIGIN, &routine, &config, |s| rk4.push(s.pose)).unwrap();
-        let config = RunConfig { integrator: Integrator::Exact, ..config };
-        k.run(Pose::ORIGIN, &routine, &config, |s| exact.push(s.pose)).unwrap();
+        k.run(Pose::ORIGIN, &routine, &config, |s| rk4.push(s.pose))
+            .unwrap();
+        let config = RunConfig {
+            integrator: Integrator::Exact,
+            ..config
+        };
+        k.run(Pose::ORIGIN, &routine, &config, |s| exact.push(s.pose))
+            .unwrap();
         assert_eq!(rk4.len(), exact.len());
         assert_eq!(rk4.len(), 2001, "20 s at 10 ms, plus t = 0");
         let worst = rk4
@@ -205,7 +269,11 @@ fn rk4_matches_the_exact_solution_to_1e6_mm_on_the_four_presets() {
             .zip(&exact)
             .map(|(a, b)| (a.x - b.x).hypot(a.y - b.y))
             .fold(0.0, f64::max);
-        assert!(worst < 1e-6, "{}: RK4 differs from exact by {worst} mm", preset.name());
+        assert!(
+            worst < 1e-6,
+            "{}: RK4 differs from exact by {worst} mm",
+            preset.name()
+        );
     }
 }
 
@@ -214,8 +282,14 @@ fn exact_integration_of_a_circle_closes() {
     // 0.3 rad/s for 2 pi / 0.3 s at 80 mm/s drives a full circle back to the start.
     let k = Kinematics::new(Chain::paper(1));
     let t = std::f64::consts::TAU / 0.3;
-    let seg = omnimod_sim::Segment { command: omnimod_sim::Command::Twist(Twist::new(80.0, 0.0, 0.3)), duration: t };
-    let config = RunConfig { integrator: Integrator::Exact, ..RunConfig::default() };
+    let seg = omnimod_sim::Segment {
+        command: omnimod_sim::Command::Twist(Twist::new(80.0, 0.0, 0.3)),
+        duration: t,
+    };
+    let config = RunConfig {
+        integrator: Integrator::Exact,
+        ..RunConfig::default()
+    };
     let r = k.run(Pose::ORIGIN, &[seg], &config, |_| {}).unwrap();
     let end = r[0].end_pose;
     assert!(end.x.abs() < 1e-9 && end.y.abs() < 1e-9, "{end:?}");
@@ -227,7 +301,14 @@ fn paper_routines_need_more_than_30_rpm_and_say_so() {
     // Flagged, not scaled, by default. MODEL.md quotes "about 8.8 rad/s"; the default
     // geometry gives 9.30 rad/s (88.8 rpm) in paper-4's last segment, derived here.
     let k = Kinematics::new(Preset::Paper4.chain());
-    let r = k.run(Pose::ORIGIN, &Preset::Paper4.routine(5.0), &RunConfig::default(), |_| {}).unwrap();
+    let r = k
+        .run(
+            Pose::ORIGIN,
+            &Preset::Paper4.routine(5.0),
+            &RunConfig::default(),
+            |_| {},
+        )
+        .unwrap();
     assert!(r.iter().all(|s| s.saturation.scale == 1.0));
     let limit = MotorLimit::default().max_wheel_speed();
     for s in &r {
@@ -235,11 +316,17 @@ fn paper_routines_need_more_than_30_rpm_and_say_so() {
             assert_eq!(*flagged, w.abs() > limit, "{w} rad/s against {limit}");
         }
     }
-    let fastest = r.iter().flat_map(|s| s.wheel_speeds.iter()).fold(0.0_f64, |m, w| m.max(w.abs()));
+    let fastest = r
+        .iter()
+        .flat_map(|s| s.wheel_speeds.iter())
+        .fold(0.0_f64, |m, w| m.max(w.abs()));
     // Front module, type I, axle at 1.5 p: |phi| = (vx + vy + omega (w + 1.5 p)) / r.
     let g = Geometry::default();
     let derived = (120.0 + 15.0 + 0.45 * (g.w + 1.5 * g.p)) / g.r;
-    assert!((fastest - derived).abs() < 1e-9, "fastest wheel {fastest} rad/s, derived {derived}");
+    assert!(
+        (fastest - derived).abs() < 1e-9,
+        "fastest wheel {fastest} rad/s, derived {derived}"
+    );
     assert!(fastest > 2.9 * limit);
 }
 
@@ -248,9 +335,14 @@ fn a_run_is_deterministic() {
     let run = || {
         let k = Kinematics::new(Preset::Paper3.chain());
         let mut poses = Vec::new();
-        k.run(Pose::new(10.0, -5.0, 0.2), &Preset::Paper3.routine(3.3), &RunConfig::default(), |s| {
-            poses.push(s.pose.to_array().map(f64::to_bits));
-        })
+        k.run(
+            Pose::new(10.0, -5.0, 0.2),
+            &Preset::Paper3.routine(3.3),
+            &RunConfig::default(),
+            |s| {
+                poses.push(s.pose.to_array().map(f64::to_bits));
+            },
+        )
         .unwrap();
         poses
     };

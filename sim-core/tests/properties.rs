@@ -22,7 +22,10 @@ fn twist() -> impl Strategy<Value = Twist> {
     (-500.0..500.0, -500.0..500.0, -3.0..3.0).prop_map(|(vx, vy, w)| Twist::new(vx, vy, w))
 }
 
-const NO_LIMIT: MotorLimit = MotorLimit { max_rpm: 1e5, enforce: false };
+const NO_LIMIT: MotorLimit = MotorLimit {
+    max_rpm: 1e5,
+    enforce: false,
+};
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(512))]

@@ -17,21 +17,33 @@ const MAX_ARG_LEN: usize = 1 << 16;
 impl Args {
     /// Splits `args` (without the program name) into a subcommand and flags,
     /// refusing flags `allowed` does not list for that subcommand.
-    pub fn parse(args: &[String], allowed: impl Fn(&str) -> Option<&'static [&'static str]>) -> Result<Self, String> {
+    pub fn parse(
+        args: &[String],
+        allowed: impl Fn(&str) -> Option<&'static [&'static str]>,
+    ) -> Result<Self, String> {
         let Some((command, rest)) = args.split_first() else {
             return Err("no command given; try `omnimod-sim help`".to_owned());
         };
         let Some(known) = allowed(command) else {
-            return Err(format!("unknown command '{}'; try `omnimod-sim help`", shorten(command)));
+            return Err(format!(
+                "unknown command '{}'; try `omnimod-sim help`",
+                shorten(command)
+            ));
         };
         let mut values = BTreeMap::new();
         let mut it = rest.iter();
         while let Some(flag) = it.next() {
             if flag.len() > MAX_ARG_LEN {
-                return Err(format!("an argument is {} characters long; at most {MAX_ARG_LEN}", flag.len()));
+                return Err(format!(
+                    "an argument is {} characters long; at most {MAX_ARG_LEN}",
+                    flag.len()
+                ));
             }
             let Some(name) = flag.strip_prefix("--") else {
-                return Err(format!("unexpected argument '{}'; flags start with --", shorten(flag)));
+                return Err(format!(
+                    "unexpected argument '{}'; flags start with --",
+                    shorten(flag)
+                ));
             };
             let (name, inline) = match name.split_once('=') {
                 Some((n, v)) => (n, Some(v.to_owned())),
@@ -42,10 +54,16 @@ impl Args {
             }
             let value = match inline {
                 Some(v) => v,
-                None => it.next().cloned().ok_or_else(|| format!("--{name} needs a value"))?,
+                None => it
+                    .next()
+                    .cloned()
+                    .ok_or_else(|| format!("--{name} needs a value"))?,
             };
             if value.len() > MAX_ARG_LEN {
-                return Err(format!("--{name} is {} characters long; at most {MAX_ARG_LEN}", value.len()));
+                return Err(format!(
+                    "--{name} is {} characters long; at most {MAX_ARG_LEN}",
+                    value.len()
+                ));
             }
             if values.insert(name.to_owned(), value).is_some() {
                 return Err(format!("--{name} is given twice"));
@@ -62,7 +80,8 @@ impl Args {
     }
 
     pub fn require(&self, name: &str) -> Result<&str, String> {
-        self.get(name).ok_or_else(|| format!("'{}' needs --{name}", self.command))
+        self.get(name)
+            .ok_or_else(|| format!("'{}' needs --{name}", self.command))
     }
 
     /// A finite number, if the flag is given.
@@ -93,8 +112,12 @@ impl Args {
         let types = raw
             .split(',')
             .map(|t| {
-                ModuleType::parse(t)
-                    .ok_or_else(|| format!("--chain: unknown module type '{}' (use I or II)", shorten(t.trim())))
+                ModuleType::parse(t).ok_or_else(|| {
+                    format!(
+                        "--chain: unknown module type '{}' (use I or II)",
+                        shorten(t.trim())
+                    )
+                })
             })
             .collect::<Result<Vec<_>, _>>()?;
         Chain::new(types, self.geometry(Geometry::default())?).map_err(|e| format!("--chain: {e}"))
@@ -104,7 +127,10 @@ impl Args {
     pub fn twist(&self) -> Result<Twist, String> {
         match self.numbers("twist")?.as_slice() {
             [vx, vy, omega] => Ok(Twist::new(*vx, *vy, *omega)),
-            other => Err(format!("--twist needs 3 numbers VX,VY,OMEGA, got {}", other.len())),
+            other => Err(format!(
+                "--twist needs 3 numbers VX,VY,OMEGA, got {}",
+                other.len()
+            )),
         }
     }
 

@@ -17,7 +17,16 @@ pub fn flags(command: &str) -> Option<&'static [&'static str]> {
         "ik" => &["chain", "twist", "max-rpm", "r", "w", "p"],
         "fk" => &["chain", "wheels", "r", "w", "p"],
         "run" => &[
-            "scenario", "preset", "segment-s", "dt", "integrator", "max-rpm", "csv", "r", "w", "p",
+            "scenario",
+            "preset",
+            "segment-s",
+            "dt",
+            "integrator",
+            "max-rpm",
+            "csv",
+            "r",
+            "w",
+            "p",
         ],
         _ => return None,
     })
@@ -39,7 +48,7 @@ fn jacobian(args: &Args) -> Result<Value, String> {
     let m = kin.mobility();
     Ok(json!({
         "chain": kin.chain().modules(),
-        "rows": kin.jacobian().rows().iter().map(|r| r.to_array()).collect::<Vec<_>>(),
+        "rows": kin.jacobian().rows().iter().map(glam::DVec3::to_array).collect::<Vec<_>>(),
         "rank": m.rank,
         "singular_values": m.singular_values,
         "holonomic": m.holonomic(),
@@ -51,7 +60,9 @@ fn jacobian(args: &Args) -> Result<Value, String> {
 fn ik(args: &Args) -> Result<Value, String> {
     let kin = Kinematics::new(args.chain()?);
     let limit = args.max_rpm()?.unwrap_or_default();
-    let cmd = kin.inverse(args.twist()?, &limit).map_err(|e| e.to_string())?;
+    let cmd = kin
+        .inverse(args.twist()?, &limit)
+        .map_err(|e| e.to_string())?;
     Ok(json!({
         "wheel_speeds": cmd.wheel_speeds,
         "saturation_scale": cmd.saturation.scale,
@@ -78,27 +89,43 @@ fn load_scenario(args: &Args) -> Result<Scenario, String> {
         }
         (None, Some(name)) => {
             let preset = Preset::parse(name).ok_or_else(|| {
-                format!("--preset: unknown preset '{}' (paper-1, paper-2, paper-3 or paper-4)", shorten(name))
+                format!(
+                    "--preset: unknown preset '{}' (paper-1, paper-2, paper-3 or paper-4)",
+                    shorten(name)
+                )
             })?;
             let segment_s = args.number("segment-s")?.unwrap_or(PAPER_SEGMENT_S);
             if !(segment_s > 0.0 && segment_s <= limits::SEGMENT_S) {
-                return Err(format!("--segment-s must be more than 0 and at most {} s, got {segment_s}", limits::SEGMENT_S));
+                return Err(format!(
+                    "--segment-s must be more than 0 and at most {} s, got {segment_s}",
+                    limits::SEGMENT_S
+                ));
             }
             Scenario::preset(preset, segment_s)
         }
         (Some(_), Some(_)) => return Err("give --scenario or --preset, not both".to_owned()),
-        (None, None) => return Err("'run' needs --scenario FILE or --preset paper-1|paper-2|paper-3|paper-4".to_owned()),
+        (None, None) => {
+            return Err(
+                "'run' needs --scenario FILE or --preset paper-1|paper-2|paper-3|paper-4"
+                    .to_owned(),
+            );
+        }
     };
     if GEOMETRY.iter().any(|g| args.get(g).is_some()) {
         let geometry = args.geometry(scenario.chain.geometry())?;
-        scenario.chain = omnimod_sim::Chain::new(scenario.chain.modules().to_vec(), geometry).map_err(|e| e.to_string())?;
+        scenario.chain = omnimod_sim::Chain::new(scenario.chain.modules().to_vec(), geometry)
+            .map_err(|e| e.to_string())?;
     }
     if let Some(dt) = args.number("dt")? {
         scenario.config.dt = dt;
     }
     if let Some(name) = args.get("integrator") {
-        scenario.config.integrator = Integrator::parse(name)
-            .ok_or_else(|| format!("--integrator: unknown integrator '{}' (rk4 or exact)", shorten(name)))?;
+        scenario.config.integrator = Integrator::parse(name).ok_or_else(|| {
+            format!(
+                "--integrator: unknown integrator '{}' (rk4 or exact)",
+                shorten(name)
+            )
+        })?;
     }
     if let Some(limit) = args.max_rpm()? {
         scenario.config.motor_limit = limit;
@@ -109,11 +136,15 @@ fn load_scenario(args: &Args) -> Result<Scenario, String> {
 }
 
 fn read_scenario(path: &str) -> Result<Scenario, String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("--scenario {}: {e}", shorten(path)))?;
+    let file =
+        std::fs::File::open(path).map_err(|e| format!("--scenario {}: {e}", shorten(path)))?;
     let mut text = String::new();
     // Read one byte past the cap so an oversized file is reported, not truncated.
-    std::io::Read::read_to_string(&mut std::io::Read::take(file, limits::FILE_BYTES as u64 + 1), &mut text)
-        .map_err(|e| format!("--scenario {}: {e}", shorten(path)))?;
+    std::io::Read::read_to_string(
+        &mut std::io::Read::take(file, limits::FILE_BYTES as u64 + 1),
+        &mut text,
+    )
+    .map_err(|e| format!("--scenario {}: {e}", shorten(path)))?;
     Scenario::from_json(&text).map_err(|e| format!("--scenario {}: {e}", shorten(path)))
 }
 
@@ -125,11 +156,16 @@ fn run(args: &Args) -> Result<Value, String> {
         .map(|path| CsvWriter::create(path, kin.chain().wheel_count()))
         .transpose()?;
     let reports = kin
-        .run(scenario.start_pose, &scenario.routine, &scenario.config, |s| {
-            if let Some(w) = csv.as_mut() {
-                w.row(s);
-            }
-        })
+        .run(
+            scenario.start_pose,
+            &scenario.routine,
+            &scenario.config,
+            |s| {
+                if let Some(w) = csv.as_mut() {
+                    w.row(s);
+                }
+            },
+        )
         .map_err(|e| e.to_string())?;
     if let Some(w) = csv {
         w.finish()?;
@@ -155,7 +191,8 @@ struct CsvWriter {
 
 impl CsvWriter {
     fn create(path: &str, wheels: usize) -> Result<Self, String> {
-        let file = std::fs::File::create(path).map_err(|e| format!("--csv {}: {e}", shorten(path)))?;
+        let file =
+            std::fs::File::create(path).map_err(|e| format!("--csv {}: {e}", shorten(path)))?;
         let mut w = Self {
             path: path.to_owned(),
             out: std::io::BufWriter::new(file),

@@ -29,11 +29,17 @@ fn main() -> ExitCode {
         .skip(1)
         .map(|a| a.to_string_lossy().into_owned())
         .collect();
-    if matches!(argv.first().map(String::as_str), Some("help" | "--help" | "-h")) {
+    if matches!(
+        argv.first().map(String::as_str),
+        Some("help" | "--help" | "-h")
+    ) {
         return emit(&mut std::io::stdout(), HELP);
     }
     if matches!(argv.first().map(String::as_str), Some("--version" | "-V")) {
-        return emit(&mut std::io::stdout(), concat!("omnimod-sim ", env!("CARGO_PKG_VERSION"), "\n"));
+        return emit(
+            &mut std::io::stdout(),
+            concat!("omnimod-sim ", env!("CARGO_PKG_VERSION"), "\n"),
+        );
     }
     let result = args::Args::parse(&argv, commands::flags).and_then(|a| commands::run_command(&a));
     match result {

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# The project's test command (README) and the body of CI (.ci/run).
+# On a fresh Debian 12 machine it installs what the tests need, then runs every
+# check. Safe to run again on the same machine. Each stage prints its time.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+stage_start=$SECONDS
+total_start=$SECONDS
+declare -a timings=()
+stage() {
+    local now=$SECONDS
+    if [ -n "${current:-}" ]; then
+        timings+=("$(printf '%-28s %4ds' "$current" $((now - stage_start)))")
+    fi
+    current="$1"
+    stage_start=$now
+    [ -n "$1" ] && printf '\n=== %s\n' "$1"
+    return 0
+}
+report() {
+    stage ""
+    printf '\n=== stage times\n'
+    printf '%s\n' "${timings[@]}"
+    printf '%-28s %4ds\n' "total" $((SECONDS - total_start))
+}
+trap report EXIT
+
+# Debian packages: lavapipe (Vulkan on the CPU) and EGL for headless wgpu, Xvfb and
+# ImageMagick for the desktop window, the X11 client libraries winit loads at run time.
+APT_PACKAGES=(
+    mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri
+    xvfb xauth imagemagick x11-apps x11-utils
+    libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0
+)
+
+stage "install: apt packages"
+missing=()
+for p in "${APT_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+    echo "all ${#APT_PACKAGES[@]} present"
+fi
+
+stage "install: rust components"
+rustup component add rustfmt clippy >/dev/null
+rustup target add wasm32-unknown-unknown >/dev/null
+rustc --version
+
+stage "fmt"
+cargo fmt --all --check
+
+stage "clippy (native)"
+cargo clippy --workspace --all-targets --locked -- -D warnings
+
+stage "clippy (wasm32)"
+# The crates that ship in the web page.
+cargo clippy -p omnimod-sim --lib -p omnimod --target wasm32-unknown-unknown --locked -- -D warnings
+
+stage "one egui, one wgpu"
+for crate in egui wgpu; do
+    n=$(grep -c "^name = \"$crate\"$" Cargo.lock)
+    if [ "$n" -ne 1 ]; then
+        echo "Cargo.lock holds $n versions of $crate; exactly one is allowed"
+        exit 1
+    fi
+    echo "$crate: $(grep -A1 "^name = \"$crate\"$" Cargo.lock | sed -n 's/version = //p')"
+done
+
+stage "build (tests)"
+cargo test --workspace --locked --no-run
+
+stage "test"
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
+chmod 0700 "$XDG_RUNTIME_DIR"
+cargo test --workspace --locked
+
+stage "desktop app under Xvfb"
+bash scripts/desktop-smoke.sh

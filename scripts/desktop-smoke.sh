@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Starts the desktop app in a real X window (Xvfb, lavapipe), takes a screenshot
+# while it runs, checks the picture is not blank and that the app quits by itself.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+out="${SMOKE_OUT:-target/smoke}"
+mkdir -p "$out"
+bin="target/debug/omnimod"
+[ -x "$bin" ] || cargo build -p omnimod --locked
+
+display=":$((90 + RANDOM % 9))"
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null || true' EXIT
+for _ in $(seq 50); do
+    DISPLAY=$display xdpyinfo >/dev/null 2>&1 && break
+    sleep 0.1
+done
+
+export DISPLAY=$display
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
+# A throw-away persistence directory, so a developer's saved state is not used or changed.
+export HOME="$(mktemp -d)"
+timeout 300 "$bin" --frames 240 >"$out/app.log" 2>&1 &
+app=$!
+
+shot="$out/desktop.png"
+for _ in $(seq 300); do
+    if xwininfo -name Omnimod >/dev/null 2>&1; then break; fi
+    kill -0 $app 2>/dev/null || break
+    sleep 0.2
+done
+sleep 3
+import -window root "$shot"
+
+status=0
+wait $app || status=$?
+if [ $status -ne 0 ]; then
+    echo "the app exited with $status"; cat "$out/app.log"; exit 1
+fi
+# A rendered UI has text, panels and a scene: far from one flat colour.
+spread=$(convert "$shot" -colorspace Gray -format '%[fx:standard_deviation]' info:)
+echo "screenshot $shot, grey standard deviation $spread"
+awk -v s="$spread" 'BEGIN { exit !(s > 0.05) }' || { echo "the window looks blank"; exit 1; }
+echo "desktop app rendered and quit by itself"
