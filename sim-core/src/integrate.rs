@@ -78,3 +78,28 @@ fn exact(pose: Pose, xi: DVec3, dt: f64) -> Pose {
     let d = DVec2::from_angle(pose.theta).rotate(local);
     Pose::new(pose.x + d.x, pose.y + d.y, pose.theta + phi)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn series_and_closed_form_agree_where_they_meet() {
+        // Just under the 1e-3 switch the series is used; the closed form is still
+        // accurate there (to ~1e-10 relative), so the two must agree.
+        let (dt, w, v) = (0.5, 0.999e-3 / 0.5, DVec2::new(120.0, 40.0));
+        let series = Integrator::Exact.step(Pose::ORIGIN, Twist::new(v.x, v.y, w), dt);
+        let (a, b) = ((w * dt).sin() / w, (1.0 - (w * dt).cos()) / w);
+        let closed = DVec2::new(a * v.x - b * v.y, b * v.x + a * v.y);
+        assert!((series.x - closed.x).abs() < 1e-9 && (series.y - closed.y).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_straight_line_is_exact_in_both() {
+        let pose = Pose::new(0.0, 0.0, std::f64::consts::FRAC_PI_2);
+        for i in [Integrator::Rk4, Integrator::Exact] {
+            let p = i.step(pose, Twist::new(100.0, 0.0, 0.0), 2.0);
+            assert!(p.x.abs() < 1e-12 && (p.y - 200.0).abs() < 1e-12, "{p:?}");
+        }
+    }
+}

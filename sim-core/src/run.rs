@@ -92,7 +92,8 @@ impl Kinematics {
     }
 
     /// Runs `routine` from `start`, calling `on_sample` at t = 0 and after every step.
-    /// Memory does not grow with the run's length: samples go to the callback.
+    /// Memory does not grow with the run's length: samples go to the callback. A run
+    /// of more than `scenario::limits::STEPS` steps is refused before it starts.
     pub fn run(
         &self,
         start: Pose,
@@ -105,6 +106,16 @@ impl Kinematics {
                 what: "dt",
                 value: config.dt,
             });
+        }
+        let mut steps = 0.0;
+        for segment in routine {
+            if !(segment.duration.is_finite() && segment.duration > 0.0) {
+                return Err(ModelError::Duration(segment.duration));
+            }
+            steps += (segment.duration / config.dt).ceil();
+        }
+        if steps > crate::scenario::limits::STEPS {
+            return Err(ModelError::TooManySteps { steps });
         }
         let mut pose = start;
         let mut t = 0.0;
@@ -158,4 +169,22 @@ pub fn step_count(duration: f64, dt: f64) -> usize {
     let whole = n.floor();
     let steps = if n - whole < 1e-6 { whole } else { whole + 1.0 };
     steps.max(1.0) as usize
+}
+
+#[cfg(test)]
+mod tests {
+    use super::step_count;
+
+    #[test]
+    fn steps_cover_the_duration_without_a_sliver() {
+        assert_eq!(step_count(5.0, 0.01), 500);
+        assert_eq!(step_count(5.005, 0.01), 501);
+        assert_eq!(
+            step_count(0.1 + 0.2, 0.1),
+            3,
+            "0.30000000000000004 is 3 steps, not 4"
+        );
+        assert_eq!(step_count(0.001, 0.01), 1);
+        assert_eq!(step_count(0.0, 0.01), 0);
+    }
 }

@@ -337,3 +337,18 @@ fn help_and_version() {
     );
     assert!(cli(&["--version"]).status.success());
 }
+
+#[test]
+fn flags_take_inline_values() {
+    let a = ok(&["ik", "--chain=I,II", "--twist=-80,0,0.3", "--max-rpm=1000"]);
+    let b = ok(&[
+        "ik",
+        "--chain",
+        "I,II",
+        "--twist",
+        "-80,0,0.3",
+        "--max-rpm",
+        "1000",
+    ]);
+    assert_eq!(a, b);
+}

@@ -348,3 +348,29 @@ fn a_run_is_deterministic() {
     };
     assert_eq!(run(), run());
 }
+
+#[test]
+fn runs_of_impossible_length_are_refused_before_they_start() {
+    let k = Kinematics::new(Chain::paper(2));
+    let seg = |duration| omnimod_sim::Segment {
+        command: omnimod_sim::Command::Twist(Twist::ZERO),
+        duration,
+    };
+    let config = RunConfig {
+        dt: 1e-6,
+        ..RunConfig::default()
+    };
+    let mut calls = 0;
+    let err = k
+        .run(Pose::ORIGIN, &[seg(3600.0)], &config, |_| calls += 1)
+        .unwrap_err();
+    assert!(err.to_string().contains("steps; at most"), "{err}");
+    assert_eq!(calls, 0);
+    for bad in [f64::NAN, f64::INFINITY, -1.0, 0.0] {
+        assert!(
+            k.run(Pose::ORIGIN, &[seg(bad)], &RunConfig::default(), |_| {})
+                .is_err(),
+            "{bad}"
+        );
+    }
+}

@@ -206,3 +206,27 @@ fn scenarios_built_in_code_are_checked_by_the_same_rules() {
     let err = s.validate().unwrap_err().to_string();
     assert!(err.contains("routine[4]"), "{err}");
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn no_text_makes_the_loader_panic(text in ".{0,400}") {
+        let _ = Scenario::from_json(&text);
+    }
+
+    #[test]
+    fn no_edit_of_a_good_file_makes_the_loader_panic(
+        cut in 0usize..600, insert in "[-+.eE0-9\\[\\]{}\",:a-zA-Z ]{0,12}",
+    ) {
+        let text = good().to_string();
+        let cut = cut.min(text.len());
+        let edited = format!("{}{insert}{}", &text[..cut], &text[cut..]);
+        if let Ok(s) = Scenario::from_json(&edited) {
+            // Whatever loads is valid and runs.
+            let k = omnimod_sim::Kinematics::new(s.chain.clone());
+            let ran = k.run(s.start_pose, &s.routine, &s.config, |_| ());
+            proptest::prop_assert!(ran.is_ok(), "{:?}", ran);
+        }
+    }
+}
