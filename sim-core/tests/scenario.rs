@@ -155,7 +155,7 @@ fn each_bad_value_is_named_with_its_field() {
                 v["routine"] = serde_json::json!(vec![
                     serde_json::json!({"twist": {"vx": 1, "vy": 0, "omega": 0}, "duration": 1});
                     1001
-                ])
+                ]);
             }),
             "routine: has 1001 segments; at most 1000",
         ),
@@ -164,7 +164,7 @@ fn each_bad_value_is_named_with_its_field() {
                 v["routine"] = serde_json::json!(vec![
                     serde_json::json!({"twist": {"vx": 1, "vy": 0, "omega": 0}, "duration": 3600});
                     11
-                ])
+                ]);
             }),
             "routine: lasts 39600 s",
         ),
