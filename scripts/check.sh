@@ -26,9 +26,10 @@ report() {
 }
 trap report EXIT
 
-# Debian packages: lavapipe (Vulkan on the CPU) and EGL for headless wgpu, Xvfb and
+# Debian packages: a C toolchain for the build scripts, lavapipe (Vulkan on the CPU) and EGL for headless wgpu, Xvfb and
 # ImageMagick for the desktop window, the X11 client libraries winit loads at run time.
 APT_PACKAGES=(
+    gcc libc6-dev pkg-config
     mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri
     xvfb xauth imagemagick x11-apps x11-utils
     libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0
@@ -49,9 +50,14 @@ else
 fi
 
 stage "install: rust components"
-rustup component add rustfmt clippy >/dev/null
-rustup target add wasm32-unknown-unknown >/dev/null
+# The toolchain itself comes with the machine (Rust 1.95, rustup); Cargo.toml's
+# rust-version refuses an older one.
 rustc --version
+installed=$(rustup component list --installed)
+for c in rustfmt clippy; do
+    grep -q "^$c" <<<"$installed" || rustup component add "$c"
+done
+rustup target list --installed | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
 
 stage "fmt"
 cargo fmt --all --check
@@ -60,12 +66,13 @@ stage "clippy (native)"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
 stage "clippy (wasm32)"
-# The crates that ship in the web page.
-cargo clippy -p omnimod-sim --lib -p omnimod --target wasm32-unknown-unknown --locked -- -D warnings
+# The crates that ship in the web page: the model's library and the app.
+cargo clippy -p omnimod-sim --lib --target wasm32-unknown-unknown --locked -- -D warnings
+cargo clippy -p omnimod --bins --target wasm32-unknown-unknown --locked -- -D warnings
 
 stage "one egui, one wgpu"
 for crate in egui wgpu; do
-    n=$(grep -c "^name = \"$crate\"$" Cargo.lock)
+    n=$(grep -c "^name = \"$crate\"$" Cargo.lock || true)
     if [ "$n" -ne 1 ]; then
         echo "Cargo.lock holds $n versions of $crate; exactly one is allowed"
         exit 1

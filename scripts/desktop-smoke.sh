@@ -7,16 +7,18 @@ cd "$(dirname "$0")/.."
 out="${SMOKE_OUT:-target/smoke}"
 mkdir -p "$out"
 bin="target/debug/omnimod"
-[ -x "$bin" ] || cargo build -p omnimod --locked
+cargo build -p omnimod --locked
 
 display=":$((90 + RANDOM % 9))"
 Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true' EXIT
-for _ in $(seq 50); do
+for _ in $(seq 100); do
     DISPLAY=$display xdpyinfo >/dev/null 2>&1 && break
+    kill -0 $xvfb 2>/dev/null || { echo "Xvfb did not start"; cat "$out/xvfb.log"; exit 1; }
     sleep 0.1
 done
+DISPLAY=$display xdpyinfo >/dev/null 2>&1 || { echo "Xvfb is not answering on $display"; exit 1; }
 
 export DISPLAY=$display
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"

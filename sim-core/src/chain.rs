@@ -54,7 +54,7 @@ impl Default for Geometry {
 
 /// Modules docked front (index 0) to rear, with one geometry. Always valid:
 /// 1 to [`MAX_MODULES`] modules and a geometry inside [`Geometry::RANGE`].
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Chain {
     modules: Vec<ModuleType>,
     geometry: Geometry,

@@ -13,8 +13,10 @@ pub enum ModelError {
     NotFinite { what: &'static str, value: f64 },
     #[error("the motor limit must be a positive number of rpm, got {0}")]
     MotorLimit(f64),
+    #[error("the step dt must be a positive, finite time, got {0} s")]
+    Step(f64),
     #[error("a segment lasts a positive, finite time, got {0} s")]
     Duration(f64),
-    #[error("the run would take {steps:.0} steps; at most {max:.0}", max = crate::scenario::limits::STEPS)]
+    #[error("the run would take {steps:.0} steps; at most {max:.0}", max = crate::limits::STEPS)]
     TooManySteps { steps: f64 },
 }

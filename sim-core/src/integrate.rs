@@ -72,7 +72,8 @@ fn exact(pose: Pose, xi: DVec3, dt: f64) -> Pose {
             dt * phi * (0.5 - p2 / 24.0 * (1.0 - p2 / 30.0)),
         )
     } else {
-        (phi.sin() / w, (1.0 - phi.cos()) / w)
+        // 2 sin^2(phi/2) is 1 - cos(phi) without the cancellation.
+        (phi.sin() / w, 2.0 * (0.5 * phi).sin().powi(2) / w)
     };
     let local = DVec2::new(a * xi.x - b * xi.y, b * xi.x + a * xi.y);
     let d = DVec2::from_angle(pose.theta).rotate(local);

@@ -1,7 +1,6 @@
 //! The inverse Jacobian of a chain and what its structure says about mobility.
 
 use glam::DVec3;
-use serde::Serialize;
 
 use crate::chain::Chain;
 use crate::linalg::{self, Svd};
@@ -10,12 +9,16 @@ use crate::linalg::{self, Svd};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Jacobian {
     rows: Vec<DVec3>,
-    svd: Svd,
+    /// Singular values of J itself, for display.
+    sigma: [f64; 3],
+    /// The length L (mm) that balances the omega column, and the SVD of the balanced J.
+    length: f64,
+    balanced: Svd,
 }
 
 /// The structure of J: its rank, singular values and the two null spaces, in
 /// orthonormal bases whose largest entry is positive.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Mobility {
     /// Number of independent twists the wheels control (3 = holonomic).
     pub rank: usize,
@@ -35,9 +38,11 @@ impl Mobility {
     }
 }
 
-/// Relative size under which a singular value counts as zero: far above the
-/// `1e-16` rounding of the SVD, far below the `1e-5` of the most lopsided
-/// geometry a chain admits (64 modules, `p = 5000`, `w = 1`).
+/// Relative size under which a singular value of the unit-balanced J (see
+/// [`Jacobian`]) counts as zero: far above the `1e-16` rounding of the SVD, far
+/// below the smallest ratio an admitted chain reaches away from an exact
+/// coincidence (about `1e-5`, tested at the corners of `Geometry::RANGE`). Chains
+/// within about `1e-7` of the `p = 2w` coincidence of the II-I order count as rank 2.
 pub const RANK_TOLERANCE: f64 = 1e-9;
 
 impl Jacobian {
@@ -54,10 +59,28 @@ impl Jacobian {
     }
 
     /// A Jacobian from explicit rows (one per wheel).
+    ///
+    /// J mixes units: its vx, vy columns are rad/mm, its omega column is
+    /// dimensionless. Rank, null spaces and least squares are computed on
+    /// `J diag(1, 1, 1/L)`, with L the chain's largest row length ratio, so that
+    /// they do not depend on whether lengths are in mm or m.
     #[must_use]
     pub fn from_rows(rows: Vec<DVec3>) -> Self {
-        let svd = linalg::svd(&rows);
-        Self { rows, svd }
+        let sigma = linalg::svd(&rows).sigma;
+        let length = rows
+            .iter()
+            .map(|r| r.z.abs() / r.truncate().length().max(f64::MIN_POSITIVE))
+            .fold(1.0, f64::max);
+        let balanced: Vec<DVec3> = rows
+            .iter()
+            .map(|r| DVec3::new(r.x, r.y, r.z / length))
+            .collect();
+        Self {
+            rows,
+            sigma,
+            length,
+            balanced: linalg::svd(&balanced),
+        }
     }
 
     #[must_use]
@@ -71,36 +94,43 @@ impl Jacobian {
         self.rows.iter().map(|row| row.dot(xi)).collect()
     }
 
-    /// Rank, counted against [`RANK_TOLERANCE`].
+    /// Rank, counted against [`RANK_TOLERANCE`] on the unit-balanced J.
     #[must_use]
     pub fn rank(&self) -> usize {
-        let threshold = RANK_TOLERANCE * self.svd.sigma[0];
-        self.svd.sigma.iter().filter(|s| **s > threshold).count()
+        let s = self.balanced.sigma;
+        s.iter().filter(|x| **x > RANK_TOLERANCE * s[0]).count()
     }
 
     /// Rank, singular values and bases of both null spaces.
     #[must_use]
     pub fn mobility(&self) -> Mobility {
         let rank = self.rank();
-        let null_j = self.svd.v[rank..].iter().map(DVec3::to_array).collect();
-        let null_jt = linalg::orthogonal_complement(&self.svd.u[..rank], self.rows.len());
+        // null(J) = D null(J D): undo the balancing, then re-orthonormalise.
+        let mut null_j: Vec<DVec3> = Vec::new();
+        for v in &self.balanced.v[rank..] {
+            let mut x = DVec3::new(v.x, v.y, v.z / self.length);
+            for b in &null_j {
+                x -= *b * b.dot(x);
+            }
+            null_j.push(linalg::canonical_sign(x.normalize()));
+        }
+        let null_jt = linalg::orthogonal_complement(&self.balanced.u[..rank], self.rows.len());
         Mobility {
             rank,
-            singular_values: self.svd.sigma,
-            null_j,
+            singular_values: self.sigma,
+            null_j: null_j.iter().map(DVec3::to_array).collect(),
             null_jt,
         }
     }
 
-    /// Least-squares twist for wheel speeds, `J^+ phi`: the minimum-norm twist
-    /// where J is rank-deficient.
+    /// Least-squares twist for wheel speeds, `J^+ phi`, minimum-norm in the
+    /// balanced units where J is rank-deficient. Missing speeds count as zero.
     #[must_use]
     pub fn least_squares(&self, wheel_speeds: &[f64]) -> DVec3 {
-        let rank = self.rank();
-        (0..rank)
-            .map(|i| {
-                self.svd.v[i] * (linalg::dot(&self.svd.u[i], wheel_speeds) / self.svd.sigma[i])
-            })
-            .sum()
+        let svd = &self.balanced;
+        let xi: DVec3 = (0..self.rank())
+            .map(|i| svd.v[i] * (linalg::dot(&svd.u[i], wheel_speeds) / svd.sigma[i]))
+            .sum();
+        DVec3::new(xi.x, xi.y, xi.z / self.length)
     }
 }

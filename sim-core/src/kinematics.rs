@@ -1,7 +1,6 @@
 //! Inverse and forward kinematics of a chain, with the lone module's closure.
 
 use glam::{DVec2, DVec3};
-use serde::Serialize;
 
 use crate::chain::Chain;
 use crate::error::ModelError;
@@ -19,7 +18,7 @@ pub struct Kinematics {
 }
 
 /// Wheel speeds for a commanded twist, after the motor limit.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct WheelCommand {
     /// rad/s, in the Jacobian's wheel order, mirrored-motor convention.
     pub wheel_speeds: Vec<f64>,
@@ -27,7 +26,7 @@ pub struct WheelCommand {
 }
 
 /// The twist the wheels produce, and the part of their speeds no rigid motion explains.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ForwardResult {
     pub twist: Twist,
     /// `phi - J xi` (rad/s): non-zero when the wheels fight and must slip.
@@ -84,6 +83,7 @@ impl Kinematics {
                     .unwrap_or(f64::NAN),
             });
         }
+        limit.check()?;
         let mut wheel_speeds = self.jacobian.apply(twist.to_vec());
         let saturation = limit.apply(&mut wheel_speeds);
         Ok(WheelCommand {

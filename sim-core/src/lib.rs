@@ -25,6 +25,7 @@ mod error;
 mod integrate;
 mod jacobian;
 mod kinematics;
+pub mod limits;
 pub mod linalg;
 mod module;
 mod motor;

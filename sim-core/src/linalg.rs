@@ -9,7 +9,8 @@ use glam::DVec3;
 pub struct Svd {
     /// Singular values, largest first.
     pub sigma: [f64; 3],
-    /// Left singular vectors (length m); a zero vector where `sigma` is exactly 0.
+    /// Left singular vectors (length m), orthonormal where `sigma` is non-zero; a
+    /// zero vector where `sigma` is exactly 0.
     pub u: [Vec<f64>; 3],
     /// Right singular vectors, orthonormal, each with its largest entry positive.
     pub v: [DVec3; 3],
@@ -28,7 +29,7 @@ pub fn svd(rows: &[DVec3]) -> Svd {
             let alpha = dot(&cols[i], &cols[i]);
             let beta = dot(&cols[j], &cols[j]);
             let gamma = dot(&cols[i], &cols[j]);
-            if gamma == 0.0 || gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() {
+            if gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() {
                 continue;
             }
             rotated = true;
@@ -65,6 +66,17 @@ pub fn svd(rows: &[DVec3]) -> Svd {
         }
     }
     Svd { sigma, u, v }
+}
+
+/// Flips a vector so its largest entry is positive: bases shown to a student
+/// (and compared in tests) then keep their sign between runs.
+#[must_use]
+pub fn canonical_sign(v: DVec3) -> DVec3 {
+    if largest_entry(&v.to_array()) < 0.0 {
+        -v
+    } else {
+        v
+    }
 }
 
 /// The entry of largest magnitude, with its sign.

@@ -90,13 +90,6 @@ impl Wheel {
         DVec2::new(a.sin(), -a.cos())
     }
 
-    /// Unit vector of the wheel's rolling direction in R for a positive wheel
-    /// speed under the mirrored-motor convention: +x on the left, -x on the right.
-    #[must_use]
-    pub fn drive_direction(&self) -> DVec2 {
-        DVec2::new(-self.beta.sin(), self.beta.cos())
-    }
-
     /// Row of the inverse Jacobian: `phidot = row . xi_R`, i.e.
     /// `-1/(r cos gamma) [sin(beta+gamma), -cos(beta+gamma), -l cos(beta - alpha + gamma)]`.
     ///
@@ -110,14 +103,5 @@ impl Wheel {
         let p = self.position;
         let k = -1.0 / (self.radius * self.gamma.cos());
         DVec3::new(s, -c, -(p.x * c + p.y * s)) * k
-    }
-
-    /// Velocity (mm/s) of the point of R at this wheel's contact for a body twist.
-    #[must_use]
-    pub fn contact_velocity(&self, twist: DVec3) -> DVec2 {
-        DVec2::new(
-            twist.x - twist.z * self.position.y,
-            twist.y + twist.z * self.position.x,
-        )
     }
 }

@@ -24,7 +24,7 @@ impl Default for MotorLimit {
 }
 
 /// What the limit did to one command.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Saturation {
     /// Factor (0, 1] applied uniformly to every wheel speed and so to the twist.
     pub scale: f64,
@@ -42,6 +42,11 @@ impl MotorLimit {
             return Err(ModelError::MotorLimit(max_rpm));
         }
         Ok(Self { max_rpm, enforce })
+    }
+
+    /// Refuses a limit built field by field that [`MotorLimit::new`] would refuse.
+    pub fn check(&self) -> Result<(), ModelError> {
+        Self::new(self.max_rpm, self.enforce).map(|_| ())
     }
 
     /// The limit in rad/s.

@@ -1,7 +1,5 @@
 //! Running a routine: the kinematic model integrated segment by segment.
 
-use serde::Serialize;
-
 use crate::error::ModelError;
 use crate::integrate::Integrator;
 use crate::kinematics::Kinematics;
@@ -10,7 +8,7 @@ use crate::routine::{Command, Segment};
 use crate::twist::{Pose, Twist};
 
 /// How a routine is run.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunConfig {
     /// Fixed step (s); a segment's last step is shortened to end exactly on time.
     pub dt: f64,
@@ -32,7 +30,7 @@ impl Default for RunConfig {
 }
 
 /// The state after one step, for plots and CSV.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
     pub t: f64,
     pub pose: Pose,
@@ -41,23 +39,20 @@ pub struct Sample {
     pub wheel_speeds: Vec<f64>,
 }
 
-/// What one segment did.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// What one segment did: where it ended, and the motion it held.
+#[derive(Clone, Debug, PartialEq)]
 pub struct SegmentReport {
     pub end_pose: Pose,
-    /// The twist the wheels produced (the commanded one, unless saturated or unrealisable).
-    pub twist: Twist,
-    pub wheel_speeds: Vec<f64>,
-    /// Wheel speeds no rigid motion produces (zero unless a wheel command makes the wheels fight).
-    pub residual: Vec<f64>,
-    pub saturation: Saturation,
+    pub motion: Motion,
 }
 
 /// The constant motion a segment's command produces.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Motion {
+    /// The twist the wheels produce (the commanded one, unless saturated or unrealisable).
     pub twist: Twist,
     pub wheel_speeds: Vec<f64>,
+    /// Wheel speeds no rigid motion produces (zero unless a wheel command makes the wheels fight).
     pub residual: Vec<f64>,
     pub saturation: Saturation,
 }
@@ -78,6 +73,7 @@ impl Kinematics {
                         got: w.len(),
                     });
                 }
+                limit.check()?;
                 let s = limit.apply(&mut w);
                 (w, s)
             }
@@ -102,10 +98,7 @@ impl Kinematics {
         mut on_sample: impl FnMut(&Sample),
     ) -> Result<Vec<SegmentReport>, ModelError> {
         if !(config.dt.is_finite() && config.dt > 0.0) {
-            return Err(ModelError::NotFinite {
-                what: "dt",
-                value: config.dt,
-            });
+            return Err(ModelError::Step(config.dt));
         }
         let mut steps = 0.0;
         for segment in routine {
@@ -114,7 +107,7 @@ impl Kinematics {
             }
             steps += (segment.duration / config.dt).ceil();
         }
-        if steps > crate::scenario::limits::STEPS {
+        if steps > crate::limits::STEPS {
             return Err(ModelError::TooManySteps { steps });
         }
         let mut pose = start;
@@ -148,10 +141,7 @@ impl Kinematics {
             }
             reports.push(SegmentReport {
                 end_pose: pose,
-                twist: motion.twist,
-                wheel_speeds: motion.wheel_speeds,
-                residual: motion.residual,
-                saturation: motion.saturation,
+                motion,
             });
         }
         Ok(reports)

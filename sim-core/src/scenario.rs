@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::chain::{Chain, Geometry, MAX_MODULES};
 use crate::integrate::Integrator;
+use crate::limits;
 use crate::module::ModuleType;
 use crate::motor::MotorLimit;
 use crate::routine::{Command, Preset, Segment};
@@ -15,29 +16,6 @@ use crate::twist::{Pose, Twist};
 
 /// The file format this build writes and reads.
 pub const SCENARIO_VERSION: u32 = 1;
-
-/// Caps that keep a bad or hostile file from costing unbounded time or memory.
-pub mod limits {
-    /// Largest scenario file read (bytes).
-    pub const FILE_BYTES: usize = 1 << 20;
-    pub const SEGMENTS: usize = 1000;
-    /// Longest segment (s).
-    pub const SEGMENT_S: f64 = 3600.0;
-    /// Longest routine (s).
-    pub const ROUTINE_S: f64 = 36_000.0;
-    /// Most integration steps a run may take.
-    pub const STEPS: f64 = 1e7;
-    pub const DT_MIN: f64 = 1e-5;
-    pub const DT_MAX: f64 = 1.0;
-    /// Largest linear speed (mm/s) and turn rate (rad/s) of a twist.
-    pub const SPEED: f64 = 10_000.0;
-    pub const TURN_RATE: f64 = 100.0;
-    /// Largest wheel speed command (rad/s).
-    pub const WHEEL_SPEED: f64 = 10_000.0;
-    /// Largest start coordinate (mm) and heading (rad).
-    pub const POSITION: f64 = 1e7;
-    pub const HEADING: f64 = 1e6;
-}
 
 /// A validated scenario: everything a run needs.
 #[derive(Clone, Debug, PartialEq)]
@@ -122,12 +100,17 @@ impl Scenario {
         if text.len() > limits::FILE_BYTES {
             return Err(ScenarioError::TooLarge(text.len()));
         }
+        // The version first: a newer file may have fields this build does not know,
+        // and "this build reads version 1" is the message that helps.
+        if let Ok(VersionOnly { version }) = serde_json::from_str(text) {
+            check_version(version)?;
+        }
         let mut de = serde_json::Deserializer::from_str(text);
         let raw: RawScenario = serde_path_to_error::deserialize(&mut de).map_err(|e| {
             let path = e.path().to_string();
             ScenarioError::Syntax {
-                path: if path == "." { "file".to_owned() } else { path },
-                message: e.into_inner().to_string(),
+                path: one_line(if path == "." { "file" } else { &path }),
+                message: one_line(&e.into_inner().to_string()),
             }
         })?;
         raw.validate()
@@ -136,39 +119,14 @@ impl Scenario {
     /// The scenario as a pretty-printed file that [`Scenario::from_json`] reads back.
     #[must_use]
     pub fn to_json(&self) -> String {
-        let raw = RawScenario {
-            version: SCENARIO_VERSION,
-            chain: self.chain.modules().to_vec(),
-            geometry: self.chain.geometry(),
-            start_pose: self.start_pose,
-            routine: self
-                .routine
-                .iter()
-                .map(|s| match &s.command {
-                    Command::Twist(t) => RawSegment {
-                        twist: Some(*t),
-                        wheels: None,
-                        duration: s.duration,
-                    },
-                    Command::Wheels(w) => RawSegment {
-                        twist: None,
-                        wheels: Some(w.clone()),
-                        duration: s.duration,
-                    },
-                })
-                .collect(),
-            motor_limit: self.config.motor_limit,
-            dt: self.config.dt,
-            integrator: self.config.integrator,
-        };
-        // Serialising plain numbers, strings and vectors cannot fail; an empty
-        // string would only ever be a bug, and from_json would refuse it loudly.
-        serde_json::to_string_pretty(&raw).unwrap_or_default()
+        // Plain numbers, strings and vectors always serialise; a non-finite number
+        // becomes `null`, which from_json refuses naming the field.
+        serde_json::to_string_pretty(&self.to_raw()).unwrap_or_default()
     }
 
-    /// Checks a scenario built in code (for example by the app) with the file's rules.
+    /// Checks a scenario built in code (for example by the app) by the file's rules.
     pub fn validate(&self) -> Result<(), ScenarioError> {
-        Self::from_json(&self.to_json()).map(|_| ())
+        self.to_raw().validate().map(|_| ())
     }
 
     /// Total routine time (s).
@@ -176,6 +134,63 @@ impl Scenario {
     pub fn duration(&self) -> f64 {
         self.routine.iter().map(|s| s.duration).sum()
     }
+
+    fn to_raw(&self) -> RawScenario {
+        let segment = |s: &Segment| {
+            let (twist, wheels) = match &s.command {
+                Command::Twist(t) => (Some(*t), None),
+                Command::Wheels(w) => (None, Some(w.clone())),
+            };
+            RawSegment {
+                twist,
+                wheels,
+                duration: s.duration,
+            }
+        };
+        RawScenario {
+            version: SCENARIO_VERSION,
+            chain: self.chain.modules().to_vec(),
+            geometry: self.chain.geometry(),
+            start_pose: self.start_pose,
+            routine: self.routine.iter().map(segment).collect(),
+            motor_limit: self.config.motor_limit,
+            dt: self.config.dt,
+            integrator: self.config.integrator,
+        }
+    }
+}
+
+#[derive(Deserialize)]
+struct VersionOnly {
+    version: u32,
+}
+
+fn check_version(version: u32) -> Result<(), ScenarioError> {
+    if version == SCENARIO_VERSION {
+        return Ok(());
+    }
+    Err(invalid(
+        "version",
+        format!("this build reads version {SCENARIO_VERSION}, the file is version {version}"),
+    ))
+}
+
+/// Messages echo the file's text; a control character would break the one-line rule.
+fn one_line(s: &str) -> String {
+    s.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
+/// `v` within `[-max, max]`, or the message naming `field`.
+fn symmetric(field: &str, v: f64, max: f64, unit: &str) -> Result<(), ScenarioError> {
+    check_range(field, v, -max, max, unit)
 }
 
 fn check_range(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), ScenarioError> {
@@ -193,15 +208,7 @@ fn check_range(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), 
 
 impl RawScenario {
     fn validate(self) -> Result<Scenario, ScenarioError> {
-        if self.version != SCENARIO_VERSION {
-            return Err(invalid(
-                "version",
-                format!(
-                    "this build reads version {SCENARIO_VERSION}, the file is version {}",
-                    self.version
-                ),
-            ));
-        }
+        check_version(self.version)?;
         let n = self.chain.len();
         if n == 0 || n > MAX_MODULES {
             return Err(invalid(
@@ -211,47 +218,26 @@ impl RawScenario {
         }
         let g = self.geometry;
         let (lo, hi) = (*Geometry::RANGE.start(), *Geometry::RANGE.end());
-        check_range("geometry.r", g.r, lo, hi, "mm")?;
-        check_range("geometry.w", g.w, lo, hi, "mm")?;
-        check_range("geometry.p", g.p, lo, hi, "mm")?;
+        for (field, v) in [
+            ("geometry.r", g.r),
+            ("geometry.w", g.w),
+            ("geometry.p", g.p),
+        ] {
+            check_range(field, v, lo, hi, "mm")?;
+        }
         let p = self.start_pose;
-        check_range(
-            "start_pose.x",
-            p.x,
-            -limits::POSITION,
-            limits::POSITION,
-            "mm",
-        )?;
-        check_range(
-            "start_pose.y",
-            p.y,
-            -limits::POSITION,
-            limits::POSITION,
-            "mm",
-        )?;
-        check_range(
-            "start_pose.theta",
-            p.theta,
-            -limits::HEADING,
-            limits::HEADING,
-            "rad",
-        )?;
-        check_range(
-            "motor_limit.max_rpm",
-            self.motor_limit.max_rpm,
-            1e-3,
-            MotorLimit::MAX_RPM,
-            "rpm",
-        )?;
+        symmetric("start_pose.x", p.x, limits::POSITION, "mm")?;
+        symmetric("start_pose.y", p.y, limits::POSITION, "mm")?;
+        symmetric("start_pose.theta", p.theta, limits::HEADING, "rad")?;
+        self.motor_limit
+            .check()
+            .map_err(|e| invalid("motor_limit.max_rpm", e.to_string()))?;
         check_range("dt", self.dt, limits::DT_MIN, limits::DT_MAX, "s")?;
-        if self.routine.len() > limits::SEGMENTS {
+        let count = self.routine.len();
+        if count > limits::SEGMENTS {
             return Err(invalid(
                 "routine",
-                format!(
-                    "has {} segments; at most {}",
-                    self.routine.len(),
-                    limits::SEGMENTS
-                ),
+                format!("has {count} segments; at most {}", limits::SEGMENTS),
             ));
         }
         let routine = self
@@ -267,10 +253,7 @@ impl RawScenario {
                 format!("lasts {total} s; at most {} s", limits::ROUTINE_S),
             ));
         }
-        let steps = routine
-            .iter()
-            .map(|s| (s.duration / self.dt).ceil())
-            .sum::<f64>();
+        let steps: f64 = routine.iter().map(|s| (s.duration / self.dt).ceil()).sum();
         if steps > limits::STEPS {
             return Err(invalid(
                 "dt",
@@ -297,36 +280,18 @@ impl RawScenario {
 
 impl RawSegment {
     fn validate(self, at: &str, wheels: usize) -> Result<Segment, ScenarioError> {
-        check_range(
-            &format!("{at}.duration"),
-            self.duration,
-            0.0,
-            limits::SEGMENT_S,
-            "s",
-        )?;
+        let duration = format!("{at}.duration");
+        check_range(&duration, self.duration, 0.0, limits::SEGMENT_S, "s")?;
         if self.duration == 0.0 {
-            return Err(invalid(format!("{at}.duration"), "must be positive, got 0"));
+            return Err(invalid(duration, "must be positive, got 0"));
         }
         let command = match (self.twist, self.wheels) {
             (Some(t), None) => {
-                check_range(
-                    &format!("{at}.twist.vx"),
-                    t.vx,
-                    -limits::SPEED,
-                    limits::SPEED,
-                    "mm/s",
-                )?;
-                check_range(
-                    &format!("{at}.twist.vy"),
-                    t.vy,
-                    -limits::SPEED,
-                    limits::SPEED,
-                    "mm/s",
-                )?;
-                check_range(
+                symmetric(&format!("{at}.twist.vx"), t.vx, limits::SPEED, "mm/s")?;
+                symmetric(&format!("{at}.twist.vy"), t.vy, limits::SPEED, "mm/s")?;
+                symmetric(
                     &format!("{at}.twist.omega"),
                     t.omega,
-                    -limits::TURN_RATE,
                     limits::TURN_RATE,
                     "rad/s",
                 )?;
@@ -340,10 +305,9 @@ impl RawSegment {
                     ));
                 }
                 for (j, v) in w.iter().enumerate() {
-                    check_range(
+                    symmetric(
                         &format!("{at}.wheels[{j}]"),
                         *v,
-                        -limits::WHEEL_SPEED,
                         limits::WHEEL_SPEED,
                         "rad/s",
                     )?;

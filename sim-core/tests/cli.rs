@@ -82,6 +82,18 @@ fn jacobian_finds_the_rank_2_order_and_the_lone_module() {
     let v = ok(&["jacobian", "--chain", "I"]);
     assert_eq!(v["rank"], 2);
     assert_eq!(v["null_jt"].as_array().unwrap().len(), 0);
+    let close = |v: &Value, want: &[f64]| {
+        let got = floats(v);
+        assert!(
+            got.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-9),
+            "{got:?} vs {want:?}"
+        );
+    };
+    close(&v["free_rotation_point"], &[66.0, 0.0]);
+    close(&v["free_twist"], &[0.0, -66.0, 1.0]);
+    let v = ok(&["jacobian", "--chain", "II"]);
+    close(&v["free_rotation_point"], &[-66.0, 0.0]);
+    assert!(ok(&["jacobian", "--chain", "I,II"])["free_twist"].is_null());
     // Changing the pitch breaks the II-I coincidence.
     assert_eq!(
         ok(&["jacobian", "--chain", "II,I", "--p", "140"])["rank"],
@@ -126,14 +138,22 @@ fn ik_scales_to_the_motor_limit() {
 
 #[test]
 fn fk_returns_twist_and_residual() {
+    // Equal speeds on every wheel turn the chain on the spot: omega = -r / (w + p/2).
     let v = ok(&["fk", "--chain", "I,II", "--wheels", "1,1,1,1"]);
     let t = floats(&v["twist"]);
-    assert_eq!(t.len(), 3);
-    assert!(t[0].abs() < 1e-12 && t[1].abs() < 1e-12);
-    assert_eq!(floats(&v["residual"]).len(), 4);
-    // The wheels fight: equal speeds on every wheel are not all rigid motion.
+    assert!(t[0].abs() < 1e-12 && t[1].abs() < 1e-12, "{t:?}");
+    assert!((t[2] + 27.3 / 132.0).abs() < 1e-12, "{t:?}");
+    assert!(floats(&v["residual"]).iter().all(|r| r.abs() < 1e-12));
+    // (1, -1, -1, 1) is in null(J^T): no rigid motion at all, the wheels only fight.
     let v = ok(&["fk", "--chain", "I,II", "--wheels", "1,-1,-1,1"]);
-    assert!(floats(&v["residual"]).iter().any(|r| r.abs() > 0.1), "{v}");
+    assert!(floats(&v["twist"]).iter().all(|x| x.abs() < 1e-9), "{v}");
+    let res = floats(&v["residual"]);
+    assert!(
+        res.iter()
+            .zip([1.0, -1.0, -1.0, 1.0])
+            .all(|(a, b)| (a - b).abs() < 1e-12),
+        "{res:?}"
+    );
 }
 
 #[test]
@@ -292,6 +312,10 @@ fn bad_input_gets_one_line_and_exit_2() {
             &["run", "--preset", "paper-1", "stray"],
             "unexpected argument 'stray'",
         ),
+        (
+            &["jacobian", "--chain", "I\nX"],
+            "unknown module type 'I\\nX'",
+        ),
     ];
     for (args, expected) in cases {
         let err = fails(args);
@@ -313,11 +337,7 @@ fn a_bad_scenario_file_names_the_field() {
         err.contains("routine[0].duration: must be between 0 and 3600 s, got -4"),
         "{err}"
     );
-    std::fs::write(
-        &path,
-        vec![b' '; omnimod_sim::scenario::limits::FILE_BYTES + 10],
-    )
-    .unwrap();
+    std::fs::write(&path, vec![b' '; omnimod_sim::limits::FILE_BYTES + 10]).unwrap();
     assert!(
         fails(&["run", "--scenario", path.to_str().unwrap()]).contains("more than 1048576 bytes")
     );

@@ -309,18 +309,23 @@ fn paper_routines_need_more_than_30_rpm_and_say_so() {
             |_| {},
         )
         .unwrap();
-    assert!(r.iter().all(|s| s.saturation.scale == 1.0));
+    assert!(r.iter().all(|s| s.motion.saturation.scale == 1.0));
     let limit = MotorLimit::default().max_wheel_speed();
     for s in &r {
-        for (w, flagged) in s.wheel_speeds.iter().zip(&s.saturation.over_limit) {
+        for (w, flagged) in s
+            .motion
+            .wheel_speeds
+            .iter()
+            .zip(&s.motion.saturation.over_limit)
+        {
             assert_eq!(*flagged, w.abs() > limit, "{w} rad/s against {limit}");
         }
     }
     let fastest = r
         .iter()
-        .flat_map(|s| s.wheel_speeds.iter())
+        .flat_map(|s| s.motion.wheel_speeds.iter())
         .fold(0.0_f64, |m, w| m.max(w.abs()));
-    // Front module, type I, axle at 1.5 p: |phi| = (vx + vy + omega (w + 1.5 p)) / r.
+    // Rear module (type II, axle at -1.5 p), left wheel: |phi| = (vx + vy + |omega| (w + 1.5 p)) / r.
     let g = Geometry::default();
     let derived = (120.0 + 15.0 + 0.45 * (g.w + 1.5 * g.p)) / g.r;
     assert!(
@@ -373,4 +378,85 @@ fn runs_of_impossible_length_are_refused_before_they_start() {
             "{bad}"
         );
     }
+}
+
+#[test]
+fn rank_is_found_at_every_corner_of_the_admitted_geometry() {
+    let (lo, hi) = (*Geometry::RANGE.start(), *Geometry::RANGE.end());
+    for r in [lo, hi] {
+        for w in [lo, hi] {
+            for p in [lo, hi] {
+                let g = Geometry { r, w, p };
+                for types in [
+                    vec![I, I],
+                    vec![I, II],
+                    vec![II, I],
+                    vec![II, II],
+                    vec![I; 64],
+                ] {
+                    let k = Kinematics::new(Chain::new(types.clone(), g).unwrap());
+                    assert_eq!(k.mobility().rank, 3, "{types:?} at {g:?}");
+                }
+                assert_eq!(
+                    Kinematics::new(Chain::new(vec![I], g).unwrap())
+                        .mobility()
+                        .rank,
+                    2
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn rank_and_null_space_do_not_depend_on_the_unit_of_length() {
+    // The same robot in mm and in units ten times larger: J's linear columns change
+    // scale, its rotation column does not, and the mobility must not care.
+    for (types, g) in [
+        (vec![II, I], Geometry::default()),
+        (vec![I], Geometry::default()),
+        (
+            vec![I, II, I],
+            Geometry {
+                r: 5.0,
+                w: 300.0,
+                p: 2.0,
+            },
+        ),
+    ] {
+        let big = Geometry {
+            r: g.r * 10.0,
+            w: g.w * 10.0,
+            p: g.p * 10.0,
+        };
+        let a = Kinematics::new(Chain::new(types.clone(), g).unwrap()).mobility();
+        let b = Kinematics::new(Chain::new(types.clone(), big).unwrap()).mobility();
+        assert_eq!(a.rank, b.rank, "{types:?}");
+        assert_eq!(a.null_jt.len(), b.null_jt.len());
+    }
+}
+
+#[test]
+fn rank_2_chain_forward_kinematics_leave_the_free_rotation_out() {
+    // II in front of I, p = 2w: omega is not driven, so the least-squares twist has none,
+    // and equal-and-opposite turning commands are pure fight.
+    let k = Kinematics::new(Chain::new(vec![II, I], Geometry::default()).unwrap());
+    let strafe = k.jacobian().apply(DVec3::new(0.0, 50.0, 0.0));
+    let fk = k.forward(&strafe).unwrap();
+    assert!(
+        (fk.twist.vy - 50.0).abs() < 1e-9 && fk.twist.omega.abs() < 1e-12,
+        "{:?}",
+        fk.twist
+    );
+    assert!(fk.residual.iter().all(|r| r.abs() < 1e-12));
+    let fight = k.forward(&[1.0, 1.0, 1.0, 1.0]).unwrap();
+    assert!(fight.twist.to_vec().length() < 1e-9, "{:?}", fight.twist);
+    let jt: DVec3 = k
+        .jacobian()
+        .rows()
+        .iter()
+        .zip(&fight.residual)
+        .map(|(r, e)| *r * *e)
+        .sum();
+    assert!(jt.length() < 1e-12);
 }

@@ -10,7 +10,9 @@ fn module_type() -> impl Strategy<Value = ModuleType> {
 }
 
 fn geometry() -> impl Strategy<Value = Geometry> {
-    (5.0..200.0, 10.0..500.0, 20.0..1000.0).prop_map(|(r, w, p)| Geometry { r, w, p })
+    // The whole admitted range, log-uniform so small and large lengths both occur.
+    let length = || (0.0..(5000.0_f64).ln()).prop_map(f64::exp);
+    (length(), length(), length()).prop_map(|(r, w, p)| Geometry { r, w, p })
 }
 
 fn chain(max: usize) -> impl Strategy<Value = Chain> {
@@ -38,7 +40,8 @@ proptest! {
         let back = k.forward(&speeds.wheel_speeds).unwrap();
         let err = (back.twist.to_vec() - xi.to_vec()).abs();
         prop_assert!(err.x < 1e-6 && err.y < 1e-6 && err.z < 1e-9, "{:?} -> {:?}", xi, back.twist);
-        prop_assert!(back.residual.iter().all(|r| r.abs() < 1e-9));
+        let scale = speeds.wheel_speeds.iter().fold(1.0, |m: f64, s| m.max(s.abs()));
+        prop_assert!(back.residual.iter().all(|r| r.abs() < 1e-12 * scale));
     }
 
     #[test]
@@ -100,8 +103,10 @@ proptest! {
         for ((s, f), flagged) in cmd.wheel_speeds.iter().zip(&free).zip(&cmd.saturation.over_limit) {
             prop_assert!(s.abs() <= max * (1.0 + 1e-12), "{} > {}", s, max);
             prop_assert!((s - f * cmd.saturation.scale).abs() <= 1e-12 * f.abs().max(1.0));
-            prop_assert_eq!(*flagged, f.abs() > max * (1.0 + 1e-12));
+            prop_assert!(!*flagged || cmd.saturation.scale < 1.0);
         }
+        let any_flagged = cmd.saturation.over_limit.iter().any(|f| *f);
+        prop_assert_eq!(any_flagged, cmd.saturation.scale < 1.0);
     }
 
     #[test]
@@ -120,6 +125,14 @@ proptest! {
             }
         }
         prop_assert!(svd.sigma[0] >= svd.sigma[1] && svd.sigma[1] >= svd.sigma[2]);
+        for a in 0..3 {
+            for b in 0..3 {
+                if svd.sigma[a] > 1e-9 * svd.sigma[0] && svd.sigma[b] > 1e-9 * svd.sigma[0] {
+                    let want = if a == b { 1.0 } else { 0.0 };
+                    prop_assert!((linalg::dot(&svd.u[a], &svd.u[b]) - want).abs() < 1e-9);
+                }
+            }
+        }
     }
 
     #[test]

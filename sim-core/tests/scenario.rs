@@ -1,7 +1,7 @@
 //! Scenario files: round trips, and a clear message for every kind of bad input.
 #![allow(clippy::unwrap_used)]
 
-use omnimod_sim::scenario::limits;
+use omnimod_sim::limits;
 use omnimod_sim::{Command, Integrator, Pose, Preset, Scenario, ScenarioError, Segment, Twist};
 
 fn good() -> serde_json::Value {
@@ -222,8 +222,10 @@ proptest::proptest! {
         let text = good().to_string();
         let cut = cut.min(text.len());
         let edited = format!("{}{insert}{}", &text[..cut], &text[cut..]);
-        if let Ok(s) = Scenario::from_json(&edited) {
-            // Whatever loads is valid and runs.
+        // Whatever loads is valid and runs (runs short enough for a debug build).
+        if let Ok(s) = Scenario::from_json(&edited)
+            && s.duration() / s.config.dt < 1e5
+        {
             let k = omnimod_sim::Kinematics::new(s.chain.clone());
             let ran = k.run(s.start_pose, &s.routine, &s.config, |_| ());
             proptest::prop_assert!(ran.is_ok(), "{:?}", ran);

@@ -154,12 +154,14 @@ fn parse_number(name: &str, raw: &str) -> Result<f64, String> {
     }
 }
 
-/// Echoes user text in an error without flooding the terminal.
+/// Echoes user text in an error without flooding the terminal or breaking the
+/// one-line rule (control characters are escaped).
 pub fn shorten(s: &str) -> String {
     const MAX: usize = 40;
-    if s.chars().count() <= MAX {
-        s.to_owned()
+    let escaped: String = s.chars().take(MAX).flat_map(char::escape_debug).collect();
+    if s.chars().count() > MAX {
+        format!("{escaped}...")
     } else {
-        format!("{}...", s.chars().take(MAX).collect::<String>())
+        escaped
     }
 }

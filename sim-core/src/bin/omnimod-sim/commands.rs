@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use omnimod_sim::scenario::limits;
+use omnimod_sim::limits;
 use omnimod_sim::{Integrator, Kinematics, MotorLimit, PAPER_SEGMENT_S, Preset, Sample, Scenario};
 use serde_json::{Value, json};
 
@@ -46,6 +46,8 @@ fn jacobian(args: &Args) -> Result<Value, String> {
     let chain = args.chain()?;
     let kin = Kinematics::new(chain);
     let m = kin.mobility();
+    // A lone module also says where Q is and the free twist (turning about Q at 1 rad/s).
+    let free = kin.free_motion();
     Ok(json!({
         "chain": kin.chain().modules(),
         "rows": kin.jacobian().rows().iter().map(glam::DVec3::to_array).collect::<Vec<_>>(),
@@ -54,6 +56,8 @@ fn jacobian(args: &Args) -> Result<Value, String> {
         "holonomic": m.holonomic(),
         "null_j": m.null_j,
         "null_jt": m.null_jt,
+        "free_rotation_point": free.map(|(q, _)| q.to_array()),
+        "free_twist": free.map(|(_, t)| t.to_array()),
     }))
 }
 
@@ -174,9 +178,9 @@ fn run(args: &Args) -> Result<Value, String> {
     Ok(json!({
         "segments": reports.iter().map(|r| json!({
             "end_pose": r.end_pose.to_array(),
-            "wheel_speeds": r.wheel_speeds,
-            "saturation_scale": r.saturation.scale,
-            "over_limit": r.saturation.over_limit,
+            "wheel_speeds": r.motion.wheel_speeds,
+            "saturation_scale": r.motion.saturation.scale,
+            "over_limit": r.motion.saturation.over_limit,
         })).collect::<Vec<_>>(),
         "motor_limit": {"max_rpm": limit.max_rpm, "enforce": limit.enforce},
     }))
