@@ -1,6 +1,6 @@
 //! The "Robot" section: the chain front to rear and the edits it allows.
 
-use egui::{Button, RichText, Ui};
+use egui::{Button, Color32, RichText, Stroke, Ui};
 use omnimod_sim::{MAX_MODULES, ModuleType};
 
 use crate::palette;
@@ -10,7 +10,7 @@ use crate::robot::{ChainEdit, End, Robot};
 pub fn show(ui: &mut Ui, robot: &Robot, selected: &mut usize) -> Option<ChainEdit> {
     let modules = robot.modules();
     let n = modules.len();
-    *selected = (*selected).min(n - 1);
+    *selected = (*selected).min(n.saturating_sub(1));
     let mut edit = None;
 
     ui.label(format!(
@@ -20,9 +20,16 @@ pub fn show(ui: &mut Ui, robot: &Robot, selected: &mut usize) -> Option<ChainEdi
     ));
     ui.horizontal_wrapped(|ui| {
         for (k, ty) in modules.iter().enumerate() {
-            let text = RichText::new(ty.name()).strong().color(palette::module(*ty));
+            // The type's colour fills the button (as in the top view); the
+            // selection is the outline, so the colour is never lost.
+            let outline = if *selected == k {
+                Stroke::new(2.5, ui.visuals().strong_text_color())
+            } else {
+                Stroke::NONE
+            };
+            let text = RichText::new(ty.name()).strong().color(Color32::WHITE);
             let button = ui
-                .add(Button::selectable(*selected == k, text))
+                .add(Button::new(text).fill(palette::module(*ty)).stroke(outline))
                 .on_hover_text(format!("M{}: module {ty}", k + 1));
             if button.clicked() {
                 *selected = k;
@@ -30,7 +37,7 @@ pub fn show(ui: &mut Ui, robot: &Robot, selected: &mut usize) -> Option<ChainEdi
         }
     });
 
-    let ty = modules[*selected];
+    let ty = modules.get(*selected).copied().unwrap_or(ModuleType::I);
     ui.horizontal(|ui| {
         ui.label(format!("M{} (type {ty}):", *selected + 1));
         let swap = format!("Make it {}", ty.mirrored());

@@ -4,7 +4,9 @@
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Cli {
     /// Open the window; with `Some(n)` close it again after `n` frames (for CI).
-    Run { frames: Option<u64> },
+    Run {
+        frames: Option<u64>,
+    },
     Help,
 }
 
@@ -23,7 +25,7 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let (flag, inline) = match arg.split_once('=') {
-            Some((f, v)) => (f, Some(v.as_str())),
+            Some((f, v)) => (f, Some(v)),
             None => (arg.as_str(), None),
         };
         match flag {
@@ -37,7 +39,12 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
                     .ok_or("--frames needs a number of frames")?;
                 frames = Some(parse_frames(value)?);
             }
-            _ => return Err(format!("unknown argument '{}'; try `omnimod --help`", shorten(arg))),
+            _ => {
+                return Err(format!(
+                    "unknown argument '{}'; try `omnimod --help`",
+                    shorten(arg)
+                ));
+            }
         }
     }
     Ok(Cli::Run { frames })

@@ -23,7 +23,8 @@ pub fn show(ui: &mut Ui, robot: &Robot, twist: &mut Twist) -> Option<Drive> {
     ui.add_space(6.0);
     wheel_table(ui, robot, &drive);
     ui.add_space(6.0);
-    achieved(ui, robot, *twist, drive.achieved);
+    let over = drive.over_limit.iter().any(|o| *o);
+    achieved(ui, robot, *twist, drive.achieved, over);
     Some(drive)
 }
 
@@ -48,31 +49,9 @@ fn twist_controls(ui: &mut Ui, twist: &mut Twist) {
 }
 
 fn wheel_table(ui: &mut Ui, robot: &Robot, drive: &Drive) {
+    ui.strong("Wheel speeds");
+    // The verdict goes above the table: with a long chain the table scrolls.
     let over = drive.over_limit.iter().filter(|o| **o).count();
-    egui::CollapsingHeader::new("Wheel speeds")
-        .default_open(true)
-        .show(ui, |ui| {
-            egui::Grid::new("wheel_speeds")
-                .num_columns(3)
-                .striped(true)
-                .show(ui, |ui| {
-                    ui.strong("wheel");
-                    ui.strong("rad/s");
-                    ui.strong("rpm");
-                    ui.end_row();
-                    let rows = robot.wheels().iter().zip(&drive.speeds).zip(&drive.over_limit);
-                    for ((wheel, speed), over) in rows {
-                        let cell = |text: String| {
-                            let text = RichText::new(text).monospace();
-                            if *over { text.color(palette::OVER_LIMIT) } else { text }
-                        };
-                        ui.label(cell(wheel_label(wheel, false)));
-                        ui.label(cell(format::signed(*speed, 3)));
-                        ui.label(cell(format::signed(format::rpm(*speed), 1)));
-                        ui.end_row();
-                    }
-                });
-        });
     if over > 0 {
         ui.colored_label(
             palette::OVER_LIMIT,
@@ -85,32 +64,78 @@ fn wheel_table(ui: &mut Ui, robot: &Robot, drive: &Drive) {
             ),
         );
     }
+    egui::ScrollArea::vertical()
+        .id_salt("wheel_speeds_scroll")
+        .max_height(260.0)
+        .show(ui, |ui| {
+            egui::Grid::new("wheel_speeds")
+                .num_columns(3)
+                .striped(true)
+                .show(ui, |ui| wheel_rows(ui, robot, drive));
+        });
     ui.small(
         "Sign: a positive speed drives a left wheel forward and a right wheel \
          backward (the two motors of a module are mirrored).",
     );
 }
 
-fn achieved(ui: &mut Ui, robot: &Robot, commanded: Twist, achieved: Twist) {
+fn wheel_rows(ui: &mut Ui, robot: &Robot, drive: &Drive) {
+    ui.strong("wheel");
+    ui.strong("rad/s");
+    ui.strong("rpm");
+    ui.end_row();
+    let rows = robot
+        .wheels()
+        .iter()
+        .zip(&drive.speeds)
+        .zip(&drive.over_limit);
+    for ((wheel, speed), over) in rows {
+        let cell = |text: String| {
+            let text = RichText::new(text).monospace();
+            if *over {
+                text.color(palette::OVER_LIMIT)
+            } else {
+                text
+            }
+        };
+        ui.label(cell(wheel_label(wheel, false)));
+        ui.label(cell(format::signed(*speed, 3)));
+        ui.label(cell(format::signed(format::rpm(*speed), 1)));
+        ui.end_row();
+    }
+}
+
+fn achieved(ui: &mut Ui, robot: &Robot, commanded: Twist, achieved: Twist, over_limit: bool) {
     ui.label("Twist achieved (forward kinematics of these wheel speeds):");
     ui.monospace(format::twist(achieved));
     let off = (achieved.vx - commanded.vx).abs() > 0.05
         || (achieved.vy - commanded.vy).abs() > 0.05
         || (achieved.omega - commanded.omega).abs() > 5e-4;
     if !off {
-        ui.label("This is the twist commanded: the wheels can produce it.");
+        ui.label(if over_limit {
+            "This is the twist commanded, but only with the red wheels beyond the motor limit."
+        } else {
+            "This is the twist commanded: the wheels can produce it."
+        });
         return;
     }
     let why = if robot.chain().is_lone() {
-        "A lone module cannot strafe: asked to move sideways it turns instead, \
-         because its rollers do not let it slide across its axle."
-            .to_owned()
+        format!(
+            "A lone module cannot strafe: the wheel speeds for a sideways move \
+             make it turn instead (ω = {} rad/s).",
+            num(achieved.omega, 3)
+        )
     } else {
         let lost = robot
             .mobility()
             .null_j
             .first()
-            .map(|v| format!(" (the part along null(J) = {} is lost)", format::tuple(v, 3)))
+            .map(|v| {
+                format!(
+                    " (the part along null(J) = {} is lost)",
+                    format::tuple(v, 3)
+                )
+            })
             .unwrap_or_default();
         format!("This chain cannot produce the commanded twist{lost}.")
     };

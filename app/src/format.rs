@@ -15,7 +15,11 @@ pub fn num(v: f64, decimals: usize) -> String {
 /// A signed number for tables, so columns of mixed signs line up.
 pub fn signed(v: f64, decimals: usize) -> String {
     let s = num(v, decimals);
-    if s.starts_with('-') { s } else { format!("+{s}") }
+    if s.starts_with('-') {
+        s
+    } else {
+        format!("+{s}")
+    }
 }
 
 /// "(a, b, c)".

@@ -1,1 +1,74 @@
-fn main() {}
+//! Omnimod: a teaching sandbox for the modular robot of Lucio-Reyna et al.
+//! Each module is a differential-drive robot with two Mecanum wheels; docked
+//! into a chain of n modules it becomes a 2n-wheel robot that can be holonomic.
+
+mod app;
+mod chain_panel;
+mod drive_panel;
+mod format;
+mod jacobian_panel;
+mod motion;
+mod palette;
+mod robot;
+mod saved;
+mod top_view;
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli;
+#[cfg(target_arch = "wasm32")]
+mod web;
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    use std::io::Write as _;
+    use std::process::ExitCode;
+
+    // args() would panic on an argument that is not UTF-8; refuse it instead.
+    let args: Result<Vec<String>, _> = std::env::args_os()
+        .skip(1)
+        .map(std::ffi::OsString::into_string)
+        .collect();
+    let parsed = match args {
+        Ok(args) => cli::parse(&args),
+        Err(_) => Err("an argument is not valid UTF-8".to_owned()),
+    };
+    match parsed {
+        Ok(cli::Cli::Help) => match std::io::stdout().write_all(cli::USAGE.as_bytes()) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(_) => ExitCode::FAILURE,
+        },
+        Ok(cli::Cli::Run { frames }) => run_native(frames),
+        Err(message) => {
+            eprintln!("omnimod: {message}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn run_native(frames: Option<u64>) -> std::process::ExitCode {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("Omnimod")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([800.0, 500.0]),
+        ..Default::default()
+    };
+    let started = eframe::run_native(
+        "Omnimod",
+        options,
+        Box::new(move |cc| Ok(Box::new(app::OmnimodApp::new(cc, frames)))),
+    );
+    match started {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("omnimod: could not open the window: {err}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    web::start();
+}

@@ -4,8 +4,8 @@
 //! changes; every frame merely evaluates it for the current twist.
 
 use omnimod_sim::{
-    Chain, Kinematics, MAX_MODULES, ModelError, ModuleType, Mobility, MotorLimit, Side, Twist,
-    Wheel,
+    Chain, Geometry, Kinematics, MAX_MODULES, Mobility, ModelError, ModuleType, MotorLimit, Side,
+    Twist, Wheel,
 };
 
 /// The prototype's 30 rpm gear motors. Not enforced: the app shows what the
@@ -48,7 +48,7 @@ pub struct Robot {
 
 impl Robot {
     pub fn new(modules: Vec<ModuleType>) -> Result<Self, ModelError> {
-        Ok(Self::from_chain(Chain::with_types(&modules)?))
+        Ok(Self::from_chain(Chain::new(modules, Geometry::default())?))
     }
 
     /// The paper's robot: module I in front, module II behind.
@@ -193,7 +193,11 @@ mod tests {
     #[test]
     fn wheel_labels_number_modules_from_one() {
         let robot = Robot::paper();
-        let labels: Vec<String> = robot.wheels().iter().map(|w| wheel_label(w, false)).collect();
+        let labels: Vec<String> = robot
+            .wheels()
+            .iter()
+            .map(|w| wheel_label(w, false))
+            .collect();
         assert_eq!(labels, ["M1 left", "M1 right", "M2 left", "M2 right"]);
     }
 }

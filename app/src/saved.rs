@@ -99,7 +99,9 @@ mod tests {
     #[test]
     fn unreadable_state_falls_back_to_the_paper() {
         let mut storage = MemoryStorage::default();
-        storage.0.insert(eframe::APP_KEY.to_owned(), "not ron at all".to_owned());
+        storage
+            .0
+            .insert(eframe::APP_KEY.to_owned(), "not ron at all".to_owned());
         let (robot, twist) = Saved::restore(Some(&storage));
         assert_eq!(robot.modules(), [ModuleType::I, ModuleType::II]);
         assert_eq!(twist, DEFAULT_TWIST);
