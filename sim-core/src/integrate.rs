@@ -17,14 +17,6 @@ pub enum Integrator {
 }
 
 impl Integrator {
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Rk4 => "rk4",
-            Self::Exact => "exact",
-        }
-    }
-
     pub fn parse(s: &str) -> Option<Self> {
         match s {
             "rk4" => Some(Self::Rk4),
