@@ -86,7 +86,16 @@ cargo test --workspace --locked --no-run
 stage "test"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 chmod 0700 "$XDG_RUNTIME_DIR"
+# The GPU tests (scene images, screenshots) fail rather than skip without an adapter.
+export CI=true
 cargo test --workspace --locked
+
+stage "screenshots of the paper's routines"
+# The teachers' command, as they run it; the images are there to look at after a run.
+mkdir -p target/screenshots
+for preset in paper-1 paper-2 paper-3 paper-4; do
+    target/debug/omnimod screenshot --preset "$preset" --t 3.0 --out "target/screenshots/$preset.png"
+done
 
 stage "desktop app under Xvfb"
 bash scripts/desktop-smoke.sh

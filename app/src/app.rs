@@ -1,11 +1,13 @@
 //! The app: the panels around the top view, and what persists between runs.
 
-use omnimod_sim::Twist;
+use omnimod_sim::{Latch, Rollers, Twist};
 
 use crate::motion::Motion;
-use crate::robot::{ChainEdit, End, Robot};
+use crate::robot::{ChainEdit, Drive, End, Robot};
 use crate::saved::Saved;
-use crate::top_view::{self, Camera};
+use crate::scene::SceneSnapshot;
+use crate::scene::snapshot::{RobotState, RobotView};
+use crate::scene_view::SceneView;
 use crate::{chain_panel, drive_panel, format, jacobian_panel};
 
 #[derive(Debug)]
@@ -15,7 +17,7 @@ pub struct OmnimodApp {
     /// The module the swap and remove buttons act on.
     selected: usize,
     motion: Motion,
-    camera: Camera,
+    view: SceneView,
     frames: u64,
     /// Close the window after this many frames (the CI smoke test).
     frame_limit: Option<u64>,
@@ -29,7 +31,7 @@ impl OmnimodApp {
             twist,
             selected: 0,
             motion: Motion::default(),
-            camera: Camera::default(),
+            view: SceneView::default(),
             frames: 0,
             frame_limit,
         }
@@ -50,7 +52,37 @@ impl OmnimodApp {
 
     fn reset_pose(&mut self) {
         self.motion.reset();
-        self.camera.reset();
+        self.view.reset();
+    }
+
+    /// What the scene shows this frame: sim state only, read by the renderer.
+    fn snapshot(&self, drive: Option<&Drive>) -> SceneSnapshot {
+        let chain = self.robot.chain();
+        let latch = Latch::default();
+        let (twist, speeds, over) = match drive {
+            Some(d) => (d.achieved, &d.speeds[..], &d.over_limit[..]),
+            None => (Twist::ZERO, &[][..], &[][..]),
+        };
+        let robot = RobotView::new(
+            &RobotState {
+                chain,
+                pose: self.motion.pose(),
+                twist,
+                wheel_speeds: speeds,
+                over_limit: over,
+                phases: self.motion.phases(),
+                // Until docking is modelled, a chain's modules are latched and a lone module's caster is down.
+                latch_angle: if chain.len() > 1 { latch.travel } else { 0.0 },
+            },
+            &Rollers::default(),
+        );
+        SceneSnapshot {
+            robots: vec![robot],
+            trails: self.motion.trail_views(chain),
+            rollers: Rollers::default(),
+            latch,
+            time: self.motion.time(),
+        }
     }
 
     fn count_frame(&mut self, ctx: &egui::Context) {
@@ -66,7 +98,7 @@ impl OmnimodApp {
 }
 
 impl eframe::App for OmnimodApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let mut drive = None;
         egui::Panel::left("robot")
             .default_size(340.0)
@@ -96,10 +128,12 @@ impl eframe::App for OmnimodApp {
 
         let achieved = drive.as_ref().map_or(Twist::ZERO, |d| d.achieved);
         let dt = f64::from(ui.input(|i| i.stable_dt));
-        self.motion.step(achieved, dt);
+        let speeds = drive.as_ref().map_or(&[][..], |d| &d.speeds[..]);
+        self.motion.step(self.robot.chain(), achieved, speeds, dt);
+        let snapshot = self.snapshot(drive.as_ref());
 
         egui::CentralPanel::default().show(ui, |ui| {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if ui.button("Reset pose").clicked() {
                     self.reset_pose();
                 }
@@ -111,14 +145,11 @@ impl eframe::App for OmnimodApp {
                     format::num(pose.y, 0),
                     format::num(heading, 0)
                 ));
+                ui.separator();
+                self.view.toolbar(ui);
             });
-            top_view::show(
-                ui,
-                &self.robot,
-                drive.as_ref(),
-                &self.motion,
-                &mut self.camera,
-            );
+            let robot = self.motion.pose().position();
+            self.view.show(ui, frame, &snapshot, robot);
         });
 
         if achieved != Twist::ZERO {

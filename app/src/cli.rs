@@ -1,26 +1,69 @@
 //! The desktop command line. Plain std, so the app gains no parser dependency.
 
+use std::path::PathBuf;
+
+use omnimod_sim::Preset;
+
+use crate::scene::Projection;
+
 /// What the user asked for on the command line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Cli {
     /// Open the window; with `Some(n)` close it again after `n` frames (for CI).
     Run {
         frames: Option<u64>,
     },
+    /// Render the scene at a moment to a PNG, with no window.
+    Screenshot(ScreenshotArgs),
     Help,
+}
+
+/// Where a screenshot's scenario comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Source {
+    Preset(Preset),
+    File(PathBuf),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScreenshotArgs {
+    pub source: Source,
+    /// Simulated time (s); `None` is the end of the routine.
+    pub t: Option<f64>,
+    pub width: u32,
+    pub height: u32,
+    pub out: PathBuf,
+    pub camera: Projection,
 }
 
 pub const USAGE: &str = "\
 omnimod: a sandbox for the kinematics of modular omnidirectional robots
 
 usage: omnimod [--frames N]
+       omnimod screenshot --out FILE.png [--preset NAME | --scenario FILE]
+                          [--t SECONDS] [--size WxH] [--camera orbit|top]
 
-  --frames N   render N frames, then close the window (a smoke test for CI)
-  -h, --help   print this help
+  --frames N       render N frames, then close the window (a smoke test for CI)
+  -h, --help       print this help
+
+screenshot renders the 3D scene at simulated time t to a PNG, with no window:
+  --out FILE       the PNG to write
+  --preset NAME    one of the paper's routines: paper-1, paper-2, paper-3, paper-4
+                   (the default is paper-2)
+  --scenario FILE  a scenario file (JSON, as omnimod-sim reads)
+  --t SECONDS      the moment to show (default: the end of the routine)
+  --size WxH       image size in pixels (default 1280x720)
+  --camera VIEW    orbit (default) or top, a top-down orthographic view
 ";
+
+/// The largest screenshot side (pixels); the GPU may allow less.
+pub const MAX_SIZE: u32 = 8192;
 
 /// Parses the arguments after the program name.
 pub fn parse(args: &[String]) -> Result<Cli, String> {
+    if args.first().map(String::as_str) == Some("screenshot") {
+        return parse_screenshot(&args[1..]);
+    }
     let mut frames = None;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -48,6 +91,120 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
         }
     }
     Ok(Cli::Run { frames })
+}
+
+fn parse_screenshot(args: &[String]) -> Result<Cli, String> {
+    let mut source = None;
+    let mut t = None;
+    let mut size = None;
+    let mut out = None;
+    let mut camera = None;
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let (flag, inline) = match arg.split_once('=') {
+            Some((f, v)) => (f, Some(v)),
+            None => (arg.as_str(), None),
+        };
+        if matches!(flag, "-h" | "--help") && inline.is_none() {
+            return Ok(Cli::Help);
+        }
+        let known = [
+            "--preset",
+            "--scenario",
+            "--t",
+            "--size",
+            "--out",
+            "--camera",
+        ];
+        if !known.contains(&flag) {
+            return Err(format!(
+                "unknown screenshot argument '{}'; try `omnimod --help`",
+                shorten(arg)
+            ));
+        }
+        let value = inline
+            .or_else(|| it.next().map(String::as_str))
+            .ok_or_else(|| format!("{flag} needs a value"))?;
+        let twice = || format!("{flag} is given twice");
+        match flag {
+            "--preset" | "--scenario" => {
+                if source.is_some() {
+                    return Err("give one of --preset and --scenario, once".to_owned());
+                }
+                source = Some(if flag == "--preset" {
+                    Source::Preset(Preset::parse(value).ok_or_else(|| {
+                        format!(
+                            "--preset must be paper-1, paper-2, paper-3 or paper-4, got '{}'",
+                            shorten(value)
+                        )
+                    })?)
+                } else {
+                    Source::File(PathBuf::from(value))
+                });
+            }
+            "--t" => {
+                if t.is_some() {
+                    return Err(twice());
+                }
+                t = Some(parse_time(value)?);
+            }
+            "--size" => {
+                if size.is_some() {
+                    return Err(twice());
+                }
+                size = Some(parse_size(value)?);
+            }
+            "--out" => {
+                if out.is_some() {
+                    return Err(twice());
+                }
+                out = Some(PathBuf::from(value));
+            }
+            _ => {
+                if camera.is_some() {
+                    return Err(twice());
+                }
+                camera = Some(Projection::parse(value).ok_or_else(|| {
+                    format!("--camera must be orbit or top, got '{}'", shorten(value))
+                })?);
+            }
+        }
+    }
+    let out = out.ok_or("screenshot needs --out FILE.png")?;
+    let (width, height) = size.unwrap_or((1280, 720));
+    Ok(Cli::Screenshot(ScreenshotArgs {
+        source: source.unwrap_or(Source::Preset(Preset::Paper2)),
+        t,
+        width,
+        height,
+        out,
+        camera: camera.unwrap_or_default(),
+    }))
+}
+
+fn parse_time(value: &str) -> Result<f64, String> {
+    match value.parse::<f64>() {
+        Ok(t) if t.is_finite() && t >= 0.0 => Ok(t),
+        _ => Err(format!(
+            "--t needs a time in seconds, 0 or more, got '{}'",
+            shorten(value)
+        )),
+    }
+}
+
+fn parse_size(value: &str) -> Result<(u32, u32), String> {
+    let bad = || {
+        format!(
+            "--size needs WIDTHxHEIGHT in pixels, each 1 to {MAX_SIZE}, got '{}'",
+            shorten(value)
+        )
+    };
+    let (w, h) = value.split_once(['x', 'X']).ok_or_else(bad)?;
+    let side = |s: &str| match s.trim().parse::<u32>() {
+        Ok(n) if (1..=MAX_SIZE).contains(&n) => Ok(n),
+        _ => Err(bad()),
+    };
+    Ok((side(w)?, side(h)?))
 }
 
 fn parse_frames(value: &str) -> Result<u64, String> {
@@ -106,6 +263,71 @@ mod tests {
             &["--fast"],
             &["extra"],
             &["--help=yes"],
+        ] {
+            assert!(parse(&args(bad)).is_err(), "{bad:?} was accepted");
+        }
+    }
+
+    #[test]
+    fn a_screenshot_with_every_option() {
+        let parsed = parse(&args(&[
+            "screenshot",
+            "--preset",
+            "paper-3",
+            "--t",
+            "3.0",
+            "--size",
+            "640x360",
+            "--out",
+            "a.png",
+            "--camera",
+            "top",
+        ]));
+        assert_eq!(
+            parsed,
+            Ok(Cli::Screenshot(ScreenshotArgs {
+                source: Source::Preset(Preset::Paper3),
+                t: Some(3.0),
+                width: 640,
+                height: 360,
+                out: PathBuf::from("a.png"),
+                camera: Projection::Top,
+            }))
+        );
+    }
+
+    #[test]
+    fn a_screenshot_has_defaults_but_needs_an_output() {
+        let Ok(Cli::Screenshot(s)) = parse(&args(&["screenshot", "--out=x.png"])) else {
+            unreachable!("a plain screenshot was refused");
+        };
+        assert_eq!((s.width, s.height, s.t), (1280, 720, None));
+        assert_eq!(s.source, Source::Preset(Preset::Paper2));
+        assert!(parse(&args(&["screenshot"])).is_err());
+    }
+
+    #[test]
+    fn bad_screenshot_arguments_are_refused() {
+        for bad in [
+            &["screenshot", "--out", "a.png", "--t", "-1"][..],
+            &["screenshot", "--out", "a.png", "--t", "NaN"],
+            &["screenshot", "--out", "a.png", "--size", "0x10"],
+            &["screenshot", "--out", "a.png", "--size", "100000x10"],
+            &["screenshot", "--out", "a.png", "--size", "big"],
+            &["screenshot", "--out", "a.png", "--camera", "side"],
+            &["screenshot", "--out", "a.png", "--preset", "paper-9"],
+            &[
+                "screenshot",
+                "--out",
+                "a.png",
+                "--preset",
+                "paper-1",
+                "--scenario",
+                "f.json",
+            ],
+            &["screenshot", "--out", "a.png", "--out", "b.png"],
+            &["screenshot", "--out", "a.png", "--frames", "2"],
+            &["screenshot", "--out"],
         ] {
             assert!(parse(&args(bad)).is_err(), "{bad:?} was accepted");
         }

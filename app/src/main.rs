@@ -2,21 +2,8 @@
 //! Each module is a differential-drive robot with two Mecanum wheels; docked
 //! into a chain of n modules it becomes a 2n-wheel robot that can be holonomic.
 
-mod app;
-mod chain_panel;
-mod drive_panel;
-mod format;
-mod jacobian_panel;
-mod motion;
-mod palette;
-mod robot;
-mod saved;
-mod top_view;
-
 #[cfg(not(target_arch = "wasm32"))]
-mod cli;
-#[cfg(target_arch = "wasm32")]
-mod web;
+use omnimod::{app, cli, screenshot};
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
@@ -38,6 +25,16 @@ fn main() -> std::process::ExitCode {
             Err(_) => ExitCode::FAILURE,
         },
         Ok(cli::Cli::Run { frames }) => run_native(frames),
+        Ok(cli::Cli::Screenshot(args)) => match screenshot::run(&args) {
+            Ok(report) => {
+                eprintln!("omnimod: {report}");
+                ExitCode::SUCCESS
+            }
+            Err(message) => {
+                eprintln!("omnimod: {message}");
+                ExitCode::FAILURE
+            }
+        },
         Err(message) => {
             eprintln!("omnimod: {message}");
             ExitCode::from(2)
@@ -70,5 +67,5 @@ fn run_native(frames: Option<u64>) -> std::process::ExitCode {
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    web::start();
+    omnimod::web::start();
 }

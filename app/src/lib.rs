@@ -1,0 +1,25 @@
+//! Omnimod: a teaching sandbox for the modular robot of Lucio-Reyna et al.
+//! Each module is a differential-drive robot with two Mecanum wheels; docked
+//! into a chain of n modules it becomes a 2n-wheel robot that can be holonomic.
+//!
+//! Data flows one way: the panels edit commands, sim-core steps the model, and
+//! the scene renderer draws a read-only snapshot of it.
+
+pub mod app;
+mod chain_panel;
+mod drive_panel;
+mod format;
+mod jacobian_panel;
+mod motion;
+mod palette;
+mod robot;
+mod saved;
+pub mod scene;
+mod scene_view;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod screenshot;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

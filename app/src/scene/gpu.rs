@@ -1,0 +1,421 @@
+//! The scene renderer: owns its pipelines and buffers, and draws a snapshot into
+//! any colour target it is given. It knows nothing of egui: the app composites
+//! its target, tests and screenshots read it back.
+
+use bytemuck::{Pod, Zeroable};
+use wgpu::util::DeviceExt as _;
+
+use super::camera::Camera;
+use super::draw::{self, DrawList, Instance, Paint};
+use super::mesh::{Kind, Meshes, Vertex};
+use super::snapshot::SceneSnapshot;
+
+/// The colour format the scene is rendered in: sRGB-encoded values in a plain unorm
+/// texture (the shaders encode), which is what egui samples and a PNG stores, and
+/// which needs no sRGB view reinterpretation that WebGL2 lacks.
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+/// Multisampling where the adapter has it; a single sample otherwise.
+const PREFERRED_SAMPLES: u32 = 4;
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+struct FrameUniform {
+    view_proj: [[f32; 4]; 4],
+    eye: [f32; 4],
+    light: [f32; 4],
+    grid: [f32; 4],
+    background: [f32; 4],
+}
+
+/// What a frame cost: for the benchmark and the tests.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FrameStats {
+    pub draw_calls: u32,
+    pub instances: u32,
+}
+
+/// The background colour (linear), also the far floor's.
+pub fn background() -> Paint {
+    Paint::srgb(214, 222, 230)
+}
+
+#[derive(Debug)]
+struct Targets {
+    size: [u32; 2],
+    /// The multisampled colour, resolved into the caller's target; absent with one sample.
+    msaa: Option<wgpu::TextureView>,
+    depth: wgpu::TextureView,
+}
+
+#[derive(Debug)]
+pub struct SceneRenderer {
+    mesh_pipeline: wgpu::RenderPipeline,
+    ground_pipeline: wgpu::RenderPipeline,
+    frame_buffer: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    ranges: [super::mesh::Range; Kind::COUNT],
+    instances: wgpu::Buffer,
+    instance_capacity: u64,
+    targets: Option<Targets>,
+    samples: u32,
+}
+
+impl SceneRenderer {
+    /// Builds the pipelines for targets of `COLOR_FORMAT`, multisampled when `adapter` allows it.
+    pub fn new(device: &wgpu::Device, adapter: &wgpu::Adapter) -> Self {
+        let flags = adapter.get_texture_format_features(COLOR_FORMAT).flags;
+        let depth_flags = adapter.get_texture_format_features(DEPTH_FORMAT).flags;
+        let samples = if flags.sample_count_supported(PREFERRED_SAMPLES)
+            && depth_flags.sample_count_supported(PREFERRED_SAMPLES)
+        {
+            PREFERRED_SAMPLES
+        } else {
+            1
+        };
+        Self::with_samples(device, samples)
+    }
+
+    pub fn with_samples(device: &wgpu::Device, samples: u32) -> Self {
+        let meshes = Meshes::build();
+        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("scene frame"),
+            size: size_of::<FrameUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("scene frame"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("scene frame"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: frame_buffer.as_entire_binding(),
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("scene"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let mesh_pipeline = mesh_pipeline(device, &pipeline_layout, samples);
+        let ground_pipeline = ground_pipeline(device, &pipeline_layout, samples);
+        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("scene meshes"),
+            contents: bytemuck::cast_slice(&meshes.vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("scene mesh indices"),
+            contents: bytemuck::cast_slice(&meshes.indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        let instance_capacity = 1024;
+        let instances = instance_buffer(device, instance_capacity);
+        Self {
+            mesh_pipeline,
+            ground_pipeline,
+            frame_buffer,
+            bind_group,
+            vertices,
+            indices,
+            ranges: meshes.ranges,
+            instances,
+            instance_capacity,
+            targets: None,
+            samples,
+        }
+    }
+
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+
+    /// Draws `snapshot` seen by `camera` into `target` (a `COLOR_FORMAT` texture view).
+    /// A target with a zero side draws nothing.
+    pub fn render(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        camera: &Camera,
+        snapshot: &SceneSnapshot,
+    ) -> FrameStats {
+        let texture = target.texture();
+        let size = [texture.width(), texture.height()];
+        if size[0] == 0 || size[1] == 0 {
+            return FrameStats::default();
+        }
+        let view = camera.view(size[0] as f32 / size[1] as f32);
+        let list = draw::build(snapshot, view.origin, view.right);
+        self.write_frame(queue, camera, &view);
+        self.upload(device, queue, &list);
+        self.ensure_targets(device, size);
+        let Some(targets) = &self.targets else {
+            return FrameStats::default();
+        };
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("scene"),
+        });
+        let stats = {
+            let (view, resolve) = match &targets.msaa {
+                Some(msaa) => (msaa, Some(target)),
+                None => (target, None),
+            };
+            // The clear colour goes into the target as is: sRGB-encoded, like the shaders' output.
+            let bg = background().encoded();
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: resolve,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: f64::from(bg[0]),
+                            g: f64::from(bg[1]),
+                            b: f64::from(bg[2]),
+                            a: 1.0,
+                        }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &targets.depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            self.draw(&mut pass, &list)
+        };
+        queue.submit([encoder.finish()]);
+        stats
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>, list: &DrawList) -> FrameStats {
+        let mut stats = FrameStats::default();
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_pipeline(&self.ground_pipeline);
+        pass.draw(0..6, 0..1);
+        stats.draw_calls += 1;
+        pass.set_pipeline(&self.mesh_pipeline);
+        pass.set_vertex_buffer(0, self.vertices.slice(..));
+        pass.set_vertex_buffer(1, self.instances.slice(..));
+        pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
+        let mut first = 0u32;
+        for kind in Kind::ALL {
+            let count = u32::try_from(list.by_kind[kind.index()].len()).unwrap_or(u32::MAX);
+            if count > 0 {
+                let r = self.ranges[kind.index()];
+                pass.draw_indexed(
+                    r.first_index..r.first_index + r.index_count,
+                    r.base_vertex,
+                    first..first + count,
+                );
+                stats.draw_calls += 1;
+                stats.instances += count;
+            }
+            first += count;
+        }
+        stats
+    }
+
+    fn write_frame(&self, queue: &wgpu::Queue, camera: &Camera, view: &super::camera::View) {
+        // Enough floor to reach the horizon of a zoomed-out view, bounded so f32 stays exact.
+        let half = (camera.distance * 6.0).clamp(6000.0, 200_000.0) as f32;
+        let light = omnimod_sim::glam::Vec3::new(-0.35, -0.55, 0.76).normalize();
+        let bg = background().linear();
+        let uniform = FrameUniform {
+            view_proj: view.view_proj.to_cols_array_2d(),
+            eye: [view.eye.x, view.eye.y, view.eye.z, 0.0],
+            light: [light.x, light.y, light.z, 0.0],
+            grid: [
+                view.origin.x as f32,
+                view.origin.y as f32,
+                half,
+                half * 0.45,
+            ],
+            background: [bg[0], bg[1], bg[2], 1.0],
+        };
+        queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&uniform));
+    }
+
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, list: &DrawList) {
+        let total = list.len() as u64;
+        if total > self.instance_capacity {
+            self.instance_capacity = total.next_power_of_two();
+            self.instances = instance_buffer(device, self.instance_capacity);
+        }
+        let mut all: Vec<Instance> = Vec::with_capacity(list.len());
+        for kind in &list.by_kind {
+            all.extend_from_slice(kind);
+        }
+        if !all.is_empty() {
+            queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&all));
+        }
+    }
+
+    fn ensure_targets(&mut self, device: &wgpu::Device, size: [u32; 2]) {
+        if self.targets.as_ref().is_some_and(|t| t.size == size) {
+            return;
+        }
+        let extent = wgpu::Extent3d {
+            width: size[0],
+            height: size[1],
+            depth_or_array_layers: 1,
+        };
+        let texture = |label, format| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: extent,
+                    mip_level_count: 1,
+                    sample_count: self.samples,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        };
+        let msaa = (self.samples > 1).then(|| texture("scene msaa colour", COLOR_FORMAT));
+        let depth = texture("scene depth", DEPTH_FORMAT);
+        self.targets = Some(Targets { size, msaa, depth });
+    }
+}
+
+fn instance_buffer(device: &wgpu::Device, capacity: u64) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("scene instances"),
+        size: capacity * size_of::<Instance>() as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+fn depth_state() -> wgpu::DepthStencilState {
+    wgpu::DepthStencilState {
+        format: DEPTH_FORMAT,
+        depth_write_enabled: Some(true),
+        depth_compare: Some(wgpu::CompareFunction::LessEqual),
+        stencil: wgpu::StencilState::default(),
+        bias: wgpu::DepthBiasState::default(),
+    }
+}
+
+fn color_target() -> [Option<wgpu::ColorTargetState>; 1] {
+    [Some(wgpu::ColorTargetState {
+        format: COLOR_FORMAT,
+        blend: None,
+        write_mask: wgpu::ColorWrites::ALL,
+    })]
+}
+
+fn mesh_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    samples: u32,
+) -> wgpu::RenderPipeline {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("mesh.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(omnimod_shaders::MESH.into()),
+    });
+    let vertex_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32];
+    let instance_attributes =
+        wgpu::vertex_attr_array![3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4];
+    let targets = color_target();
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("scene meshes"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[
+                Some(wgpu::VertexBufferLayout {
+                    array_stride: size_of::<Vertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &vertex_attributes,
+                }),
+                Some(wgpu::VertexBufferLayout {
+                    array_stride: size_of::<Instance>() as u64,
+                    step_mode: wgpu::VertexStepMode::Instance,
+                    attributes: &instance_attributes,
+                }),
+            ],
+        },
+        primitive: wgpu::PrimitiveState {
+            cull_mode: Some(wgpu::Face::Back),
+            ..wgpu::PrimitiveState::default()
+        },
+        depth_stencil: Some(depth_state()),
+        multisample: wgpu::MultisampleState {
+            count: samples,
+            ..wgpu::MultisampleState::default()
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+fn ground_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    samples: u32,
+) -> wgpu::RenderPipeline {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("ground.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(omnimod_shaders::GROUND.into()),
+    });
+    let targets = color_target();
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("scene floor"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: Some(depth_state()),
+        multisample: wgpu::MultisampleState {
+            count: samples,
+            ..wgpu::MultisampleState::default()
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}

@@ -1,0 +1,18 @@
+//! The 3D scene: a read-only snapshot of the simulation, drawn by a wgpu renderer
+//! that knows nothing of egui, on screen or off it.
+
+pub mod body;
+pub mod camera;
+pub mod draw;
+pub mod glyphs;
+pub mod gpu;
+pub mod mesh;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod offscreen;
+pub mod replay;
+pub mod snapshot;
+pub mod trail;
+
+pub use camera::{Camera, Projection};
+pub use gpu::{FrameStats, SceneRenderer};
+pub use snapshot::SceneSnapshot;

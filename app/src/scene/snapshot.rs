@@ -1,0 +1,162 @@
+//! A read-only picture of the simulation for one frame: what the renderer draws.
+//! It is built from sim-core's state (poses, wheel and roller phases, contacts)
+//! and holds no behaviour; the renderer never reaches back into the model.
+
+use omnimod_sim::glam::DVec2;
+use omnimod_sim::{
+    Chain, Latch, ModuleType, Pose, Rollers, Side, Twist, Wheel, WheelContact, WheelPhases,
+};
+
+use super::trail::Trail;
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SceneSnapshot {
+    /// Every robot on the floor: a coupled chain, or a lone module.
+    pub robots: Vec<RobotView>,
+    /// Paths, each drawn in its colour and fading with age.
+    pub trails: Vec<TrailView>,
+    pub rollers: Rollers,
+    pub latch: Latch,
+    /// Simulated time (s), for the trails' fading.
+    pub time: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotView {
+    /// Pose of the reference point R in the world.
+    pub pose: Pose,
+    /// The body twist it performs now (robot frame).
+    pub twist: Twist,
+    pub modules: Vec<ModuleView>,
+    /// In the Jacobian's order.
+    pub wheels: Vec<WheelView>,
+    /// A lone module's free rotation point Q (robot frame), where it can turn with no wheel turning.
+    pub free_rotation: Option<DVec2>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModuleView {
+    pub ty: ModuleType,
+    /// Axle position along `x_R` (mm).
+    pub axle_x: f64,
+    /// Latch servo angle (rad, 0 unlocked, `Latch::travel` locked).
+    pub latch_angle: f64,
+    /// A module is docked to the one in front of it (its male connector is in that one's female).
+    pub docked_front: bool,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelView {
+    /// Contact point in R (mm).
+    pub position: DVec2,
+    pub side: Side,
+    pub radius: f64,
+    /// Direction of the ground roller's axle in R.
+    pub roller_axis: DVec2,
+    /// Wheel angle in the wheel-speed convention (rad).
+    pub phase: f64,
+    /// Roller angle about its axle (rad).
+    pub roller_phase: f64,
+    /// Velocity of the wheel centre over the ground, robot frame (mm/s).
+    pub ground_velocity: DVec2,
+    /// Spinning faster than its motor can.
+    pub over_limit: bool,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrailView {
+    pub kind: TrailKind,
+    /// World points (mm) with their times (s), oldest first.
+    pub points: Vec<(f64, DVec2)>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrailKind {
+    /// The chain's reference point R.
+    Reference,
+    /// One module's axle centre.
+    Module(ModuleType),
+}
+
+impl TrailView {
+    pub fn new(kind: TrailKind, trail: &Trail) -> Self {
+        Self {
+            kind,
+            points: trail.points().to_vec(),
+        }
+    }
+}
+
+/// What one robot is doing in a frame, in sim-core's terms.
+#[derive(Clone, Copy, Debug)]
+pub struct RobotState<'a> {
+    pub chain: &'a Chain,
+    pub pose: Pose,
+    pub twist: Twist,
+    pub wheel_speeds: &'a [f64],
+    pub over_limit: &'a [bool],
+    pub phases: &'a WheelPhases,
+    /// Every module's latch angle; a coupled chain has them all locked.
+    pub latch_angle: f64,
+}
+
+impl RobotView {
+    pub fn new(state: &RobotState<'_>, rollers: &Rollers) -> Self {
+        let chain = state.chain;
+        let modules = chain
+            .modules()
+            .iter()
+            .enumerate()
+            .map(|(k, &ty)| ModuleView {
+                ty,
+                axle_x: chain.axle_x(k),
+                latch_angle: state.latch_angle,
+                docked_front: k > 0,
+            })
+            .collect();
+        let wheels = chain
+            .wheels()
+            .iter()
+            .enumerate()
+            .map(|(i, w)| {
+                let speed = state.wheel_speeds.get(i).copied().unwrap_or(0.0);
+                wheel_view(w, w.contact(state.twist, speed, rollers), state, i)
+            })
+            .collect();
+        Self {
+            pose: state.pose,
+            twist: state.twist,
+            modules,
+            wheels,
+            free_rotation: chain.free_rotation_point(),
+        }
+    }
+}
+
+fn wheel_view(w: &Wheel, contact: WheelContact, state: &RobotState<'_>, i: usize) -> WheelView {
+    WheelView {
+        position: w.position,
+        side: w.side,
+        radius: w.radius,
+        roller_axis: w.roller_axis(),
+        phase: state.phases.wheel.get(i).copied().unwrap_or(0.0),
+        roller_phase: state.phases.roller.get(i).copied().unwrap_or(0.0),
+        ground_velocity: contact.ground_velocity,
+        over_limit: state.over_limit.get(i).copied().unwrap_or(false),
+    }
+}
+
+/// Roller spin rates (rad/s) for a chain moving with `twist` at `wheel_speeds`, in the Jacobian's order.
+pub fn roller_rates(
+    chain: &Chain,
+    twist: Twist,
+    wheel_speeds: &[f64],
+    rollers: &Rollers,
+) -> Vec<f64> {
+    chain
+        .wheels()
+        .iter()
+        .zip(wheel_speeds)
+        .map(|(w, &s)| w.contact(twist, s, rollers).roller_rate)
+        .collect()
+}

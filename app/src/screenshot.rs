@@ -1,0 +1,98 @@
+//! `omnimod screenshot`: the scene at a moment of a scenario, rendered off-screen to a PNG.
+
+use std::io::Read as _;
+use std::path::Path;
+
+use omnimod_sim::glam::{DVec2, DVec3};
+use omnimod_sim::{PAPER_SEGMENT_S, Scenario, limits};
+
+use crate::cli::{ScreenshotArgs, Source};
+use crate::scene::offscreen::{Headless, render_image};
+use crate::scene::{Camera, Projection, SceneRenderer, SceneSnapshot, replay};
+
+/// Renders the screenshot `args` asks for; the message says what was written, or what went wrong.
+pub fn run(args: &ScreenshotArgs) -> Result<String, String> {
+    let scenario = match &args.source {
+        Source::Preset(p) => Scenario::preset(*p, PAPER_SEGMENT_S),
+        Source::File(path) => read_scenario(path)?,
+    };
+    let end = scenario.duration();
+    let t = args.t.unwrap_or(end);
+    if t > end + 1e-9 {
+        return Err(format!("--t {t} s is after the routine ends, at {end} s"));
+    }
+    let snapshot = replay::snapshot_at(&scenario, t).map_err(|e| e.to_string())?;
+    let gpu = Headless::new().map_err(|e| e.to_string())?;
+    let mut renderer = SceneRenderer::new(&gpu.device, &gpu.adapter);
+    let aspect = f64::from(args.width) / f64::from(args.height);
+    let camera = framed(&snapshot, args.camera, aspect);
+    let (image, stats) = render_image(
+        &gpu,
+        &mut renderer,
+        &camera,
+        &snapshot,
+        args.width,
+        args.height,
+    )
+    .map_err(|e| e.to_string())?;
+    image
+        .save_with_format(&args.out, image::ImageFormat::Png)
+        .map_err(|e| format!("could not write {}: {e}", args.out.display()))?;
+    Ok(format!(
+        "wrote {} ({} x {}, t = {t} s, {} draw calls, {} instances, {} samples, on {})",
+        args.out.display(),
+        args.width,
+        args.height,
+        stats.draw_calls,
+        stats.instances,
+        renderer.samples(),
+        gpu.adapter_name()
+    ))
+}
+
+fn read_scenario(path: &Path) -> Result<Scenario, String> {
+    let file =
+        std::fs::File::open(path).map_err(|e| format!("could not open {}: {e}", path.display()))?;
+    let mut text = String::new();
+    // One byte past the limit is enough to know the file is too large.
+    file.take(limits::FILE_BYTES as u64 + 1)
+        .read_to_string(&mut text)
+        .map_err(|e| format!("could not read {}: {e}", path.display()))?;
+    Scenario::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// A camera that shows the whole path so far and the robot, in a view `aspect` wide.
+pub fn framed(snapshot: &SceneSnapshot, projection: Projection, aspect: f64) -> Camera {
+    let mut min = DVec2::splat(f64::INFINITY);
+    let mut max = DVec2::splat(f64::NEG_INFINITY);
+    let mut add = |p: DVec2| {
+        min = min.min(p);
+        max = max.max(p);
+    };
+    for trail in &snapshot.trails {
+        for &(_, p) in &trail.points {
+            add(p);
+        }
+    }
+    for robot in &snapshot.robots {
+        let front = robot.modules.first().map_or(0.0, |m| m.axle_x) + 160.0;
+        let rear = robot.modules.last().map_or(0.0, |m| m.axle_x) - 160.0;
+        for corner in [
+            DVec2::new(front, 160.0),
+            DVec2::new(front, -160.0),
+            DVec2::new(rear, 160.0),
+            DVec2::new(rear, -160.0),
+        ] {
+            add(robot.pose.transform_point(corner));
+        }
+    }
+    let mut camera = Camera {
+        projection,
+        ..Camera::default()
+    };
+    if min.is_finite() && max.is_finite() {
+        camera.frame(min, max, aspect);
+    }
+    camera.target = DVec3::new(camera.target.x, camera.target.y, 40.0);
+    camera
+}
