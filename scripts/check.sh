@@ -27,13 +27,18 @@ report() {
 trap report EXIT
 
 # Debian packages: a C toolchain for the build scripts, lavapipe (Vulkan on the CPU) and EGL for headless wgpu, Xvfb and
-# ImageMagick for the desktop window, the X11 client libraries winit loads at run time.
+# ImageMagick for the desktop window, the X11 client libraries winit loads at run time; Chromium and python3 (the
+# page's server) for the browser test.
 APT_PACKAGES=(
     gcc libc6-dev pkg-config
     mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri
     xvfb xauth imagemagick x11-apps x11-utils
     libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0
+    chromium python3
 )
+# Node.js and npm drive Chromium (playwright-core). Debian's only where the machine has no node of its own: a
+# NodeSource nodejs, for one, bundles npm and conflicts with Debian's npm package.
+command -v node >/dev/null && command -v npm >/dev/null || APT_PACKAGES+=(nodejs npm)
 
 stage "install: apt packages"
 missing=()
@@ -99,3 +104,17 @@ done
 
 stage "desktop app under Xvfb"
 bash scripts/desktop-smoke.sh
+
+stage "web build"
+# Its own target dir (target/wasm); installs the wasm-bindgen CLI of Cargo.lock's version if missing.
+bash scripts/web-build.sh
+
+stage "browser test"
+# playwright-core from package-lock.json; Chromium is Debian's. Reinstalled when the lock is newer than the install.
+if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ] ||
+    [ package.json -nt node_modules/.package-lock.json ]; then
+    npm ci --no-audit --no-fund
+fi
+echo "node $(node --version), $(chromium --version 2>/dev/null | head -n 1)"
+# Serves dist/ on 127.0.0.1 itself (a free port) and stops the server when done.
+node scripts/web-e2e.mjs

@@ -1,87 +1,332 @@
-//! The app: the panels around the top view, and what persists between runs.
+//! The app: panels around the 3D scene. Data flows one way: the panels edit the
+//! floor, the drive input and the routine; sim-core steps the model; the scene
+//! draws a snapshot of it.
 
-use omnimod_sim::{Latch, Rollers, Twist};
+use omnimod_sim::{Command, Latch, Motion, Pose, Rollers, Scenario, Twist};
+use serde::{Deserialize, Serialize};
 
-use crate::motion::Motion;
-use crate::robot::{ChainEdit, Drive, End, Robot};
-use crate::saved::Saved;
+use crate::drive::{DriveInput, KeysHeld};
+use crate::files::{FileEvent, Files};
+use crate::player::{Player, Record, Recording};
+use crate::routine_panel::RoutineAction;
+use crate::saved::{Restored, Saved};
 use crate::scene::SceneSnapshot;
 use crate::scene::snapshot::{RobotState, RobotView};
 use crate::scene_view::SceneView;
-use crate::{chain_panel, drive_panel, format, jacobian_panel};
+use crate::settings::Settings;
+use crate::world::{Body, World, WorldEdit};
+use crate::{
+    chain_panel, drive_panel, export, format, jacobian_panel, plots, routine_panel, share,
+};
+
+/// What moves the selected robot: the live drive input, or the routine.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Tab {
+    #[default]
+    Drive,
+    Routine,
+}
+
+/// A line under the menu: what just happened, or what went wrong.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Notice {
+    pub text: String,
+    pub error: bool,
+}
 
 #[derive(Debug)]
 pub struct OmnimodApp {
-    robot: Robot,
-    twist: Twist,
-    /// The module the swap and remove buttons act on.
-    selected: usize,
-    motion: Motion,
+    world: World,
+    /// The selected robot's module the per-module buttons act on.
+    module: usize,
+    input: DriveInput,
+    tab: Tab,
+    player: Player,
+    recording: Recording,
+    /// The time the scene and plots show when the student scrubs back; `None` is now.
+    scrub: Option<f64>,
     view: SceneView,
+    settings: Settings,
+    applied: Option<Settings>,
+    notice: Option<Notice>,
+    files: Files,
+    /// What the file dialog that is open is for.
+    file_purpose: Option<FilePurpose>,
+    /// The text of the "Open link" window, while it is open.
+    link_text: Option<String>,
+    /// A PNG of the view was asked for: crop the screenshot to this rect (points) when it arrives.
+    png_request: Option<egui::Rect>,
+    /// Where the integration puts the screenshot once it has read the pixels.
+    shot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
     frames: u64,
     /// Close the window after this many frames (the CI smoke test).
     frame_limit: Option<u64>,
 }
 
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum FilePurpose {
+    OpenScenario,
+}
+
 impl OmnimodApp {
-    pub fn new(cc: &eframe::CreationContext<'_>, frame_limit: Option<u64>) -> Self {
-        let (robot, twist) = Saved::restore(cc.storage);
+    /// `link` is a shared link's text (the page's URL fragment on the web), loaded if it carries a scenario.
+    pub fn new(
+        cc: &eframe::CreationContext<'_>,
+        frame_limit: Option<u64>,
+        link: Option<&str>,
+    ) -> Self {
+        let mut app = Self::from_restored(Saved::restore(cc.storage), frame_limit);
+        if let Some(link) = link {
+            app.open_link(link);
+        }
+        app
+    }
+
+    pub fn from_restored(r: Restored, frame_limit: Option<u64>) -> Self {
         Self {
-            robot,
-            twist,
-            selected: 0,
-            motion: Motion::default(),
+            world: r.world,
+            module: 0,
+            input: r.input,
+            tab: r.tab,
+            player: Player {
+                routine: r.routine,
+                ..Player::default()
+            },
+            recording: Recording::default(),
+            scrub: None,
             view: SceneView::default(),
+            settings: r.settings,
+            applied: None,
+            notice: None,
+            files: Files::default(),
+            file_purpose: None,
+            link_text: None,
+            png_request: None,
+            shot: std::sync::Arc::default(),
             frames: 0,
             frame_limit,
         }
     }
 
-    fn apply(&mut self, edit: ChainEdit) {
-        if !self.robot.edit(edit) {
-            return;
-        }
-        // Keep the same module selected when the ones in front of it shift.
-        if let ChainEdit::Add(End::Front, _) = edit {
-            self.selected += 1;
-        }
-        self.selected = self
-            .selected
-            .min(self.robot.modules().len().saturating_sub(1));
+    pub fn world(&self) -> &World {
+        &self.world
     }
 
-    fn reset_pose(&mut self) {
-        self.motion.reset();
-        self.view.reset();
+    pub fn notice(&self) -> Option<&Notice> {
+        self.notice.as_ref()
+    }
+
+    fn tell(&mut self, text: impl Into<String>, error: bool) {
+        self.notice = Some(Notice {
+            text: text.into(),
+            error,
+        });
+    }
+
+    fn apply(&mut self, edit: WorldEdit) {
+        match self.world.apply(edit) {
+            Ok(()) => {
+                if let WorldEdit::Chain(crate::robot::ChainEdit::Add(crate::robot::End::Front, _)) =
+                    edit
+                {
+                    self.module += 1;
+                }
+                let n = self.world.selected().robot.modules().len();
+                self.module = self.module.min(n.saturating_sub(1));
+                self.recording.clear();
+                self.scrub = None;
+            }
+            Err(why) => self.tell(why, true),
+        }
+    }
+
+    /// The scenario a link or file carries: the selected robot, where its routine starts, the routine.
+    pub fn scenario(&self) -> Scenario {
+        let body = self.world.selected();
+        let start = if self.player.time > 0.0 {
+            self.player.start
+        } else {
+            body.motion.pose()
+        };
+        let mut config = omnimod_sim::RunConfig::default();
+        config.motor_limit.enforce = self.input.enforce_limit;
+        Scenario {
+            chain: body.robot.chain().clone(),
+            start_pose: start,
+            routine: self.player.routine.clone(),
+            config,
+        }
+    }
+
+    /// Replaces the floor with `scenario`'s robot at its start, ready to play its routine.
+    pub fn load(&mut self, scenario: Scenario) {
+        let robot = crate::robot::Robot::from_chain(scenario.chain);
+        self.world = World::new(robot, scenario.start_pose);
+        self.module = 0;
+        self.input.enforce_limit = scenario.config.motor_limit.enforce;
+        self.player = Player {
+            routine: scenario.routine,
+            start: scenario.start_pose,
+            speed: self.player.speed,
+            ..Player::default()
+        };
+        self.tab = if self.player.routine.is_empty() {
+            Tab::Drive
+        } else {
+            Tab::Routine
+        };
+        self.recording.clear();
+        self.scrub = None;
+    }
+
+    /// Loads a shared link's scenario; a broken link changes nothing and says why.
+    pub fn open_link(&mut self, link: &str) {
+        match share::from_link(link) {
+            Ok(Some(scenario)) => {
+                self.load(scenario);
+                self.tell("Opened the scenario from the link.", false);
+            }
+            Ok(None) => {}
+            Err(e) => self.tell(format!("{e}; nothing was loaded"), true),
+        }
+    }
+
+    pub fn link(&self) -> String {
+        share::fragment(&self.scenario())
+    }
+
+    fn routine_action(&mut self, action: RoutineAction) {
+        match action {
+            RoutineAction::Play => {
+                if self.player.finished() {
+                    self.reset_routine();
+                }
+                if self.player.time <= 0.0 {
+                    self.player.start = self.world.selected().motion.pose();
+                    self.recording.clear();
+                }
+                self.player.playing = true;
+                self.scrub = None;
+            }
+            RoutineAction::Pause => self.player.playing = false,
+            RoutineAction::Step => {
+                if self.player.time <= 0.0 {
+                    self.player.start = self.world.selected().motion.pose();
+                }
+                let pieces = self.player.step();
+                self.play_pieces(&pieces);
+            }
+            RoutineAction::Reset => self.reset_routine(),
+            RoutineAction::LoadPreset(preset) => {
+                self.load(Scenario::preset(preset, omnimod_sim::PAPER_SEGMENT_S));
+                self.tell(
+                    format!("Loaded the paper's routine {}.", preset.name()),
+                    false,
+                );
+            }
+        }
+    }
+
+    fn reset_routine(&mut self) {
+        self.player.playing = false;
+        self.player.time = 0.0;
+        let start = self.player.start;
+        self.world.selected_mut().motion.place(start);
+        self.recording.clear();
+        self.scrub = None;
+    }
+
+    /// Runs routine pieces (start time, length) on the selected robot; returns the last motion.
+    fn play_pieces(&mut self, pieces: &[(f64, f64)]) -> Option<Motion> {
+        let limit = self.input.limit();
+        let mut last = None;
+        for &(t0, dt) in pieces {
+            let Some((_, command)) = self.player.command_at(t0) else {
+                continue;
+            };
+            let command = command.clone();
+            let body = self.world.selected_mut();
+            let motion = match body.robot.command(&command, &limit) {
+                Ok(m) => m,
+                Err(e) => {
+                    self.player.playing = false;
+                    self.tell(format!("the routine stopped at {t0:.2} s: {e}"), true);
+                    return last;
+                }
+            };
+            body.motion
+                .step(body.robot.chain(), motion.twist, &motion.wheel_speeds, dt);
+            let pose = body.motion.pose();
+            self.recording.push(Record {
+                t: t0 + dt,
+                pose,
+                twist: motion.twist,
+                wheel_speeds: motion.wheel_speeds.clone(),
+            });
+            last = Some(motion);
+        }
+        last
+    }
+
+    fn live_step(&mut self, motion: &Motion, dt: f64) {
+        if dt <= 0.0 || !dt.is_finite() {
+            return;
+        }
+        let body = self.world.selected_mut();
+        body.motion
+            .step(body.robot.chain(), motion.twist, &motion.wheel_speeds, dt);
+        let (t, pose) = (body.motion.time(), body.motion.pose());
+        self.recording.push(Record {
+            t,
+            pose,
+            twist: motion.twist,
+            wheel_speeds: motion.wheel_speeds.clone(),
+        });
     }
 
     /// What the scene shows this frame: sim state only, read by the renderer.
-    fn snapshot(&self, drive: Option<&Drive>) -> SceneSnapshot {
-        let chain = self.robot.chain();
+    fn snapshot(&self, motion: Option<&Motion>) -> SceneSnapshot {
         let latch = Latch::default();
-        let (twist, speeds, over) = match drive {
-            Some(d) => (d.achieved, &d.speeds[..], &d.over_limit[..]),
-            None => (Twist::ZERO, &[][..], &[][..]),
-        };
-        let robot = RobotView::new(
-            &RobotState {
-                chain,
-                pose: self.motion.pose(),
-                twist,
-                wheel_speeds: speeds,
-                over_limit: over,
-                phases: self.motion.phases(),
-                // Until docking is modelled, a chain's modules are latched and a lone module's caster is down.
-                latch_angle: if chain.len() > 1 { latch.travel } else { 0.0 },
-            },
-            &Rollers::default(),
-        );
+        let rollers = Rollers::default();
+        let mut robots = Vec::new();
+        let mut trails = Vec::new();
+        for (i, body) in self.world.bodies.iter().enumerate() {
+            let chain = body.robot.chain();
+            let mine = i == self.world.selected;
+            let zeros = vec![0.0; chain.wheel_count()];
+            let (twist, speeds, over) = match (mine, motion) {
+                (true, Some(m)) => (m.twist, &m.wheel_speeds[..], &m.saturation.over_limit[..]),
+                _ => (Twist::ZERO, &zeros[..], &[][..]),
+            };
+            // Scrubbing shows the selected robot where the recording had it.
+            let scrubbed = mine
+                .then(|| self.scrub.and_then(|t| self.recording.at(t)))
+                .flatten();
+            let (pose, twist, speeds) = match scrubbed {
+                Some(r) => (r.pose, r.twist, &r.wheel_speeds[..]),
+                None => (body.motion.pose(), twist, speeds),
+            };
+            robots.push(RobotView::new(
+                &RobotState {
+                    chain,
+                    pose,
+                    twist,
+                    wheel_speeds: speeds,
+                    over_limit: over,
+                    phases: body.motion.phases(),
+                    // Until docking is modelled, a chain's modules are latched and a lone module's caster is down.
+                    latch_angle: if chain.len() > 1 { latch.travel } else { 0.0 },
+                },
+                &rollers,
+            ));
+            trails.extend(body.motion.trail_views(chain));
+        }
         SceneSnapshot {
-            robots: vec![robot],
-            trails: self.motion.trail_views(chain),
-            rollers: Rollers::default(),
+            robots,
+            trails,
+            rollers,
             latch,
-            time: self.motion.time(),
+            time: self.world.selected().motion.time(),
         }
     }
 
@@ -95,26 +340,222 @@ impl OmnimodApp {
             ctx.request_repaint();
         }
     }
+
+    fn menu(&mut self, ui: &mut egui::Ui) {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| {
+                if ui.button("Open scenario…").clicked() {
+                    self.file_purpose = Some(FilePurpose::OpenScenario);
+                    self.files.open("Open a scenario", "json");
+                }
+                if ui.button("Save scenario…").clicked() {
+                    self.files.save(
+                        "omnimod-scenario.json",
+                        self.scenario().to_json().into_bytes(),
+                        "application/json",
+                    );
+                }
+                ui.separator();
+                if ui.button("Export run as CSV…").clicked() {
+                    let csv = export::csv(&self.recording, self.world.selected().robot.wheels());
+                    self.files
+                        .save("omnimod-run.csv", csv.into_bytes(), "text/csv");
+                }
+                if ui.button("Export view as PNG…").clicked() {
+                    self.png_request = Some(self.view.rect());
+                    let slot = std::sync::Arc::clone(&self.shot);
+                    let ctx = ui.ctx().clone();
+                    ui.ctx().request_screenshot(move |image| {
+                        // A poisoned slot means an earlier export panicked; this one is dropped.
+                        if let Ok(mut s) = slot.lock() {
+                            *s = Some(image);
+                        }
+                        ctx.request_repaint();
+                    });
+                }
+                ui.separator();
+                if ui
+                    .button("Copy link")
+                    .on_hover_text("A link that opens this robot and routine")
+                    .clicked()
+                {
+                    let link = crate::platform::page_url(&self.link());
+                    ui.ctx().copy_text(link);
+                    self.tell(
+                        "Link copied: paste it to share this robot and its routine.",
+                        false,
+                    );
+                }
+                if ui.button("Open link…").clicked() {
+                    self.link_text = Some(String::new());
+                }
+            });
+            ui.menu_button("View", |ui| self.settings.menu(ui));
+            if let Some(notice) = &self.notice {
+                let colour = if notice.error {
+                    crate::palette::OVER_LIMIT
+                } else {
+                    ui.visuals().text_color()
+                };
+                ui.colored_label(colour, &notice.text);
+                if ui
+                    .small_button("Dismiss")
+                    .on_hover_text("Dismiss")
+                    .clicked()
+                {
+                    self.notice = None;
+                }
+            }
+        });
+    }
+
+    fn link_window(&mut self, ctx: &egui::Context) {
+        let Some(mut text) = self.link_text.take() else {
+            return;
+        };
+        let mut open = true;
+        let mut go = false;
+        egui::Window::new("Open link")
+            .open(&mut open)
+            .collapsible(false)
+            .show(ctx, |ui| {
+                ui.label("Paste a link someone shared:");
+                ui.add(
+                    egui::TextEdit::singleline(&mut text)
+                        .desired_width(360.0)
+                        .char_limit(omnimod_sim::limits::FILE_BYTES * 2),
+                );
+                go = ui.button("Open").clicked();
+            });
+        if go {
+            match share::from_link(&text) {
+                Ok(Some(_)) => self.open_link(&text),
+                Ok(None) => self.tell("That link carries no scenario; nothing was loaded.", true),
+                Err(e) => self.tell(format!("{e}; nothing was loaded"), true),
+            }
+        } else if open {
+            self.link_text = Some(text);
+        }
+    }
+
+    fn file_events(&mut self, ctx: &egui::Context) {
+        let Some(event) = self.files.show(ctx) else {
+            return;
+        };
+        match event {
+            FileEvent::Opened { name, text } => {
+                if self.file_purpose.take() == Some(FilePurpose::OpenScenario) {
+                    match Scenario::from_json(&text) {
+                        Ok(s) => {
+                            self.load(s);
+                            self.tell(format!("Opened {name}."), false);
+                        }
+                        Err(e) => self.tell(format!("{name}: {e}; nothing was loaded"), true),
+                    }
+                }
+            }
+            FileEvent::Saved { name } => self.tell(format!("Saved {name}."), false),
+            FileEvent::Failed(why) => {
+                self.file_purpose = None;
+                self.tell(why, true);
+            }
+        }
+    }
+
+    fn screenshot_events(&mut self, ctx: &egui::Context) {
+        let Some(rect) = self.png_request else {
+            return;
+        };
+        let Some(image) = self.shot.lock().ok().and_then(|mut s| s.take()) else {
+            return;
+        };
+        self.png_request = None;
+        match export::png(&image, rect, ctx.pixels_per_point()) {
+            Ok(bytes) => self.files.save("omnimod-view.png", bytes, "image/png"),
+            Err(e) => self.tell(e, true),
+        }
+    }
+
+    /// A short JSON summary for the browser test: read-only, it changes nothing in the app.
+    pub fn summary(&self) -> String {
+        let body = self.world.selected();
+        let pose = body.motion.pose();
+        let modules: Vec<&str> = body.robot.modules().iter().map(|m| m.name()).collect();
+        let error = self
+            .notice
+            .as_ref()
+            .filter(|n| n.error)
+            .map(|n| n.text.clone());
+        serde_json::json!({
+            "frame": self.frames,
+            "modules": modules,
+            "robots": self.world.bodies.len(),
+            "rank": body.robot.mobility().rank,
+            "pose": [pose.x, pose.y, pose.theta],
+            "tab": format!("{:?}", self.tab),
+            "link": self.link(),
+            "error": error,
+        })
+        .to_string()
+    }
 }
 
 impl eframe::App for OmnimodApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
-        let mut drive = None;
+        let ctx = ui.ctx().clone();
+        if self.applied != Some(self.settings) {
+            self.settings.apply(&ctx);
+            self.applied = Some(self.settings);
+        }
+        self.file_events(&ctx);
+        self.screenshot_events(&ctx);
+        if self.tab == Tab::Drive {
+            self.input.keys(KeysHeld::read(&ctx));
+        }
+        egui::Panel::top("menu").show(ui, |ui| self.menu(ui));
+
+        let mut drive_motion = None;
+        let mut action = None;
+        let mut edit = None;
         egui::Panel::left("robot")
-            .default_size(340.0)
+            .default_size(360.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical()
                     .id_salt("robot_scroll")
                     .show(ui, |ui| {
                         ui.heading("Robot");
-                        if let Some(edit) = chain_panel::show(ui, &self.robot, &mut self.selected) {
-                            self.apply(edit);
-                        }
+                        edit = chain_panel::show(ui, &self.world, &mut self.module);
                         ui.separator();
-                        ui.heading("Drive");
-                        drive = drive_panel::show(ui, &self.robot, &mut self.twist);
+                        ui.horizontal(|ui| {
+                            ui.selectable_value(
+                                &mut self.tab,
+                                Tab::Drive,
+                                egui::RichText::new("Drive").heading(),
+                            );
+                            ui.selectable_value(
+                                &mut self.tab,
+                                Tab::Routine,
+                                egui::RichText::new("Routine").heading(),
+                            );
+                        });
+                        let robot = &self.world.selected().robot;
+                        match self.tab {
+                            Tab::Drive => {
+                                drive_motion = drive_panel::show(ui, robot, &mut self.input)
+                            }
+                            Tab::Routine => {
+                                let wheels = robot.wheels().len();
+                                action = routine_panel::show(ui, &mut self.player, wheels);
+                            }
+                        }
                     });
             });
+        if let Some(edit) = edit {
+            self.apply(edit);
+        }
+        if let Some(action) = action {
+            self.routine_action(action);
+        }
         egui::Panel::right("jacobian")
             .default_size(360.0)
             .show(ui, |ui| {
@@ -122,22 +563,57 @@ impl eframe::App for OmnimodApp {
                 egui::ScrollArea::vertical()
                     .id_salt("jacobian_scroll")
                     .show(ui, |ui| {
-                        jacobian_panel::show(ui, &self.robot);
+                        jacobian_panel::show(ui, &self.world.selected().robot);
                     });
             });
 
-        let achieved = drive.as_ref().map_or(Twist::ZERO, |d| d.achieved);
         let dt = f64::from(ui.input(|i| i.stable_dt));
-        let speeds = drive.as_ref().map_or(&[][..], |d| &d.speeds[..]);
-        self.motion.step(self.robot.chain(), achieved, speeds, dt);
-        let snapshot = self.snapshot(drive.as_ref());
+        let motion = match self.tab {
+            Tab::Drive => {
+                if self.player.playing {
+                    self.player.playing = false;
+                }
+                if let Some(m) = &drive_motion {
+                    let m = m.clone();
+                    self.live_step(&m, dt);
+                }
+                drive_motion
+            }
+            Tab::Routine => {
+                let pieces = self.player.advance(dt);
+                let played = self.play_pieces(&pieces);
+                played.or_else(|| self.routine_motion_now())
+            }
+        };
+        if motion.as_ref().is_some_and(|m| m.twist != Twist::ZERO) {
+            self.scrub = None;
+        }
 
+        egui::Panel::bottom("plots")
+            .resizable(true)
+            .default_size(200.0)
+            .show(ui, |ui| {
+                self.scrubber(ui);
+                plots::show(
+                    ui,
+                    &self.recording,
+                    self.scrub.unwrap_or_else(|| self.recording.end()),
+                );
+            });
+
+        let snapshot = self.snapshot(motion.as_ref());
         egui::CentralPanel::default().show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
-                if ui.button("Reset pose").clicked() {
-                    self.reset_pose();
+                if ui
+                    .button("Reset pose")
+                    .on_hover_text("Put the robot back at the origin")
+                    .clicked()
+                {
+                    self.world.selected_mut().motion.place(Pose::ORIGIN);
+                    self.recording.clear();
+                    self.view.reset();
                 }
-                let pose = self.motion.pose();
+                let pose = self.world.selected().motion.pose();
                 let heading = (pose.theta.to_degrees() + 180.0).rem_euclid(360.0) - 180.0;
                 ui.label(format!(
                     "R at x = {} mm, y = {} mm, heading {}°",
@@ -148,17 +624,71 @@ impl eframe::App for OmnimodApp {
                 ui.separator();
                 self.view.toolbar(ui);
             });
-            let robot = self.motion.pose().position();
+            let robot = self.world.selected().motion.pose().position();
             self.view.show(ui, frame, &snapshot, robot);
         });
+        self.link_window(&ctx);
 
-        if achieved != Twist::ZERO {
-            ui.ctx().request_repaint();
+        let moving = motion.as_ref().is_some_and(|m| m.twist != Twist::ZERO) || self.player.playing;
+        if moving {
+            ctx.request_repaint();
         }
-        self.count_frame(ui.ctx());
+        #[cfg(target_arch = "wasm32")]
+        crate::web::publish(&self.summary());
+        self.count_frame(&ctx);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        Saved::store(storage, &self.robot, self.twist);
+        Saved::capture(
+            &self.world,
+            &self.player.routine,
+            &self.input,
+            self.settings,
+            self.tab,
+        )
+        .store(storage);
+    }
+}
+
+impl OmnimodApp {
+    /// The routine's motion at the current time, for the arrows while paused.
+    fn routine_motion_now(&self) -> Option<Motion> {
+        let (_, command) = self.player.command_at(self.player.time)?;
+        let command: Command = command.clone();
+        self.world
+            .selected()
+            .robot
+            .command(&command, &self.input.limit())
+            .ok()
+    }
+
+    fn scrubber(&mut self, ui: &mut egui::Ui) {
+        let end = self.recording.end();
+        ui.horizontal(|ui| {
+            ui.label("Recorded run:");
+            let mut t = self.scrub.unwrap_or(end);
+            let slider = ui.add_enabled(
+                end > 0.0,
+                egui::Slider::new(&mut t, 0.0..=end.max(1e-3))
+                    .suffix(" s")
+                    .fixed_decimals(2),
+            );
+            // Only the student's hand scrubs: the slider also reports a change when the run grows.
+            let touched = slider.dragged() || slider.clicked() || slider.has_focus();
+            if slider.changed() && touched {
+                self.scrub = Some(t);
+                self.player.playing = false;
+            }
+            if self.scrub.is_some() && ui.button("Back to now").clicked() {
+                self.scrub = None;
+            }
+        });
+    }
+}
+
+/// The robot bodies, for the UI tests.
+impl OmnimodApp {
+    pub fn bodies(&self) -> &[Body] {
+        &self.world.bodies
     }
 }

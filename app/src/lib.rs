@@ -7,15 +7,26 @@
 
 pub mod app;
 mod chain_panel;
+pub mod drive;
 mod drive_panel;
+mod export;
+pub mod files;
 mod format;
 mod jacobian_panel;
-mod motion;
+mod joystick;
+pub mod motion;
 mod palette;
-mod robot;
-mod saved;
+mod platform;
+pub mod player;
+mod plots;
+pub mod robot;
+mod routine_panel;
+pub mod saved;
 pub mod scene;
 mod scene_view;
+pub mod settings;
+pub mod share;
+pub mod world;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

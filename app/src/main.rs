@@ -54,7 +54,7 @@ fn run_native(frames: Option<u64>) -> std::process::ExitCode {
     let started = eframe::run_native(
         "Omnimod",
         options,
-        Box::new(move |cc| Ok(Box::new(app::OmnimodApp::new(cc, frames)))),
+        Box::new(move |cc| Ok(Box::new(app::OmnimodApp::new(cc, frames, None)))),
     );
     match started {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -87,8 +87,12 @@ impl Motion {
         }
     }
 
-    pub fn reset(&mut self) {
-        *self = Self::default();
+    /// Starts afresh at `pose`: no trails, wheels at rest.
+    pub fn place(&mut self, pose: Pose) {
+        *self = Self {
+            pose,
+            ..Self::default()
+        };
     }
 }
 

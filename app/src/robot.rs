@@ -4,8 +4,8 @@
 //! changes; every frame merely evaluates it for the current twist.
 
 use omnimod_sim::{
-    Chain, Geometry, Kinematics, MAX_MODULES, Mobility, ModelError, ModuleType, MotorLimit, Side,
-    Twist, Wheel,
+    Chain, Command, Geometry, Kinematics, MAX_MODULES, Mobility, ModelError, ModuleType, Motion,
+    MotorLimit, Side, Twist, Wheel,
 };
 
 /// The prototype's 30 rpm gear motors. Not enforced: the app shows what the
@@ -27,6 +27,8 @@ pub enum ChainEdit {
     Add(End, ModuleType),
     Remove(usize),
     Swap(usize),
+    /// Move module `k` one place towards the front.
+    MoveForward(usize),
 }
 
 /// What the wheels do for one commanded twist.
@@ -56,7 +58,7 @@ impl Robot {
         Self::from_chain(Chain::paper(2))
     }
 
-    fn from_chain(chain: Chain) -> Self {
+    pub fn from_chain(chain: Chain) -> Self {
         let wheels = chain.wheels();
         let kin = Kinematics::new(chain);
         let mobility = kin.mobility();
@@ -93,9 +95,10 @@ impl Robot {
         let Some(modules) = edited(self.modules(), edit) else {
             return false;
         };
-        match Self::new(modules) {
-            Ok(robot) => {
-                *self = robot;
+        // An edit keeps the chain's geometry (a loaded scenario may have its own r, w, p).
+        match Chain::new(modules, self.chain().geometry()) {
+            Ok(chain) => {
+                *self = Self::from_chain(chain);
                 true
             }
             Err(err) => {
@@ -103,6 +106,11 @@ impl Robot {
                 false
             }
         }
+    }
+
+    /// What `command` makes this chain do under `limit`: wheel speeds, the fitted twist, the residual.
+    pub fn command(&self, command: &Command, limit: &MotorLimit) -> Result<Motion, ModelError> {
+        self.kin.motion(command, limit)
     }
 
     pub fn drive(&self, twist: Twist) -> Result<Drive, ModelError> {
@@ -135,6 +143,12 @@ pub fn edited(modules: &[ModuleType], edit: ChainEdit) -> Option<Vec<ModuleType>
         ChainEdit::Swap(k) => {
             let module = out.get_mut(k)?;
             *module = module.mirrored();
+        }
+        ChainEdit::MoveForward(k) => {
+            if k == 0 || k >= out.len() {
+                return None;
+            }
+            out.swap(k - 1, k);
         }
     }
     Some(out)
@@ -169,6 +183,8 @@ mod tests {
         );
         assert_eq!(edited(&chain, ChainEdit::Remove(0)), Some(vec![II]));
         assert_eq!(edited(&chain, ChainEdit::Swap(1)), Some(vec![I, I]));
+        assert_eq!(edited(&chain, ChainEdit::MoveForward(1)), Some(vec![II, I]));
+        assert_eq!(edited(&chain, ChainEdit::MoveForward(0)), None);
     }
 
     #[test]

@@ -14,6 +14,8 @@ use crate::scene::{Camera, Projection, SceneRenderer, SceneSnapshot};
 pub struct SceneView {
     pub camera: Camera,
     gpu: Option<Gpu>,
+    /// Where the scene was drawn last frame (points), for cropping a PNG of it.
+    rect: Option<Rect>,
 }
 
 #[derive(Debug)]
@@ -54,6 +56,10 @@ struct Target {
 }
 
 impl SceneView {
+    pub fn rect(&self) -> Rect {
+        self.rect.unwrap_or(Rect::NOTHING)
+    }
+
     pub fn reset(&mut self) {
         self.camera = Camera {
             projection: self.camera.projection,
@@ -93,6 +99,7 @@ impl SceneView {
         robot: DVec2,
     ) {
         let (rect, response) = ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
+        self.rect = Some(rect);
         self.handle_input(ui, &response, rect);
         if self.camera.follow {
             self.camera.look_at(robot);

@@ -15,11 +15,13 @@ pub fn start() {
             log::error!("omnimod: this page has no <canvas id=\"{CANVAS_ID}\">");
             return;
         };
+        // A shared link carries its scenario in the fragment; read it once, as data.
+        let link = web_sys::window().and_then(|w| w.location().hash().ok());
         let started = eframe::WebRunner::new()
             .start(
                 canvas,
                 eframe::WebOptions::default(),
-                Box::new(|cc| Ok(Box::new(OmnimodApp::new(cc, None)))),
+                Box::new(move |cc| Ok(Box::new(OmnimodApp::new(cc, None, link.as_deref())))),
             )
             .await;
         if let Err(err) = started {
@@ -31,4 +33,23 @@ pub fn start() {
 fn find_canvas() -> Option<web_sys::HtmlCanvasElement> {
     let document = web_sys::window()?.document()?;
     document.get_element_by_id(CANVAS_ID)?.dyn_into().ok()
+}
+
+/// Writes the app's read-only summary into the canvas's `data-state` attribute, for the
+/// browser test. Nothing reads it back into the app.
+pub fn publish(summary: &str) {
+    if let Some(canvas) = find_canvas() {
+        // A page that removed the attribute's element simply has no summary.
+        canvas.set_attribute("data-state", summary).ok();
+    }
+}
+
+/// The page's address without its fragment.
+pub fn page_address() -> Option<String> {
+    let location = web_sys::window()?.location();
+    Some(format!(
+        "{}{}",
+        location.origin().ok()?,
+        location.pathname().ok()?
+    ))
 }

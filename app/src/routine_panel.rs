@@ -1,0 +1,202 @@
+//! The "Routine" section: a table of segments (a twist or wheel speeds, held for
+//! a duration), the paper's four routines as presets, and the playback controls.
+
+use egui::{Button, DragValue, Slider, Ui};
+use omnimod_sim::{Command, Preset, Segment, Twist, limits};
+
+use crate::drive::WHEEL_RANGE;
+use crate::player::{Player, SPEED_RANGE};
+use crate::saved::{OMEGA_RANGE, SPEED_RANGE as TWIST_RANGE};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RoutineAction {
+    Play,
+    Pause,
+    Step,
+    /// Back to the routine's start: pose, clock and recording.
+    Reset,
+    LoadPreset(Preset),
+}
+
+/// Shows the routine of a chain with `wheels` wheels; edits go straight into `player.routine`.
+pub fn show(ui: &mut Ui, player: &mut Player, wheels: usize) -> Option<RoutineAction> {
+    let mut action = None;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("The paper's routines:");
+        for preset in Preset::ALL {
+            let button = ui.button(preset.name()).on_hover_text(format!(
+                "{} module{}, four segments of 5 s (section IV of the paper)",
+                preset.modules(),
+                if preset.modules() == 1 { "" } else { "s" }
+            ));
+            if button.clicked() {
+                action = Some(RoutineAction::LoadPreset(preset));
+            }
+        }
+    });
+    ui.add_space(4.0);
+    controls(ui, player, &mut action);
+    ui.add_space(4.0);
+    segments(ui, player, wheels);
+    action
+}
+
+fn controls(ui: &mut Ui, player: &mut Player, action: &mut Option<RoutineAction>) {
+    ui.horizontal_wrapped(|ui| {
+        let empty = player.routine.is_empty();
+        if player.playing {
+            if ui
+                .add(Button::new("Pause").min_size(egui::vec2(72.0, 0.0)))
+                .clicked()
+            {
+                *action = Some(RoutineAction::Pause);
+            }
+        } else {
+            let play = ui
+                .add_enabled(!empty, Button::new("Play").min_size(egui::vec2(72.0, 0.0)))
+                .on_disabled_hover_text("Add a segment first");
+            if play.clicked() {
+                *action = Some(RoutineAction::Play);
+            }
+        }
+        if ui
+            .add_enabled(!empty, Button::new("Step"))
+            .on_hover_text("0.1 s of the routine")
+            .clicked()
+        {
+            *action = Some(RoutineAction::Step);
+        }
+        if ui
+            .button("Reset")
+            .on_hover_text("Back to the start of the routine")
+            .clicked()
+        {
+            *action = Some(RoutineAction::Reset);
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.label("Speed");
+        ui.add(
+            Slider::new(&mut player.speed, SPEED_RANGE)
+                .logarithmic(true)
+                .suffix("×")
+                .fixed_decimals(1),
+        );
+    });
+    ui.label(format!(
+        "t = {:.2} s of {:.2} s{}",
+        player.time,
+        player.duration(),
+        match player.command_at(player.time) {
+            Some((i, _)) => format!(", segment {}", i + 1),
+            None if player.finished() && !player.routine.is_empty() => ", finished".to_owned(),
+            None => String::new(),
+        }
+    ));
+}
+
+fn segments(ui: &mut Ui, player: &mut Player, wheels: usize) {
+    ui.strong("Segments");
+    let mut remove = None;
+    let mut move_up = None;
+    let current = player.command_at(player.time).map(|(i, _)| i);
+    egui::ScrollArea::vertical()
+        .id_salt("segments_scroll")
+        .max_height(320.0)
+        .show(ui, |ui| {
+            for (i, segment) in player.routine.iter_mut().enumerate() {
+                ui.push_id(i, |ui| {
+                    let frame = egui::Frame::group(ui.style());
+                    let frame = if current == Some(i) && player.playing {
+                        frame.stroke(egui::Stroke::new(2.0, ui.visuals().selection.bg_fill))
+                    } else {
+                        frame
+                    };
+                    frame.show(ui, |ui| {
+                        segment_row(ui, i, segment, wheels);
+                        ui.horizontal(|ui| {
+                            if ui.add_enabled(i > 0, Button::new("Move up")).clicked() {
+                                move_up = Some(i);
+                            }
+                            if ui.button("Remove").clicked() {
+                                remove = Some(i);
+                            }
+                        });
+                    });
+                });
+            }
+        });
+    if let Some(i) = move_up {
+        player.routine.swap(i - 1, i);
+    }
+    if let Some(i) = remove {
+        player.routine.remove(i);
+    }
+    let room = player.routine.len() < limits::SEGMENTS;
+    ui.horizontal(|ui| {
+        if ui
+            .add_enabled(room, Button::new("+ Twist segment"))
+            .clicked()
+        {
+            player.routine.push(Segment {
+                command: Command::Twist(Twist::new(100.0, 0.0, 0.0)),
+                duration: 2.0,
+            });
+        }
+        if ui
+            .add_enabled(room, Button::new("+ Wheels segment"))
+            .clicked()
+        {
+            player.routine.push(Segment {
+                command: Command::Wheels(vec![1.0; wheels]),
+                duration: 2.0,
+            });
+        }
+    });
+}
+
+fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize) {
+    ui.horizontal(|ui| {
+        ui.strong(format!("{}.", i + 1));
+        let mut is_twist = matches!(segment.command, Command::Twist(_));
+        let before = is_twist;
+        ui.selectable_value(&mut is_twist, true, "Twist");
+        ui.selectable_value(&mut is_twist, false, "Wheels");
+        if is_twist != before {
+            segment.command = if is_twist {
+                Command::Twist(Twist::ZERO)
+            } else {
+                Command::Wheels(vec![0.0; wheels])
+            };
+        }
+        ui.label("for");
+        ui.add(
+            DragValue::new(&mut segment.duration)
+                .range(0.1..=limits::SEGMENT_S)
+                .speed(0.1)
+                .suffix(" s"),
+        );
+    });
+    match &mut segment.command {
+        Command::Twist(t) => {
+            ui.horizontal_wrapped(|ui| {
+                ui.label("vx");
+                ui.add(DragValue::new(&mut t.vx).range(TWIST_RANGE).speed(1.0));
+                ui.label("vy");
+                ui.add(DragValue::new(&mut t.vy).range(TWIST_RANGE).speed(1.0));
+                ui.label("ω");
+                ui.add(DragValue::new(&mut t.omega).range(OMEGA_RANGE).speed(0.01));
+            });
+        }
+        Command::Wheels(w) => {
+            // A chain edited since the segment was made: give it one speed per wheel.
+            w.resize(wheels, 0.0);
+            ui.horizontal_wrapped(|ui| {
+                for (k, speed) in w.iter_mut().enumerate() {
+                    ui.label(format!("{}:", k + 1));
+                    ui.add(DragValue::new(speed).range(WHEEL_RANGE).speed(0.05));
+                }
+            });
+        }
+    }
+}

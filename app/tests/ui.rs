@@ -1,0 +1,110 @@
+//! The app as a student uses it, driven through `egui_kittest` on the wgpu renderer:
+//! building a chain of two, switching between twist, wheel and routine modes, and
+//! the Jacobian panel following the chain.
+#![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
+
+use egui_kittest::kittest::Queryable as _;
+use egui_kittest::{Harness, SnapshotOptions};
+use omnimod::app::OmnimodApp;
+use omnimod::robot::Robot;
+use omnimod::saved::Restored;
+use omnimod::world::World;
+use omnimod_sim::{ModuleType, Pose};
+
+fn harness(modules: Vec<ModuleType>) -> Harness<'static, OmnimodApp> {
+    let robot = Robot::new(modules).expect("a chain");
+    let restored = Restored {
+        world: World::new(robot, Pose::ORIGIN),
+        ..Restored::default()
+    };
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .wgpu()
+        .build_eframe(move |_cc| OmnimodApp::from_restored(restored, None));
+    harness.run_steps(3);
+    harness
+}
+
+#[test]
+fn adding_a_second_module_makes_the_chain_holonomic() {
+    let mut h = harness(vec![ModuleType::I]);
+    assert!(
+        h.query_by_label("rank J = 2").is_some(),
+        "a lone module has rank 2"
+    );
+    assert!(
+        h.query_by_label_contains("a lone module cannot strafe")
+            .is_some()
+    );
+    h.get_by_label("Add II at rear").click();
+    h.run_steps(3);
+    assert!(
+        h.query_by_label("rank J = 3").is_some(),
+        "I + II has rank 3"
+    );
+    assert!(
+        h.query_by_label_contains("holonomic: this chain can move in any direction")
+            .is_some()
+    );
+    assert_eq!(
+        h.state().world().selected().robot.modules(),
+        [ModuleType::I, ModuleType::II]
+    );
+    h.snapshot_options(
+        "ui_chain_of_two",
+        &SnapshotOptions::new()
+            .threshold(1.5)
+            .max_failed_pixels(3000),
+    );
+}
+
+#[test]
+fn switching_between_twist_wheels_and_routine() {
+    let mut h = harness(vec![ModuleType::I, ModuleType::II]);
+    assert!(
+        h.query_by_label("Body twist in the robot frame (x forward, y left):")
+            .is_some()
+    );
+    h.get_by_label("Wheels").click();
+    h.run_steps(3);
+    assert!(
+        h.query_by_label_contains("Wheel speeds (rad/s; positive drives")
+            .is_some()
+    );
+    assert!(
+        h.query_by_label_contains("The body's twist (least-squares fit")
+            .is_some()
+    );
+    h.get_by_label("Routine").click();
+    h.run_steps(3);
+    assert!(h.query_by_label("Play").is_some());
+    h.get_by_label("paper-4").click();
+    h.run_steps(3);
+    assert_eq!(h.state().world().selected().robot.modules().len(), 4);
+    assert!(h.query_by_label_contains("t = 0.00 s of 20.00 s").is_some());
+    h.snapshot_options(
+        "ui_routine_paper_4",
+        &SnapshotOptions::new()
+            .threshold(1.5)
+            .max_failed_pixels(3000),
+    );
+}
+
+#[test]
+fn a_lone_module_can_be_put_on_the_floor_and_docked() {
+    let mut h = harness(vec![ModuleType::I]);
+    h.get_by_label("Lone II").click();
+    h.run_steps(3);
+    assert_eq!(h.state().bodies().len(), 2);
+    h.get_by_label("in front of robot 1").click();
+    h.run_steps(3);
+    assert_eq!(h.state().bodies().len(), 1);
+    assert_eq!(
+        h.state().world().selected().robot.modules(),
+        [ModuleType::II, ModuleType::I]
+    );
+    assert!(
+        h.query_by_label_contains("cannot rotate on the spot")
+            .is_some()
+    );
+}
