@@ -195,6 +195,12 @@ impl OmnimodApp {
         share::fragment(&self.scenario())
     }
 
+    /// Starts the routine, as the Play button does.
+    pub fn play(&mut self) {
+        self.tab = Tab::Routine;
+        self.routine_action(RoutineAction::Play);
+    }
+
     fn routine_action(&mut self, action: RoutineAction) {
         match action {
             RoutineAction::Play => {
@@ -541,7 +547,7 @@ impl eframe::App for OmnimodApp {
                         let robot = &self.world.selected().robot;
                         match self.tab {
                             Tab::Drive => {
-                                drive_motion = drive_panel::show(ui, robot, &mut self.input)
+                                drive_motion = drive_panel::show(ui, robot, &mut self.input);
                             }
                             Tab::Routine => {
                                 let wheels = robot.wheels().len();

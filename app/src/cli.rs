@@ -12,10 +12,22 @@ pub enum Cli {
     /// Open the window; with `Some(n)` close it again after `n` frames (for CI).
     Run {
         frames: Option<u64>,
+        /// A scenario to open instead of the saved state.
+        open: Option<Opening>,
+        /// Start playing the routine at once.
+        play: bool,
     },
     /// Render the scene at a moment to a PNG, with no window.
     Screenshot(ScreenshotArgs),
     Help,
+}
+
+/// What the window opens with.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Opening {
+    Source(Source),
+    /// A shared link (or its fragment).
+    Link(String),
 }
 
 /// Where a screenshot's scenario comes from.
@@ -39,10 +51,14 @@ pub struct ScreenshotArgs {
 pub const USAGE: &str = "\
 omnimod: a sandbox for the kinematics of modular omnidirectional robots
 
-usage: omnimod [--frames N]
+usage: omnimod [--preset NAME | --scenario FILE | --link LINK] [--play] [--frames N]
        omnimod screenshot --out FILE.png [--preset NAME | --scenario FILE]
                           [--t SECONDS] [--size WxH] [--camera orbit|top]
 
+  --preset NAME    open one of the paper's routines (paper-1 ... paper-4)
+  --scenario FILE  open a scenario file instead of the last session
+  --link LINK      open a shared link (or its #scenario=... part)
+  --play           start playing the routine at once
   --frames N       render N frames, then close the window (a smoke test for CI)
   -h, --help       print this help
 
@@ -65,6 +81,8 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
         return parse_screenshot(&args[1..]);
     }
     let mut frames = None;
+    let mut open = None;
+    let mut play = false;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let (flag, inline) = match arg.split_once('=') {
@@ -73,6 +91,7 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
         };
         match flag {
             "-h" | "--help" if inline.is_none() => return Ok(Cli::Help),
+            "--play" if inline.is_none() => play = true,
             "--frames" => {
                 if frames.is_some() {
                     return Err("--frames is given twice".to_owned());
@@ -82,6 +101,19 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
                     .ok_or("--frames needs a number of frames")?;
                 frames = Some(parse_frames(value)?);
             }
+            "--preset" | "--scenario" | "--link" => {
+                if open.is_some() {
+                    return Err("give one of --preset, --scenario and --link, once".to_owned());
+                }
+                let value = inline
+                    .or_else(|| it.next().map(String::as_str))
+                    .ok_or_else(|| format!("{flag} needs a value"))?;
+                open = Some(match flag {
+                    "--preset" => Opening::Source(Source::Preset(parse_preset(value)?)),
+                    "--scenario" => Opening::Source(Source::File(PathBuf::from(value))),
+                    _ => Opening::Link(value.to_owned()),
+                });
+            }
             _ => {
                 return Err(format!(
                     "unknown argument '{}'; try `omnimod --help`",
@@ -90,7 +122,16 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
             }
         }
     }
-    Ok(Cli::Run { frames })
+    Ok(Cli::Run { frames, open, play })
+}
+
+fn parse_preset(value: &str) -> Result<Preset, String> {
+    Preset::parse(value).ok_or_else(|| {
+        format!(
+            "--preset must be paper-1, paper-2, paper-3 or paper-4, got '{}'",
+            shorten(value)
+        )
+    })
 }
 
 fn parse_screenshot(args: &[String]) -> Result<Cli, String> {
@@ -132,12 +173,7 @@ fn parse_screenshot(args: &[String]) -> Result<Cli, String> {
                     return Err("give one of --preset and --scenario, once".to_owned());
                 }
                 source = Some(if flag == "--preset" {
-                    Source::Preset(Preset::parse(value).ok_or_else(|| {
-                        format!(
-                            "--preset must be paper-1, paper-2, paper-3 or paper-4, got '{}'",
-                            shorten(value)
-                        )
-                    })?)
+                    Source::Preset(parse_preset(value)?)
                 } else {
                     Source::File(PathBuf::from(value))
                 });
@@ -236,14 +272,41 @@ mod tests {
 
     #[test]
     fn no_arguments_opens_the_window() {
-        assert_eq!(parse(&[]), Ok(Cli::Run { frames: None }));
+        assert_eq!(
+            parse(&[]),
+            Ok(Cli::Run {
+                frames: None,
+                open: None,
+                play: false
+            })
+        );
     }
 
     #[test]
     fn frames_in_both_spellings() {
-        let want = Ok(Cli::Run { frames: Some(200) });
+        let want = Ok(Cli::Run {
+            frames: Some(200),
+            open: None,
+            play: false,
+        });
         assert_eq!(parse(&args(&["--frames", "200"])), want);
         assert_eq!(parse(&args(&["--frames=200"])), want);
+    }
+
+    #[test]
+    fn the_window_can_open_a_preset_a_file_or_a_link_and_play() {
+        let Ok(Cli::Run { open, play, .. }) = parse(&args(&["--preset", "paper-3", "--play"]))
+        else {
+            unreachable!("a preset was refused");
+        };
+        assert_eq!(open, Some(Opening::Source(Source::Preset(Preset::Paper3))));
+        assert!(play);
+        let Ok(Cli::Run { open, .. }) = parse(&args(&["--link=#scenario=abc"])) else {
+            unreachable!("a link was refused");
+        };
+        assert_eq!(open, Some(Opening::Link("#scenario=abc".to_owned())));
+        assert!(parse(&args(&["--preset", "paper-1", "--scenario", "x.json"])).is_err());
+        assert!(parse(&args(&["--play=yes"])).is_err());
     }
 
     #[test]

@@ -24,7 +24,31 @@ fn main() -> std::process::ExitCode {
             Ok(()) => ExitCode::SUCCESS,
             Err(_) => ExitCode::FAILURE,
         },
-        Ok(cli::Cli::Run { frames }) => run_native(frames),
+        Ok(cli::Cli::Run { frames, open, play }) => {
+            // A file or link that cannot be read is refused here, before a window opens.
+            let scenario = match open {
+                Some(cli::Opening::Source(source)) => match screenshot::load(&source) {
+                    Ok(s) => Some(s),
+                    Err(message) => {
+                        eprintln!("omnimod: {message}");
+                        return ExitCode::from(2);
+                    }
+                },
+                Some(cli::Opening::Link(link)) => match omnimod::share::from_link(&link) {
+                    Ok(Some(s)) => Some(s),
+                    Ok(None) => {
+                        eprintln!("omnimod: the link carries no scenario");
+                        return ExitCode::from(2);
+                    }
+                    Err(e) => {
+                        eprintln!("omnimod: {e}");
+                        return ExitCode::from(2);
+                    }
+                },
+                None => None,
+            };
+            run_native(frames, scenario, play)
+        }
         Ok(cli::Cli::Screenshot(args)) => match screenshot::run(&args) {
             Ok(report) => {
                 eprintln!("omnimod: {report}");
@@ -43,7 +67,11 @@ fn main() -> std::process::ExitCode {
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-fn run_native(frames: Option<u64>) -> std::process::ExitCode {
+fn run_native(
+    frames: Option<u64>,
+    scenario: Option<omnimod_sim::Scenario>,
+    play: bool,
+) -> std::process::ExitCode {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Omnimod")
@@ -54,7 +82,16 @@ fn run_native(frames: Option<u64>) -> std::process::ExitCode {
     let started = eframe::run_native(
         "Omnimod",
         options,
-        Box::new(move |cc| Ok(Box::new(app::OmnimodApp::new(cc, frames, None)))),
+        Box::new(move |cc| {
+            let mut app = app::OmnimodApp::new(cc, frames, None);
+            if let Some(s) = scenario {
+                app.load(s);
+            }
+            if play {
+                app.play();
+            }
+            Ok(Box::new(app))
+        }),
     );
     match started {
         Ok(()) => std::process::ExitCode::SUCCESS,

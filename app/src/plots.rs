@@ -6,6 +6,8 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
 use crate::player::Recording;
 
+const PLOT_HEIGHT: f32 = 150.0;
+
 /// Shows both plots side by side; `cursor` is the time the scene shows (s).
 pub fn show(ui: &mut Ui, recording: &Recording, cursor: f64) {
     ui.columns(2, |cols| {
@@ -16,7 +18,9 @@ pub fn show(ui: &mut Ui, recording: &Recording, cursor: f64) {
 
 fn pose(ui: &mut Ui, recording: &Recording, cursor: f64) {
     let records = recording.records();
-    let height = (ui.available_height() - 24.0).max(80.0);
+    // A fixed height: the bottom panel sizes itself to its contents, so a plot that
+    // filled the available height would grow it every frame.
+    let height = PLOT_HEIGHT;
     ui.label("Pose of R (x, y in mm; θ in degrees ×10 to share the axis):");
     Plot::new("pose_plot")
         .height(height)
@@ -39,7 +43,9 @@ fn pose(ui: &mut Ui, recording: &Recording, cursor: f64) {
 
 fn wheels(ui: &mut Ui, recording: &Recording, cursor: f64) {
     let records = recording.records();
-    let height = (ui.available_height() - 24.0).max(80.0);
+    // A fixed height: the bottom panel sizes itself to its contents, so a plot that
+    // filled the available height would grow it every frame.
+    let height = PLOT_HEIGHT;
     ui.label("Wheel speeds (rad/s):");
     let wheels = records.last().map_or(0, |r| r.wheel_speeds.len());
     Plot::new("wheel_plot")

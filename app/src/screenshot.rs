@@ -12,10 +12,7 @@ use crate::scene::{Camera, Projection, SceneRenderer, SceneSnapshot, replay};
 
 /// Renders the screenshot `args` asks for; the message says what was written, or what went wrong.
 pub fn run(args: &ScreenshotArgs) -> Result<String, String> {
-    let scenario = match &args.source {
-        Source::Preset(p) => Scenario::preset(*p, PAPER_SEGMENT_S),
-        Source::File(path) => read_scenario(path)?,
-    };
+    let scenario = load(&args.source)?;
     let end = scenario.duration();
     let t = args.t.unwrap_or(end);
     if t > end + 1e-9 {
@@ -50,7 +47,15 @@ pub fn run(args: &ScreenshotArgs) -> Result<String, String> {
     ))
 }
 
-fn read_scenario(path: &Path) -> Result<Scenario, String> {
+/// The scenario a preset names or a file holds.
+pub fn load(source: &Source) -> Result<Scenario, String> {
+    match source {
+        Source::Preset(p) => Ok(Scenario::preset(*p, PAPER_SEGMENT_S)),
+        Source::File(path) => read_scenario(path),
+    }
+}
+
+pub fn read_scenario(path: &Path) -> Result<Scenario, String> {
     let file =
         std::fs::File::open(path).map_err(|e| format!("could not open {}: {e}", path.display()))?;
     let mut text = String::new();

@@ -108,3 +108,90 @@ fn a_lone_module_can_be_put_on_the_floor_and_docked() {
             .is_some()
     );
 }
+
+#[test]
+fn a_routine_plays_pauses_steps_and_resets() {
+    let mut h = harness(vec![ModuleType::I, ModuleType::II]);
+    h.get_by_label("Routine").click();
+    h.run_steps(2);
+    h.get_by_label("paper-2").click();
+    h.run_steps(2);
+    h.get_by_label("Play").click();
+    h.run_steps(30);
+    let moved = h.state().world().selected().motion.pose();
+    assert!(
+        moved.position().length() > 1.0,
+        "playing moved the robot: {moved:?}"
+    );
+    h.get_by_label("Pause").click();
+    h.run_steps(2);
+    let paused = h.state().world().selected().motion.pose();
+    h.run_steps(10);
+    assert_eq!(
+        h.state().world().selected().motion.pose(),
+        paused,
+        "paused means still"
+    );
+    h.get_by_label("Step").click();
+    h.run_steps(2);
+    assert_ne!(
+        h.state().world().selected().motion.pose(),
+        paused,
+        "a step moves it"
+    );
+    h.get_by_label("Reset").click();
+    h.run_steps(2);
+    assert_eq!(h.state().world().selected().motion.pose(), Pose::ORIGIN);
+}
+
+#[test]
+fn holding_w_drives_forward_and_letting_go_stops() {
+    let mut h = harness(vec![ModuleType::I, ModuleType::II]);
+    h.get_by_label("Stop").click();
+    h.run_steps(2);
+    let start = h.state().world().selected().motion.pose();
+    h.key_down(egui::Key::W);
+    h.run_steps(20);
+    h.key_up(egui::Key::W);
+    h.run_steps(2);
+    let after = h.state().world().selected().motion.pose();
+    assert!(
+        after.x - start.x > 5.0,
+        "W drove forward: {start:?} -> {after:?}"
+    );
+    h.run_steps(10);
+    assert_eq!(
+        h.state().world().selected().motion.pose(),
+        after,
+        "letting go stops"
+    );
+}
+
+#[test]
+fn a_shared_link_opens_the_same_robot_and_routine() {
+    let mut h = harness(vec![ModuleType::II, ModuleType::I, ModuleType::I]);
+    h.get_by_label("Routine").click();
+    h.run_steps(2);
+    let link = h.state().link();
+    let mut other = harness(vec![ModuleType::I]);
+    other
+        .state_mut()
+        .open_link(&format!("https://example.org/omnimod/{link}"));
+    other.run_steps(2);
+    assert_eq!(
+        other.state().world().selected().robot.modules(),
+        [ModuleType::II, ModuleType::I, ModuleType::I]
+    );
+    assert_eq!(
+        other.state().scenario().routine,
+        h.state().scenario().routine
+    );
+    // A damaged link says so and changes nothing.
+    other.state_mut().open_link("#scenario=%%%not-base64");
+    other.run_steps(2);
+    assert_eq!(other.state().world().selected().robot.modules().len(), 3);
+    assert!(
+        other.state().notice().is_some_and(|n| n.error),
+        "a message about the link"
+    );
+}

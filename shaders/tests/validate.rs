@@ -80,3 +80,21 @@ fn both_shaders_declare_the_same_frame_uniform() {
     assert_eq!(frame(omnimod_shaders::MESH), frame(omnimod_shaders::GROUND));
     assert!(frame(omnimod_shaders::MESH).contains("view_proj"));
 }
+
+#[test]
+fn every_wgsl_file_is_validated() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .map(|entries| {
+            entries
+                .filter_map(Result::ok)
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .filter(|n| n.ends_with(".wgsl"))
+                .collect()
+        })
+        .unwrap_or_default();
+    files.sort();
+    let mut listed: Vec<&str> = omnimod_shaders::ALL.iter().map(|(n, _)| *n).collect();
+    listed.sort_unstable();
+    assert_eq!(files, listed, "a shader file is missing from omnimod_shaders::ALL");
+}

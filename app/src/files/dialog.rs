@@ -3,6 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
+use egui::IntoAtoms as _;
+
 use super::FileEvent;
 use super::disk::{self, Entry, Listing};
 
@@ -27,8 +29,9 @@ impl Desktop {
             .extension()
             .map(|e| e.to_string_lossy().into_owned())
             .unwrap_or_default();
-        let mut dialog = Dialog::new("Save", &extension, Purpose::Save(bytes), &self.folder());
-        dialog.name = suggested_name.to_owned();
+        let mut dialog = Dialog::new("Save as", &extension, Purpose::Save(bytes), &self.folder());
+        // The dialog picks the folder; a suggestion with one keeps only its name.
+        dialog.name = disk::display_name(Path::new(suggested_name));
         self.dialog = Some(dialog);
     }
 
@@ -121,6 +124,10 @@ impl Dialog {
         let folder = disk::clean_folder(folder);
         match disk::list_folder(&folder, &self.extension) {
             Ok(listing) => {
+                // A file picked in the old folder is not in this one.
+                if !self.is_save() {
+                    self.name.clear();
+                }
                 self.folder_text = folder.display().to_string();
                 self.folder = folder;
                 self.listing = listing;
@@ -171,19 +178,26 @@ impl Dialog {
 
     fn contents(&mut self, ui: &mut egui::Ui) -> Option<Action> {
         let mut action = None;
-        ui.horizontal(|ui| {
-            ui.label("Folder");
-            let field = ui.add(
-                egui::TextEdit::singleline(&mut self.folder_text)
-                    .desired_width(ui.available_width()),
-            );
+        // The tall fields would otherwise sit their labels at the top.
+        let centred_row = egui::Layout::left_to_right(egui::Align::Center);
+        let row = egui::vec2(ui.available_width(), ROW_HEIGHT);
+        ui.allocate_ui_with_layout(row, centred_row, |ui| {
+            let label = ui.label("Folder");
+            let field = ui
+                .add(
+                    egui::TextEdit::singleline(&mut self.folder_text)
+                        .desired_width(ui.available_width())
+                        .min_size(egui::vec2(0.0, ROW_HEIGHT))
+                        .align(egui::Align2::LEFT_CENTER),
+                )
+                .labelled_by(label.id);
             if field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
                 action = Some(Action::Enter(PathBuf::from(self.folder_text.trim())));
             }
         });
         ui.separator();
         // The rows below the list need about this much room.
-        let list_height = (ui.available_height() - 3.5 * ROW_HEIGHT).max(3.0 * ROW_HEIGHT);
+        let list_height = (ui.available_height() - 4.0 * ROW_HEIGHT).max(3.0 * ROW_HEIGHT);
         if let Some(a) = self.list(ui, list_height) {
             action = Some(a);
         }
@@ -196,13 +210,20 @@ impl Dialog {
         if let Some(problem) = &self.problem {
             ui.colored_label(ui.visuals().error_fg_color, problem);
         }
-        ui.horizontal(|ui| {
-            ui.label("File name");
+        ui.allocate_ui_with_layout(row, centred_row, |ui| {
+            let label = ui.label("File name");
             let field = ui.add(
                 egui::TextEdit::singleline(&mut self.name)
-                    .hint_text(format!("name.{}", self.extension))
-                    .desired_width(ui.available_width()),
+                    .hint_text(if self.extension.is_empty() {
+                        "name".to_owned()
+                    } else {
+                        format!("name.{}", self.extension)
+                    })
+                    .desired_width(ui.available_width())
+                    .min_size(egui::vec2(0.0, ROW_HEIGHT))
+                    .align(egui::Align2::LEFT_CENTER),
             );
+            let field = field.labelled_by(label.id);
             if field.changed() {
                 self.replacing = None;
             }
@@ -244,29 +265,40 @@ impl Dialog {
                 }
                 let width = ui.available_width();
                 for row in range {
+                    // A double click's second click lands on whatever the first one
+                    // brought up: in a folder just entered it must not act, so only a
+                    // file already selected by the first click opens on it.
                     let (label, selected, on_click, on_double) = if row < first_folder {
                         let Some(parent) = &parent else { continue };
-                        let enter = || Action::Enter(parent.clone());
-                        ("⬆ Parent folder".to_owned(), false, enter(), enter())
+                        let up = Action::Enter(parent.clone());
+                        // egui's default fonts have no emoji: the arrow is Hack's (monospace),
+                        // and folders end in a separator, as in `ls -F`, instead of an icon.
+                        let arrow = egui::RichText::new("⬆").monospace();
+                        let label = (arrow, "Parent folder", egui::Atom::grow()).into_atoms();
+                        (label, false, up, None)
                     } else if let Some(Entry { name, path }) =
                         self.listing.folders.get(row - first_folder)
                     {
-                        let enter = || Action::Enter(path.clone());
-                        (format!("🗀 {name}"), false, enter(), enter())
+                        let enter = Action::Enter(path.clone());
+                        let label = format!("{name}{}", std::path::MAIN_SEPARATOR);
+                        (grown(label), false, enter, None)
                     } else if let Some(Entry { name, .. }) =
                         self.listing.files.get(row - first_file)
                     {
                         let selected = self.name.trim() == name;
                         let pick = Action::Select(name.clone());
-                        (format!("🗋 {name}"), selected, pick, Action::Confirm)
+                        let open = selected.then_some(Action::Confirm);
+                        (grown(name.clone()), selected, pick, open)
                     } else {
                         continue;
                     };
-                    let button = egui::Button::selectable(selected, (label, egui::Atom::grow()))
-                        .min_size(egui::vec2(width, ROW_HEIGHT - ui.spacing().item_spacing.y));
+                    let button = egui::Button::selectable(selected, label)
+                        .min_size(egui::vec2(width, ROW_HEIGHT));
                     let response = ui.add(button);
                     if response.double_clicked() {
-                        action = Some(on_double);
+                        if on_double.is_some() {
+                            action = on_double;
+                        }
                     } else if response.clicked() {
                         action = Some(on_click);
                     }
@@ -333,6 +365,11 @@ impl Dialog {
     }
 }
 
+/// A row's text, left-aligned: the growing space after it takes the rest of the row.
+fn grown(text: String) -> egui::Atoms<'static> {
+    (text, egui::Atom::grow()).into_atoms()
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
@@ -340,20 +377,29 @@ mod tests {
 
     use omnimod_sim::limits;
 
+    use egui_kittest::Harness;
+    use egui_kittest::kittest::Queryable as _;
+
     use super::*;
     use crate::files::disk::TempFolder;
+
+    /// One frame with these input events, with no renderer to hand the output to.
+    fn run(ctx: &egui::Context, events: Vec<egui::Event>, mut ui: impl FnMut(&egui::Context)) {
+        let input = egui::RawInput {
+            events,
+            ..Default::default()
+        };
+        ctx.run_pass(input, |ctx| ui(ctx))
+            .drop_without_applying_deltas();
+    }
 
     fn frame(
         ctx: &egui::Context,
         events: Vec<egui::Event>,
         dialog: &mut Dialog,
     ) -> Option<Outcome> {
-        let input = egui::RawInput {
-            events,
-            ..Default::default()
-        };
         let mut outcome = None;
-        let _ = ctx.run_pass(input, |ctx| outcome = dialog.show(ctx));
+        run(ctx, events, |ctx| outcome = dialog.show(ctx));
         outcome
     }
 
@@ -517,14 +563,89 @@ mod tests {
 
         let ctx = egui::Context::default();
         let mut shown = None;
-        let _ = ctx.run_pass(egui::RawInput::default(), |ctx| shown = desktop.show(ctx));
+        run(&ctx, Vec::new(), |ctx| shown = desktop.show(ctx));
         assert!(shown.is_none() && desktop.is_open());
-        let input = egui::RawInput {
-            events: vec![escape()],
-            ..Default::default()
-        };
-        let _ = ctx.run_pass(input, |ctx| shown = desktop.show(ctx));
+        run(&ctx, vec![escape()], |ctx| shown = desktop.show(ctx));
         assert!(shown.is_none() && !desktop.is_open(), "cancelled");
         assert_eq!(desktop.last_folder.as_ref(), Some(&dir.0));
+    }
+
+    /// The dialog as the app shows it, driven by clicks (no renderer needed).
+    fn clicked_through(desktop: Desktop) -> Harness<'static, (Desktop, Vec<FileEvent>)> {
+        let mut harness = Harness::builder().with_size([800.0, 600.0]).build_ui_state(
+            |ui, (desktop, events): &mut (Desktop, Vec<FileEvent>)| {
+                events.extend(desktop.show(ui.ctx()));
+            },
+            (desktop, Vec::new()),
+        );
+        harness.run_steps(2);
+        harness
+    }
+
+    fn in_folder(folder: &Path) -> Desktop {
+        Desktop {
+            last_folder: Some(folder.to_path_buf()),
+            ..Desktop::default()
+        }
+    }
+
+    #[test]
+    fn a_student_walks_the_folders_and_opens_a_file() {
+        let dir = TempFolder::new("clicks");
+        fs::create_dir(dir.0.join("lessons")).unwrap();
+        dir.file("lessons/inside.json", b"{}");
+        dir.file("a.json", b"{\"version\": 1}");
+        dir.file("notes.txt", b"not a scenario");
+        let mut desktop = in_folder(&dir.0);
+        desktop.open("Open a scenario", "json");
+        let mut h = clicked_through(desktop);
+        assert!(h.query_by_label("notes.txt").is_none(), "filtered out");
+
+        h.get_by_label(&format!("lessons{}", std::path::MAIN_SEPARATOR))
+            .click();
+        h.run_steps(2);
+        assert!(h.query_by_label("inside.json").is_some());
+        assert!(h.query_by_label("a.json").is_none());
+        h.get_by_label("⬆ Parent folder").click();
+        h.run_steps(2);
+
+        h.get_by_label("a.json").click();
+        h.run_steps(2);
+        h.get_by_label("Open").click();
+        h.run_steps(2);
+        let (desktop, events) = h.state();
+        assert!(!desktop.is_open());
+        assert_eq!(
+            events,
+            &[FileEvent::Opened {
+                name: "a.json".to_owned(),
+                text: "{\"version\": 1}".to_owned()
+            }]
+        );
+    }
+
+    #[test]
+    fn save_and_cancel_buttons() {
+        let dir = TempFolder::new("buttons");
+        let mut desktop = in_folder(&dir.0);
+        desktop.save("lesson.json", b"{}".to_vec(), "application/json");
+        let mut h = clicked_through(desktop);
+        h.get_by_label("Save").click();
+        h.run_steps(2);
+        assert_eq!(
+            h.state().1,
+            [FileEvent::Saved {
+                name: "lesson.json".to_owned()
+            }]
+        );
+        assert_eq!(fs::read(dir.0.join("lesson.json")).unwrap(), b"{}");
+
+        h.state_mut().0.open("Open", "json");
+        h.run_steps(2);
+        assert!(h.query_by_label("lesson.json").is_some());
+        h.get_by_label("Cancel").click();
+        h.run_steps(2);
+        assert!(!h.state().0.is_open());
+        assert_eq!(h.state().1.len(), 1, "a cancel is no event");
     }
 }
