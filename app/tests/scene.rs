@@ -307,9 +307,11 @@ fn impossible_targets_are_refused_with_a_message() {
     }
     // Without multisampling (an adapter that lacks it) the scene still draws.
     let mut single = SceneRenderer::with_samples(&gpu.device, 1);
-    let snapshot = replay::snapshot_at(&Scenario::preset(Preset::Paper2, PAPER_SEGMENT_S), 1.0).expect("replay");
+    let snapshot = replay::snapshot_at(&Scenario::preset(Preset::Paper2, PAPER_SEGMENT_S), 1.0)
+        .expect("replay");
     let camera = omnimod::screenshot::framed(&snapshot, Projection::Orbit, 1.0);
-    let (image, _) = render_image(&gpu, &mut single, &camera, &snapshot, 96, 96).expect("a single-sample render");
+    let (image, _) = render_image(&gpu, &mut single, &camera, &snapshot, 96, 96)
+        .expect("a single-sample render");
     let mut colours: Vec<[u8; 4]> = image.pixels().map(|p| p.0).collect();
     colours.sort_unstable();
     colours.dedup();

@@ -3,13 +3,13 @@
 //! mesh kind with one call, however many modules there are.
 
 use bytemuck::{Pod, Zeroable};
+use omnimod_sim::Pose;
 use omnimod_sim::glam::{DQuat, DVec2, DVec3};
-use omnimod_sim::{Latch, Pose, Rollers, Side};
 
-use super::body;
 use super::glyphs;
 use super::mesh::Kind;
-use super::snapshot::{ModuleView, RobotView, SceneSnapshot, TrailKind, TrailView, WheelView};
+use super::paint::{Paint, colors};
+use super::snapshot::{SceneSnapshot, TrailKind, TrailView};
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
@@ -37,111 +37,8 @@ impl DrawList {
     }
 }
 
-/// A colour: linear RGB from sRGB bytes, and whether light changes it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Paint {
-    rgb: [f32; 3],
-    unlit: f32,
-}
-
-impl Paint {
-    pub fn srgb(r: u8, g: u8, b: u8) -> Self {
-        Self {
-            rgb: [r, g, b].map(|c| srgb_to_linear(f32::from(c) / 255.0)),
-            unlit: 0.0,
-        }
-    }
-
-    pub fn unlit(self) -> Self {
-        Self { unlit: 1.0, ..self }
-    }
-
-    /// Mixes towards `other` by `t` (0 keeps self).
-    pub fn mix(self, other: Self, t: f32) -> Self {
-        let t = t.clamp(0.0, 1.0);
-        Self {
-            rgb: [0, 1, 2].map(|i| self.rgb[i] + (other.rgb[i] - self.rgb[i]) * t),
-            unlit: self.unlit + (other.unlit - self.unlit) * t,
-        }
-    }
-
-    pub fn linear(self) -> [f32; 3] {
-        self.rgb
-    }
-
-    /// sRGB-encoded (0 to 1), as stored in the colour target.
-    pub fn encoded(self) -> [f32; 3] {
-        self.rgb.map(|c| {
-            if c <= 0.003_130_8 {
-                c * 12.92
-            } else {
-                1.055 * c.powf(1.0 / 2.4) - 0.055
-            }
-        })
-    }
-}
-
-pub fn srgb_to_linear(c: f32) -> f32 {
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-pub mod colors {
-    use super::Paint;
-    use omnimod_sim::ModuleType;
-
-    pub fn module(ty: ModuleType) -> Paint {
-        match ty {
-            ModuleType::I => Paint::srgb(70, 130, 200),
-            ModuleType::II => Paint::srgb(225, 140, 45),
-        }
-    }
-    pub fn floor() -> Paint {
-        Paint::srgb(236, 236, 231)
-    }
-    pub fn frame() -> Paint {
-        Paint::srgb(72, 76, 82)
-    }
-    pub fn dark() -> Paint {
-        Paint::srgb(38, 40, 44)
-    }
-    pub fn metal() -> Paint {
-        Paint::srgb(175, 178, 182)
-    }
-    pub fn roller() -> Paint {
-        Paint::srgb(150, 154, 160)
-    }
-    pub fn hub() -> Paint {
-        Paint::srgb(238, 196, 50)
-    }
-    pub fn over_limit() -> Paint {
-        Paint::srgb(220, 50, 50)
-    }
-    pub fn label() -> Paint {
-        Paint::srgb(250, 250, 250).unlit()
-    }
-    pub fn ink() -> Paint {
-        Paint::srgb(70, 72, 78).unlit()
-    }
-    pub fn velocity() -> Paint {
-        Paint::srgb(30, 60, 160)
-    }
-    pub fn wheel_velocity() -> Paint {
-        Paint::srgb(25, 140, 70)
-    }
-    pub fn icr() -> Paint {
-        Paint::srgb(200, 30, 60)
-    }
-    pub fn free() -> Paint {
-        Paint::srgb(140, 60, 190)
-    }
-    pub fn reference_trail() -> Paint {
-        Paint::srgb(40, 42, 48)
-    }
-}
+mod overlays;
+mod robot;
 
 /// How far arrows reach: the distance covered in this many seconds.
 pub const ARROW_SECONDS: f64 = 1.0;
@@ -150,7 +47,7 @@ const ARROW_MAX: f64 = 450.0;
 /// How far the oldest part of a trail fades towards the floor colour.
 const TRAIL_FADE: f32 = 0.75;
 
-struct Builder {
+pub(super) struct Builder {
     origin: DVec3,
     /// Floor labels read along `right` with their tops towards `up`: facing the viewer.
     right: DVec3,
@@ -159,7 +56,14 @@ struct Builder {
 }
 
 impl Builder {
-    fn push(&mut self, kind: Kind, at: DVec3, rotation: DQuat, scale: DVec3, paint: Paint) {
+    pub(super) fn push(
+        &mut self,
+        kind: Kind,
+        at: DVec3,
+        rotation: DQuat,
+        scale: DVec3,
+        paint: Paint,
+    ) {
         let local = at - self.origin;
         if !(local.is_finite() && rotation.is_finite() && scale.is_finite()) {
             return;
@@ -172,12 +76,12 @@ impl Builder {
             translation: [l.x, l.y, l.z, 1.0],
             rotation: [q.x, q.y, q.z, q.w],
             scale: [scale.x, scale.y, scale.z, 0.0],
-            color: [paint.rgb[0], paint.rgb[1], paint.rgb[2], paint.unlit],
+            color: paint.instance_color(),
         });
     }
 
     /// A box from `a` to `b` (a beam), `width` wide and `height` tall.
-    fn beam(&mut self, a: DVec3, b: DVec3, width: f64, height: f64, paint: Paint) {
+    pub(super) fn beam(&mut self, a: DVec3, b: DVec3, width: f64, height: f64, paint: Paint) {
         let d = b - a;
         let len = d.length();
         if len < 1e-6 {
@@ -193,7 +97,7 @@ impl Builder {
         );
     }
 
-    fn arrow(&mut self, from: DVec3, vector: DVec3, radius: f64, paint: Paint) {
+    pub(super) fn arrow(&mut self, from: DVec3, vector: DVec3, radius: f64, paint: Paint) {
         let len = vector.length();
         if len.is_nan() || len <= 1.0 {
             return;
@@ -213,7 +117,7 @@ impl Builder {
         );
     }
 
-    fn dashed(&mut self, a: DVec3, b: DVec3, dash: f64, width: f64, paint: Paint) {
+    pub(super) fn dashed(&mut self, a: DVec3, b: DVec3, dash: f64, width: f64, paint: Paint) {
         let d = b - a;
         let len = d.length();
         if len.is_nan() || len <= 1e-6 {
@@ -230,7 +134,15 @@ impl Builder {
     }
 
     /// Text lying on a plane: `right` is the reading direction, `up` the glyphs' up, both unit vectors.
-    fn text(&mut self, text: &str, at: DVec3, right: DVec3, up: DVec3, pixel: f64, paint: Paint) {
+    pub(super) fn text(
+        &mut self,
+        text: &str,
+        at: DVec3,
+        right: DVec3,
+        up: DVec3,
+        pixel: f64,
+        paint: Paint,
+    ) {
         let normal = right.cross(up);
         let rotation = DQuat::from_mat3(&omnimod_sim::glam::DMat3::from_cols(right, up, normal));
         for (x, y) in glyphs::pixels(text) {
@@ -246,12 +158,12 @@ impl Builder {
     }
 
     /// Text centred on the floor point `at`, facing the viewer.
-    fn label(&mut self, text: &str, at: DVec3, pixel: f64, paint: Paint) {
+    pub(super) fn label(&mut self, text: &str, at: DVec3, pixel: f64, paint: Paint) {
         let (right, up) = (self.right, self.up);
         self.centred_text(text, at, right, up, pixel, paint);
     }
 
-    fn centred_text(
+    pub(super) fn centred_text(
         &mut self,
         text: &str,
         at: DVec3,
@@ -291,7 +203,7 @@ pub fn build(snapshot: &SceneSnapshot, origin: DVec3, right: DVec2) -> DrawList 
         draw_trail(&mut b, trail, snapshot.time);
     }
     for robot in &snapshot.robots {
-        draw_robot(&mut b, robot, &snapshot.rollers, &snapshot.latch);
+        robot::draw(&mut b, robot, &snapshot.rollers, &snapshot.latch);
     }
     b.list
 }
@@ -343,363 +255,35 @@ fn draw_trail(b: &mut Builder, trail: &TrailView, now: f64) {
 
 /// Robot frame to world, as 3D points and rotations.
 #[derive(Clone, Copy)]
-struct Frame {
+pub(super) struct Frame {
     pose: Pose,
     yaw: DQuat,
 }
 
 impl Frame {
-    fn new(pose: Pose) -> Self {
+    pub(super) fn new(pose: Pose) -> Self {
         Self {
             pose,
             yaw: DQuat::from_rotation_z(pose.theta),
         }
     }
 
-    fn point(&self, p: DVec3) -> DVec3 {
+    pub(super) fn point(&self, p: DVec3) -> DVec3 {
         self.pose.transform_point(p.truncate()).extend(p.z)
     }
 
-    fn vector(&self, v: DVec2) -> DVec3 {
+    pub(super) fn vector(&self, v: DVec2) -> DVec3 {
         let (s, c) = self.pose.theta.sin_cos();
         DVec3::new(c * v.x - s * v.y, s * v.x + c * v.y, 0.0)
-    }
-}
-
-fn draw_robot(b: &mut Builder, robot: &RobotView, rollers: &Rollers, latch: &Latch) {
-    let f = Frame::new(robot.pose);
-    for module in &robot.modules {
-        draw_module(b, &f, module, latch);
-    }
-    for wheel in &robot.wheels {
-        draw_wheel(b, &f, wheel, rollers);
-    }
-    draw_overlays(b, &f, robot);
-}
-
-fn draw_module(b: &mut Builder, f: &Frame, m: &ModuleView, latch: &Latch) {
-    let ax = m.axle_x;
-    let colour = colors::module(m.ty);
-    let part =
-        |b: &mut Builder, kind: Kind, centre: DVec3, rot: DQuat, size: DVec3, paint: Paint| {
-            b.push(
-                kind,
-                f.point(centre + DVec3::X * ax),
-                f.yaw * rot,
-                size,
-                paint,
-            );
-        };
-    let id = DQuat::IDENTITY;
-    let along_x = DQuat::from_rotation_y(std::f64::consts::FRAC_PI_2);
-    // Chassis, deck and the type label on the deck.
-    let l = body::HALF_LENGTH * 2.0;
-    part(
-        b,
-        Kind::Box,
-        DVec3::new(0.0, 0.0, (body::BOTTOM + body::TOP) / 2.0),
-        id,
-        DVec3::new(l, body::HALF_WIDTH * 2.0, body::TOP - body::BOTTOM),
-        colors::frame(),
-    );
-    part(
-        b,
-        Kind::Box,
-        DVec3::new(0.0, 0.0, body::TOP + body::DECK / 2.0),
-        id,
-        DVec3::new(l - 2.0, body::HALF_WIDTH * 2.0 + 6.0, body::DECK),
-        colour,
-    );
-    let deck_top = f.point(DVec3::new(ax + 8.0, 0.0, body::TOP + body::DECK + 0.4));
-    // Read from behind: left to right is -y, up is forward.
-    b.centred_text(
-        m.ty.name(),
-        deck_top,
-        f.vector(DVec2::NEG_Y),
-        f.vector(DVec2::X),
-        5.0,
-        colors::label(),
-    );
-    // Male connector (front): a block and a lead-in cone.
-    let front = body::HALF_LENGTH;
-    part(
-        b,
-        Kind::Box,
-        DVec3::new(front + body::MALE_BLOCK / 2.0, 0.0, body::CONNECTOR_Z),
-        id,
-        DVec3::new(body::MALE_BLOCK, 26.0, 18.0),
-        colors::metal(),
-    );
-    part(
-        b,
-        Kind::Cone,
-        DVec3::new(front + body::MALE_BLOCK, 0.0, body::CONNECTOR_Z),
-        along_x,
-        DVec3::new(8.0, 8.0, body::MALE_CONE),
-        colors::metal(),
-    );
-    // Female connector (rear): a socket with its opening and the two locking holes.
-    let rear = -body::HALF_LENGTH;
-    part(
-        b,
-        Kind::Box,
-        DVec3::new(rear - body::FEMALE_LIP / 2.0, 0.0, body::CONNECTOR_Z),
-        id,
-        DVec3::new(body::FEMALE_LIP, 34.0, 26.0),
-        colors::metal(),
-    );
-    part(
-        b,
-        Kind::Box,
-        DVec3::new(rear - body::FEMALE_LIP - 0.2, 0.0, body::CONNECTOR_Z),
-        id,
-        DVec3::new(0.6, 18.0, 18.0),
-        colors::dark().unlit(),
-    );
-    for side in [1.0, -1.0] {
-        part(
-            b,
-            Kind::Cylinder,
-            DVec3::new(rear - 2.0, side * 11.0, body::CONNECTOR_Z + 13.2),
-            id,
-            DVec3::new(2.5, 2.5, 1.0),
-            colors::dark().unlit(),
-        );
-    }
-    draw_latch(b, f, m, latch, colour);
-}
-
-/// The latch arm at its servo angle: pivot under the rear of the chassis, caster ball at its end.
-fn draw_latch(b: &mut Builder, f: &Frame, m: &ModuleView, latch: &Latch, colour: Paint) {
-    let ax = m.axle_x;
-    let pivot = DVec3::new(ax + body::LATCH_PIVOT_X, 0.0, latch.pivot_height());
-    let (back, dz) = latch.ball_offset(m.latch_angle);
-    let ball = pivot + DVec3::new(-back, 0.0, dz);
-    let along_y = DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2);
-    // Bracket from the chassis down to the pivot, the pivot shaft, the arm, the ball.
-    let top = DVec3::new(pivot.x, 0.0, body::BOTTOM);
-    b.beam(f.point(top), f.point(pivot), 10.0, 14.0, colors::frame());
-    b.push(
-        Kind::Cylinder,
-        f.point(pivot),
-        f.yaw * along_y,
-        DVec3::new(4.0, 4.0, 22.0),
-        colors::metal(),
-    );
-    b.beam(f.point(pivot), f.point(ball), 6.0, 5.0, colour);
-    b.push(
-        Kind::Sphere,
-        f.point(ball),
-        f.yaw,
-        DVec3::splat(latch.ball_radius),
-        colors::metal(),
-    );
-    // The pin rises with the arm towards the locking holes; it shows how far the latch is.
-    let engaged = (m.latch_angle / latch.travel).clamp(0.0, 1.0);
-    let pin = DVec3::new(
-        ax - body::HALF_LENGTH - 2.0,
-        0.0,
-        body::CONNECTOR_Z + 6.0 + 8.0 * engaged,
-    );
-    b.push(
-        Kind::Cylinder,
-        f.point(pin),
-        f.yaw,
-        DVec3::new(1.8, 1.8, 10.0),
-        colors::hub(),
-    );
-    // The servo on the deck.
-    let servo = DVec3::new(
-        ax + body::LATCH_PIVOT_X - 8.0,
-        0.0,
-        body::TOP + body::DECK + body::SERVO / 2.0,
-    );
-    b.push(
-        Kind::Box,
-        f.point(servo),
-        f.yaw,
-        DVec3::new(22.0, 14.0, body::SERVO),
-        colors::dark(),
-    );
-}
-
-fn draw_wheel(b: &mut Builder, f: &Frame, w: &WheelView, rollers: &Rollers) {
-    let centre = DVec3::new(w.position.x, w.position.y, w.radius);
-    // Spin about the body's +y axis: a positive speed rolls a left wheel forward and a right wheel backward.
-    let spin = match w.side {
-        Side::Left => w.phase,
-        Side::Right => -w.phase,
-    };
-    let wheel_rot = f.yaw * DQuat::from_rotation_y(spin);
-    let along_y = DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2);
-    let hub_paint = if w.over_limit {
-        colors::over_limit()
-    } else {
-        colors::hub()
-    };
-    let half = body::WHEEL_WIDTH / 2.0;
-    b.push(
-        Kind::Hub,
-        f.point(centre),
-        wheel_rot * along_y,
-        DVec3::new(w.radius * 0.5, w.radius * 0.5, body::WHEEL_WIDTH - 6.0),
-        hub_paint,
-    );
-    for side in [1.0, -1.0] {
-        b.push(
-            Kind::Hub,
-            f.point(centre + DVec3::Y * (side * (half - 1.0))),
-            wheel_rot * along_y,
-            DVec3::new(w.radius * 0.72, w.radius * 0.72, 2.0),
-            colors::metal(),
-        );
-    }
-    // Rollers: around the wheel, each with its axle where the ground roller's would be,
-    // turned with the wheel, and spun about its own axle by the roller phase.
-    let rho = rollers.radius.min(w.radius * 0.45);
-    let axle = DVec3::new(w.roller_axis.x, w.roller_axis.y, 0.0);
-    let align = DQuat::from_rotation_arc(DVec3::X, axle);
-    let own_spin = DQuat::from_rotation_x(w.roller_phase);
-    // Long enough to span most of the wheel's width at the rollers' 45 deg.
-    let length = (body::WHEEL_WIDTH - 12.0) / axle.y.abs().max(0.5);
-    let n = rollers.count.clamp(3, 32);
-    for j in 0..n {
-        let around = DQuat::from_rotation_y(std::f64::consts::TAU * f64::from(j) / f64::from(n));
-        let local = around * DVec3::new(0.0, 0.0, -(w.radius - rho));
-        let at = f.point(centre) + wheel_rot * local;
-        let rot = wheel_rot * around * align * own_spin;
-        b.push(
-            Kind::Roller,
-            at,
-            rot,
-            DVec3::new(length, rho, rho),
-            colors::roller(),
-        );
-    }
-}
-
-fn draw_overlays(b: &mut Builder, f: &Frame, robot: &RobotView) {
-    let r = f.point(DVec3::new(0.0, 0.0, 0.0));
-    let twist = robot.twist;
-    let v_world = f.vector(DVec2::new(twist.vx, twist.vy));
-    let top = body::TOP + body::DECK + body::SERVO + 12.0;
-    // Body velocity, above the robot.
-    b.arrow(
-        r + DVec3::Z * top,
-        v_world * ARROW_SECONDS,
-        4.0,
-        colors::velocity(),
-    );
-    // Each wheel centre's velocity over the floor.
-    for w in &robot.wheels {
-        let paint = if w.over_limit {
-            colors::over_limit()
-        } else {
-            colors::wheel_velocity()
-        };
-        let at = f.point(DVec3::new(w.position.x, w.position.y, 3.0));
-        b.arrow(at, f.vector(w.ground_velocity) * ARROW_SECONDS, 2.5, paint);
-    }
-    // The instantaneous centre of rotation.
-    let moving = v_world.length() > 0.5 || twist.omega.abs() > 1e-3;
-    if moving {
-        match twist.rotation_centre().filter(|_| twist.omega.abs() > 1e-4) {
-            Some(c) => {
-                let icr = f.point(c.extend(0.0));
-                let paint = colors::icr();
-                b.push(
-                    Kind::Cylinder,
-                    icr + DVec3::Z * 1.5,
-                    DQuat::IDENTITY,
-                    DVec3::new(22.0, 22.0, 3.0),
-                    paint,
-                );
-                b.push(
-                    Kind::Cylinder,
-                    icr + DVec3::Z * 60.0,
-                    DQuat::IDENTITY,
-                    DVec3::new(3.0, 3.0, 120.0),
-                    paint,
-                );
-                b.push(
-                    Kind::Sphere,
-                    icr + DVec3::Z * 124.0,
-                    DQuat::IDENTITY,
-                    DVec3::splat(8.0),
-                    paint,
-                );
-                b.dashed(
-                    icr + DVec3::Z * 2.0,
-                    r + DVec3::Z * 2.0,
-                    14.0,
-                    3.0,
-                    paint.unlit(),
-                );
-                let below = icr - b.up * 45.0 + DVec3::Z;
-                b.label("ICR", below, 5.0, paint.unlit());
-            }
-            None => {
-                // Pure translation: the centre is at infinity, along the line through R across the motion.
-                let across = DVec3::new(-v_world.y, v_world.x, 0.0).normalize_or_zero();
-                let paint = colors::icr();
-                let reach = 700.0;
-                b.dashed(
-                    r + DVec3::Z * 2.0 - across * reach,
-                    r + DVec3::Z * 2.0 + across * reach,
-                    14.0,
-                    3.0,
-                    paint.unlit(),
-                );
-                for s in [1.0, -1.0] {
-                    b.arrow(
-                        r + DVec3::Z * 2.0 + across * (s * reach),
-                        across * (s * 60.0),
-                        3.0,
-                        paint,
-                    );
-                }
-                let along = v_world.normalize_or_zero();
-                let label_at = r + across * (reach * 0.55) - along * 60.0 + DVec3::Z;
-                b.label("ICR AT INFINITY", label_at, 5.0, paint.unlit());
-            }
-        }
-    }
-    // A lone module's free motion: a rotation about Q.
-    if let Some(q) = robot.free_rotation {
-        let qw = f.point(q.extend(0.0));
-        let paint = colors::free();
-        b.push(
-            Kind::Cylinder,
-            qw + DVec3::Z * 45.0,
-            DQuat::IDENTITY,
-            DVec3::new(3.0, 3.0, 90.0),
-            paint,
-        );
-        b.push(
-            Kind::Sphere,
-            qw + DVec3::Z * 94.0,
-            DQuat::IDENTITY,
-            DVec3::splat(7.0),
-            paint,
-        );
-        let radius = (r - qw).truncate().length().max(20.0);
-        let segments = 48;
-        for i in (0..segments).step_by(2) {
-            let a0 = std::f64::consts::TAU * f64::from(i) / f64::from(segments);
-            let a1 = std::f64::consts::TAU * f64::from(i + 1) / f64::from(segments);
-            let p = |a: f64| qw + DVec3::new(a.cos(), a.sin(), 0.0) * radius + DVec3::Z * 2.5;
-            b.beam(p(a0), p(a1), 3.0, 1.5, paint.unlit());
-        }
-        let below = qw - b.up * (radius + 70.0) + DVec3::Z;
-        b.label("Q FREE", below, 5.0, paint.unlit());
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::body;
     use crate::scene::snapshot::{RobotState, RobotView};
-    use omnimod_sim::{Chain, ModuleType, Twist, WheelPhases};
+    use omnimod_sim::{Chain, ModuleType, Rollers, Twist, WheelPhases};
 
     fn robot(types: &[ModuleType], twist: Twist) -> RobotView {
         let Ok(chain) = Chain::with_types(types) else {

@@ -6,8 +6,9 @@ use bytemuck::{Pod, Zeroable};
 use wgpu::util::DeviceExt as _;
 
 use super::camera::Camera;
-use super::draw::{self, DrawList, Instance, Paint};
+use super::draw::{self, DrawList, Instance};
 use super::mesh::{Kind, Meshes, Vertex};
+use super::paint::Paint;
 use super::snapshot::SceneSnapshot;
 
 /// The colour format the scene is rendered in: sRGB-encoded values in a plain unorm

@@ -9,6 +9,7 @@ pub mod gpu;
 pub mod mesh;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
+pub mod paint;
 pub mod replay;
 pub mod snapshot;
 pub mod trail;
