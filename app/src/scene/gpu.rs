@@ -221,20 +221,21 @@ impl SceneRenderer {
         stats.draw_calls += 1;
         pass.set_pipeline(&self.mesh_pipeline);
         pass.set_vertex_buffer(0, self.vertices.slice(..));
-        pass.set_vertex_buffer(1, self.instances.slice(..));
         pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
-        let mut first = 0u32;
+        let stride = size_of::<Instance>() as u64;
+        let mut first = 0u64;
         for kind in Kind::ALL {
-            let count = u32::try_from(list.by_kind[kind.index()].len()).unwrap_or(u32::MAX);
+            let count = list.by_kind[kind.index()].len() as u64;
             if count > 0 {
                 let r = self.ranges[kind.index()];
-                pass.draw_indexed(
-                    r.first_index..r.first_index + r.index_count,
-                    r.base_vertex,
-                    first..first + count,
-                );
+                // Each kind's instances are bound at their offset and drawn from instance 0:
+                // WebGL2 has neither base-vertex nor base-instance draws.
+                let slice = self.instances.slice(first * stride..(first + count) * stride);
+                pass.set_vertex_buffer(1, slice);
+                let n = u32::try_from(count).unwrap_or(u32::MAX);
+                pass.draw_indexed(r.first_index..r.first_index + r.index_count, 0, 0..n);
                 stats.draw_calls += 1;
-                stats.instances += count;
+                stats.instances += n;
             }
             first += count;
         }

@@ -51,7 +51,6 @@ impl Kind {
 pub struct Range {
     pub first_index: u32,
     pub index_count: u32,
-    pub base_vertex: i32,
 }
 
 #[derive(Debug, Default)]
@@ -74,13 +73,15 @@ impl Meshes {
                 Kind::Roller => roller(&mut part, 16, 8),
                 Kind::Cone => cone(&mut part, 24),
             }
+            // Indices are stored already offset to the kind's first vertex: WebGL2 has no
+            // base-vertex draws, so every draw uses a base vertex of 0.
+            let base = len_u32(meshes.vertices.len());
             meshes.ranges[kind.index()] = Range {
                 first_index: len_u32(meshes.indices.len()),
                 index_count: len_u32(part.indices.len()),
-                base_vertex: i32::try_from(meshes.vertices.len()).unwrap_or(i32::MAX),
             };
             meshes.vertices.extend(part.vertices);
-            meshes.indices.extend(part.indices);
+            meshes.indices.extend(part.indices.iter().map(|i| i + base));
         }
         meshes
     }
@@ -285,7 +286,7 @@ mod tests {
             );
             let end = (r.first_index + r.index_count) as usize;
             for &i in &meshes.indices[r.first_index as usize..end] {
-                let v = i as usize + r.base_vertex as usize;
+                let v = i as usize;
                 assert!(v < meshes.vertices.len(), "{kind:?} index out of range");
             }
         }
@@ -305,8 +306,7 @@ mod tests {
             let tris =
                 &meshes.indices[r.first_index as usize..(r.first_index + r.index_count) as usize];
             for t in tris.chunks(3) {
-                let p = [t[0], t[1], t[2]]
-                    .map(|i| meshes.vertices[i as usize + r.base_vertex as usize].position);
+                let p = [t[0], t[1], t[2]].map(|i| meshes.vertices[i as usize].position);
                 let e1 = [0, 1, 2].map(|k| p[1][k] - p[0][k]);
                 let e2 = [0, 1, 2].map(|k| p[2][k] - p[0][k]);
                 let n = [
