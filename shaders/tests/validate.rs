@@ -96,5 +96,8 @@ fn every_wgsl_file_is_validated() {
     files.sort();
     let mut listed: Vec<&str> = omnimod_shaders::ALL.iter().map(|(n, _)| *n).collect();
     listed.sort_unstable();
-    assert_eq!(files, listed, "a shader file is missing from omnimod_shaders::ALL");
+    assert_eq!(
+        files, listed,
+        "a shader file is missing from omnimod_shaders::ALL"
+    );
 }

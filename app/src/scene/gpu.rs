@@ -230,7 +230,9 @@ impl SceneRenderer {
                 let r = self.ranges[kind.index()];
                 // Each kind's instances are bound at their offset and drawn from instance 0:
                 // WebGL2 has neither base-vertex nor base-instance draws.
-                let slice = self.instances.slice(first * stride..(first + count) * stride);
+                let slice = self
+                    .instances
+                    .slice(first * stride..(first + count) * stride);
                 pass.set_vertex_buffer(1, slice);
                 let n = u32::try_from(count).unwrap_or(u32::MAX);
                 pass.draw_indexed(r.first_index..r.first_index + r.index_count, 0, 0..n);
