@@ -60,6 +60,8 @@ pub struct OmnimodApp {
     /// Where the integration puts the screenshot once it has read the pixels.
     shot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
     frames: u64,
+    /// The graphics backend in use ("webgpu", "webgl2", "vulkan", ...), once known.
+    backend: Option<String>,
     /// Close the window after this many frames (the CI smoke test).
     frame_limit: Option<u64>,
 }
@@ -105,6 +107,7 @@ impl OmnimodApp {
             png_request: None,
             shot: std::sync::Arc::default(),
             frames: 0,
+            backend: None,
             frame_limit,
         }
     }
@@ -262,6 +265,11 @@ impl OmnimodApp {
 impl eframe::App for OmnimodApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        if self.backend.is_none() {
+            self.backend = frame
+                .wgpu_render_state()
+                .map(|s| backend_name(s.adapter.get_info().backend));
+        }
         if self.applied != Some(self.settings) {
             self.settings.apply(&ctx);
             self.applied = Some(self.settings);
@@ -449,5 +457,14 @@ impl OmnimodApp {
 impl OmnimodApp {
     pub fn bodies(&self) -> &[Body] {
         &self.world.bodies
+    }
+}
+
+/// The backend as a browser test or a student would name it.
+fn backend_name(backend: wgpu::Backend) -> String {
+    match backend {
+        wgpu::Backend::BrowserWebGpu => "webgpu".to_owned(),
+        wgpu::Backend::Gl if cfg!(target_arch = "wasm32") => "webgl2".to_owned(),
+        other => format!("{other:?}").to_lowercase(),
     }
 }

@@ -160,6 +160,7 @@ impl OmnimodApp {
             "rank": body.robot.mobility().rank,
             "pose": [pose.x, pose.y, pose.theta],
             "tab": format!("{:?}", self.tab),
+            "backend": self.backend,
             "link": self.link(),
             "error": error,
         })
