@@ -209,3 +209,27 @@ fn the_file_menu_offers_to_save_the_run_and_the_scenario() {
     h.run_steps(2);
     assert!(h.query_by_label("Cancel").is_none(), "cancelling closes it");
 }
+
+#[test]
+fn dragging_a_palette_module_onto_the_rear_connector_docks_it() {
+    let mut h = harness(vec![ModuleType::I]);
+    let from = h.get_by_label("Module II").rect().center();
+    let to = h.get_by_label("drop at rear").rect().center();
+    h.hover_at(from);
+    h.run_steps(1);
+    h.drag_at(from);
+    h.run_steps(1);
+    // Move in steps, as a hand does, so egui sees a drag and not a click.
+    for i in 1..=10 {
+        let t = i as f32 / 10.0;
+        h.hover_at(from + (to - from) * t);
+        h.run_steps(1);
+    }
+    h.drop_at(to);
+    h.run_steps(3);
+    assert_eq!(
+        h.state().world().selected().robot.modules(),
+        [ModuleType::I, ModuleType::II]
+    );
+    assert!(h.query_by_label("rank J = 3").is_some());
+}
