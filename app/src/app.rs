@@ -458,6 +458,11 @@ impl OmnimodApp {
     pub fn bodies(&self) -> &[Body] {
         &self.world.bodies
     }
+
+    /// How many samples the recording of the run holds (bounded).
+    pub fn recording_len(&self) -> usize {
+        self.recording.records().len()
+    }
 }
 
 /// The backend as a browser test or a student would name it.

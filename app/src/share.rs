@@ -35,7 +35,11 @@ pub enum LinkError {
 /// `#scenario=…` for `scenario`; append it to the page's address (without its own fragment).
 #[must_use]
 pub fn fragment(scenario: &Scenario) -> String {
-    format!("#{KEY}={}", encode(scenario.to_json().as_bytes()))
+    // The file format is pretty-printed for people; a link is shorter without the layout.
+    let pretty = scenario.to_json();
+    let compact =
+        serde_json::from_str::<serde_json::Value>(&pretty).map_or(pretty, |v| v.to_string());
+    format!("#{KEY}={}", encode(compact.as_bytes()))
 }
 
 /// The page address `page` (any fragment it has dropped) pointing at `scenario`.
