@@ -9,16 +9,26 @@ mkdir -p "$out"
 bin="target/debug/omnimod"
 cargo build -p omnimod --locked
 
-display=":$((90 + RANDOM % 9))"
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
+# Xvfb picks a free display itself and writes its number to fd 3: no clash with another X
+# server (or a stale lock) on a guessed number.
+rm -f "$out/display"
+Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$out/display" >"$out/xvfb.log" 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true' EXIT
+for _ in $(seq 100); do
+    [ -s "$out/display" ] && break
+    kill -0 $xvfb 2>/dev/null || { echo "Xvfb did not start"; cat "$out/xvfb.log"; exit 1; }
+    sleep 0.1
+done
+display=":$(head -n 1 "$out/display" | tr -dc '0-9')"
 for _ in $(seq 100); do
     DISPLAY=$display xdpyinfo >/dev/null 2>&1 && break
     kill -0 $xvfb 2>/dev/null || { echo "Xvfb did not start"; cat "$out/xvfb.log"; exit 1; }
     sleep 0.1
 done
 DISPLAY=$display xdpyinfo >/dev/null 2>&1 || { echo "Xvfb is not answering on $display"; exit 1; }
+# The server that answered must be ours.
+kill -0 $xvfb 2>/dev/null || { echo "Xvfb exited"; cat "$out/xvfb.log"; exit 1; }
 
 export DISPLAY=$display
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
