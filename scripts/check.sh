@@ -91,8 +91,6 @@ cargo test --workspace --locked --no-run
 stage "test"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 chmod 0700 "$XDG_RUNTIME_DIR"
-# The GPU tests (scene images, screenshots) fail rather than skip without an adapter.
-export CI=true
 cargo test --workspace --locked
 
 stage "screenshots of the paper's routines"

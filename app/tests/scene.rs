@@ -2,8 +2,8 @@
 //! reference images of the paper's four routines, and checks of what a student must
 //! see: the caster lifting, rollers spinning only when they should, bounded trails.
 //!
-//! With `CI=true` a missing adapter fails the run; elsewhere the GPU tests say they
-//! were skipped. `UPDATE_SNAPSHOTS=1` rewrites the reference images.
+//! A missing adapter fails the run (install lavapipe: `apt install mesa-vulkan-drivers`).
+//! `UPDATE_SNAPSHOTS=1` rewrites the reference images.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
 use egui_kittest::{SnapshotOptions, image_snapshot_options};
@@ -17,16 +17,12 @@ use omnimod_sim::{
     Scenario, Twist, WheelPhases,
 };
 
-fn gpu() -> Option<Headless> {
+/// The headless device. No adapter is a failure, never a skip: the test command installs
+/// lavapipe, so a machine without one is set up wrong.
+fn gpu() -> Headless {
     match Headless::new() {
-        Ok(gpu) => Some(gpu),
-        Err(e) if std::env::var("CI").is_ok_and(|v| v == "true") => {
-            panic!("CI=true and no GPU adapter: {e}")
-        }
-        Err(e) => {
-            eprintln!("skipped: {e}");
-            None
-        }
+        Ok(gpu) => gpu,
+        Err(e) => panic!("no GPU adapter: {e}"),
     }
 }
 
@@ -120,7 +116,7 @@ fn close_camera(target: DVec3) -> Camera {
 
 #[test]
 fn the_four_paper_routines_match_their_reference_images() {
-    let Some(gpu) = gpu() else { return };
+    let gpu = gpu();
     for (preset, t, camera) in [
         (Preset::Paper1, 12.0, Projection::Orbit),
         (Preset::Paper2, 3.0, Projection::Orbit),
@@ -143,7 +139,7 @@ fn the_four_paper_routines_match_their_reference_images() {
 
 #[test]
 fn the_caster_region_changes_when_the_latch_locks() {
-    let Some(gpu) = gpu() else { return };
+    let gpu = gpu();
     let latch = Latch::default();
     let phases = WheelPhases::new(2);
     let camera = Camera {
@@ -200,7 +196,7 @@ fn phases_after(types: &[ModuleType], twist: Twist, t: f64) -> WheelPhases {
 
 #[test]
 fn rollers_spin_in_a_strafe_and_stand_still_in_a_forward_drive() {
-    let Some(gpu) = gpu() else { return };
+    let gpu = gpu();
     let pair = [ModuleType::I, ModuleType::II];
     let camera = Camera {
         yaw: -1.2,
@@ -270,7 +266,7 @@ fn a_longer_run_does_not_grow_the_trail_past_its_bound() {
                 .is_some_and(|p| p.1.distance(here) < 1e-9)
         );
     }
-    let Some(gpu) = gpu() else { return };
+    let gpu = gpu();
     let camera = omnimod::screenshot::framed(&long, Projection::Top, 1.0);
     let (_, stats) = render(&gpu, &camera, &long, 256, 256);
     assert!(stats.instances < 3 * bound as u32 + 2000, "{stats:?}");
@@ -278,7 +274,7 @@ fn a_longer_run_does_not_grow_the_trail_past_its_bound() {
 
 #[test]
 fn draw_calls_do_not_grow_with_the_number_of_modules() {
-    let Some(gpu) = gpu() else { return };
+    let gpu = gpu();
     let mut calls = Vec::new();
     for n in [1usize, 16, 64] {
         let types = vec![ModuleType::I; n];
@@ -298,7 +294,7 @@ fn draw_calls_do_not_grow_with_the_number_of_modules() {
 
 #[test]
 fn impossible_targets_are_refused_with_a_message() {
-    let Some(gpu) = gpu() else { return };
+    let gpu = gpu();
     for (w, h) in [(0, 10), (10, 0), (gpu.max_side() + 1, 4)] {
         match OffscreenTarget::new(&gpu, w, h) {
             Err(GpuError::Size { .. }) => {}
@@ -323,7 +319,7 @@ fn impossible_targets_are_refused_with_a_message() {
 
 #[test]
 fn a_lost_device_is_an_error_not_a_panic() {
-    let Some(gpu) = gpu() else { return };
+    let gpu = gpu();
     let mut renderer = SceneRenderer::new(&gpu.device, &gpu.adapter);
     let snapshot = replay::snapshot_at(&Scenario::preset(Preset::Paper2, PAPER_SEGMENT_S), 1.0)
         .expect("replay");

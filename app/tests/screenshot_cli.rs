@@ -23,17 +23,6 @@ fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
-/// The run had no adapter: a failure under CI, a skip elsewhere.
-fn no_gpu(out: &Output) -> bool {
-    let missing = stderr(out).contains("no graphics adapter");
-    assert!(
-        !(missing && std::env::var("CI").is_ok_and(|v| v == "true")),
-        "CI=true and no GPU: {}",
-        stderr(out)
-    );
-    missing
-}
-
 #[test]
 fn a_screenshot_is_a_png_of_the_asked_size_with_a_scene_in_it() {
     let dir = scratch("ok");
@@ -52,9 +41,6 @@ fn a_screenshot_is_a_png_of_the_asked_size_with_a_scene_in_it() {
             "--out",
             png.to_str().expect("utf-8 path"),
         ]);
-        if no_gpu(&out) {
-            return;
-        }
         assert!(out.status.success(), "{}", stderr(&out));
         assert!(stderr(&out).contains("wrote"), "{}", stderr(&out));
         let image = image::open(&png).expect("a readable PNG").to_rgba8();

@@ -335,41 +335,36 @@ fn color_target() -> [Option<wgpu::ColorTargetState>; 1] {
     })]
 }
 
-fn mesh_pipeline(
+/// What differs between the scene's two pipelines.
+struct PipelineSpec<'a> {
+    label: &'a str,
+    source: &'static str,
+    buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+    cull_mode: Option<wgpu::Face>,
+}
+
+fn pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     samples: u32,
+    spec: &PipelineSpec<'_>,
 ) -> wgpu::RenderPipeline {
     let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("mesh.wgsl"),
-        source: wgpu::ShaderSource::Wgsl(omnimod_shaders::MESH.into()),
+        label: Some(spec.label),
+        source: wgpu::ShaderSource::Wgsl(spec.source.into()),
     });
-    let vertex_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32];
-    let instance_attributes =
-        wgpu::vertex_attr_array![3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4];
     let targets = color_target();
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("scene meshes"),
+        label: Some(spec.label),
         layout: Some(layout),
         vertex: wgpu::VertexState {
             module: &shader,
             entry_point: Some("vs_main"),
             compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: &[
-                Some(wgpu::VertexBufferLayout {
-                    array_stride: size_of::<Vertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &vertex_attributes,
-                }),
-                Some(wgpu::VertexBufferLayout {
-                    array_stride: size_of::<Instance>() as u64,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &instance_attributes,
-                }),
-            ],
+            buffers: spec.buffers,
         },
         primitive: wgpu::PrimitiveState {
-            cull_mode: Some(wgpu::Face::Back),
+            cull_mode: spec.cull_mode,
             ..wgpu::PrimitiveState::default()
         },
         depth_stencil: Some(depth_state()),
@@ -388,38 +383,46 @@ fn mesh_pipeline(
     })
 }
 
+fn mesh_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    samples: u32,
+) -> wgpu::RenderPipeline {
+    let vertex_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32];
+    let instance_attributes =
+        wgpu::vertex_attr_array![3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4];
+    let buffers = [
+        Some(wgpu::VertexBufferLayout {
+            array_stride: size_of::<Vertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &vertex_attributes,
+        }),
+        Some(wgpu::VertexBufferLayout {
+            array_stride: size_of::<Instance>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &instance_attributes,
+        }),
+    ];
+    let spec = PipelineSpec {
+        label: "mesh.wgsl",
+        source: omnimod_shaders::MESH,
+        buffers: &buffers,
+        cull_mode: Some(wgpu::Face::Back),
+    };
+    pipeline(device, layout, samples, &spec)
+}
+
 fn ground_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     samples: u32,
 ) -> wgpu::RenderPipeline {
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("ground.wgsl"),
-        source: wgpu::ShaderSource::Wgsl(omnimod_shaders::GROUND.into()),
-    });
-    let targets = color_target();
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("scene floor"),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
-            module: &shader,
-            entry_point: Some("vs_main"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: &[],
-        },
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: Some(depth_state()),
-        multisample: wgpu::MultisampleState {
-            count: samples,
-            ..wgpu::MultisampleState::default()
-        },
-        fragment: Some(wgpu::FragmentState {
-            module: &shader,
-            entry_point: Some("fs_main"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            targets: &targets,
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    // The floor is seen from above only, and built from the vertex index alone.
+    let spec = PipelineSpec {
+        label: "ground.wgsl",
+        source: omnimod_shaders::GROUND,
+        buffers: &[],
+        cull_mode: None,
+    };
+    pipeline(device, layout, samples, &spec)
 }
