@@ -15,6 +15,13 @@ pub struct Latch {
     pub ball_radius: f64,
     /// Angle of the arm below the horizontal, pointing rearward, when unlocked (rad).
     pub rest_angle: f64,
+    /// Where the arm's pivot sits along the module, from the axle (mm, forward positive).
+    #[serde(default = "default_pivot_x")]
+    pub pivot_x: f64,
+}
+
+fn default_pivot_x() -> f64 {
+    Latch::default().pivot_x
 }
 
 impl Default for Latch {
@@ -25,6 +32,7 @@ impl Default for Latch {
             lift: 12.0,
             ball_radius: 11.0,
             rest_angle: 80f64.to_radians(),
+            pivot_x: -38.0,
         }
     }
 }
@@ -49,6 +57,12 @@ impl Latch {
         let a = self.rest_angle - angle.clamp(0.0, self.travel);
         let l = self.arm_length();
         (l * a.cos(), -l * a.sin())
+    }
+
+    /// Where the ball touches the floor along the module (mm from the axle, forward positive).
+    #[must_use]
+    pub fn caster_x(&self, angle: f64) -> f64 {
+        self.pivot_x - self.ball_offset(angle).0
     }
 
     /// How far the ball is off the floor at servo angle `angle` (mm): 0 unlocked, `lift` locked.

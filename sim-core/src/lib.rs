@@ -21,7 +21,10 @@
 //! ```
 
 mod chain;
+pub mod compare;
+pub mod contact;
 mod error;
+pub mod floor;
 mod integrate;
 mod jacobian;
 mod kinematics;
@@ -37,7 +40,10 @@ pub mod scenario;
 mod twist;
 
 pub use chain::{Chain, Geometry, MAX_MODULES};
+pub use compare::{Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor};
+pub use contact::ContactParams;
 pub use error::ModelError;
+pub use floor::{DockRefusal, DockingParams, Floor, FloorParams, Model};
 pub use integrate::Integrator;
 pub use jacobian::{Jacobian, Mobility, RANK_TOLERANCE};
 pub use kinematics::{ForwardResult, Kinematics, WheelCommand};

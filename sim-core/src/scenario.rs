@@ -6,6 +6,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::chain::{Chain, Geometry, MAX_MODULES};
+use crate::contact::{ContactParams, ParamError};
+use crate::floor::{DockingParams, Model};
 use crate::integrate::Integrator;
 use crate::limits;
 use crate::module::ModuleType;
@@ -14,8 +16,13 @@ use crate::routine::{Command, Preset, Segment};
 use crate::run::RunConfig;
 use crate::twist::{Pose, Twist};
 
-/// The file format this build writes and reads.
-pub const SCENARIO_VERSION: u32 = 1;
+/// The file format this build writes. It reads this one and version 1, which had
+/// no other robots, events or physical parameters.
+pub const SCENARIO_VERSION: u32 = 2;
+const OLDEST_VERSION: u32 = 1;
+
+/// Most docking events a scenario may hold.
+pub const MAX_EVENTS: usize = 1000;
 
 /// A validated scenario: everything a run needs.
 #[derive(Clone, Debug, PartialEq)]
@@ -24,6 +31,53 @@ pub struct Scenario {
     pub start_pose: Pose,
     pub routine: Vec<Segment>,
     pub config: RunConfig,
+    /// Other robots, docking events and the physical model.
+    pub floor: FloorSetup,
+}
+
+/// What a scenario puts on the floor besides its main chain, and how it is simulated.
+/// Modules are numbered from 0: the main chain's front to rear, then each other robot's.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FloorSetup {
+    /// Other robots and where R of each starts; they hold still unless docked or auto-docked.
+    pub robots: Vec<(Chain, Pose)>,
+    /// Docking, undocking and auto-docking requests, in time order.
+    pub events: Vec<Event>,
+    /// The model a plain run uses.
+    pub model: Model,
+    pub contact: ContactParams,
+    pub docking: DockingParams,
+}
+
+impl Default for FloorSetup {
+    fn default() -> Self {
+        Self {
+            robots: Vec::new(),
+            events: Vec::new(),
+            model: Model::Kinematic,
+            contact: ContactParams::default(),
+            docking: DockingParams::default(),
+        }
+    }
+}
+
+/// A request to the docking mechanism at time `at` (s).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Event {
+    pub at: f64,
+    pub action: Action,
+}
+
+/// What an event asks. Robots are named by any of their modules' numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Action {
+    /// Dock the robot of `rear` behind the robot of `front`.
+    Dock { front: usize, rear: usize },
+    /// Undock between module `after` and the module behind it.
+    Undock { after: usize },
+    /// Drive the robot of `rear` into the rear connector of the robot of `front`, then dock.
+    AutoDock { front: usize, rear: usize },
 }
 
 /// Why a scenario file was refused. Displays as one line naming the field.
@@ -63,6 +117,49 @@ struct RawScenario {
     dt: f64,
     #[serde(default)]
     integrator: Integrator,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    robots: Vec<RawRobot>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    events: Vec<RawEvent>,
+    #[serde(default)]
+    model: Model,
+    #[serde(default)]
+    contact: ContactParams,
+    #[serde(default)]
+    docking: DockingParams,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRobot {
+    chain: Vec<ModuleType>,
+    #[serde(default)]
+    pose: Pose,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawEvent {
+    at: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    dock: Option<Pair>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    undock: Option<After>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    auto_dock: Option<Pair>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Pair {
+    front: usize,
+    rear: usize,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct After {
+    after: usize,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -92,6 +189,10 @@ impl Scenario {
             start_pose: Pose::ORIGIN,
             routine: preset.routine(segment_s),
             config: RunConfig::default(),
+            floor: FloorSetup {
+                contact: ContactParams::paper_comparison(),
+                ..FloorSetup::default()
+            },
         }
     }
 
@@ -156,8 +257,97 @@ impl Scenario {
             motor_limit: self.config.motor_limit,
             dt: self.config.dt,
             integrator: self.config.integrator,
+            robots: self
+                .floor
+                .robots
+                .iter()
+                .map(|(c, p)| RawRobot {
+                    chain: c.modules().to_vec(),
+                    pose: *p,
+                })
+                .collect(),
+            events: self.floor.events.iter().map(RawEvent::from_event).collect(),
+            model: self.floor.model,
+            contact: self.floor.contact,
+            docking: self.floor.docking,
         }
     }
+
+    /// Every module on the floor: the main chain's, then each other robot's.
+    #[must_use]
+    pub fn module_count(&self) -> usize {
+        self.chain.len()
+            + self
+                .floor
+                .robots
+                .iter()
+                .map(|(c, _)| c.len())
+                .sum::<usize>()
+    }
+}
+
+impl RawEvent {
+    fn from_event(e: &Event) -> Self {
+        let mut raw = Self {
+            at: e.at,
+            dock: None,
+            undock: None,
+            auto_dock: None,
+        };
+        match e.action {
+            Action::Dock { front, rear } => raw.dock = Some(Pair { front, rear }),
+            Action::Undock { after } => raw.undock = Some(After { after }),
+            Action::AutoDock { front, rear } => raw.auto_dock = Some(Pair { front, rear }),
+        }
+        raw
+    }
+
+    fn validate(self, at: &str, modules: usize) -> Result<Event, ScenarioError> {
+        check_range(&format!("{at}.at"), self.at, 0.0, limits::ROUTINE_S, "s")?;
+        let module = |field: &str, m: usize| {
+            if m < modules {
+                Ok(m)
+            } else {
+                Err(invalid(
+                    format!("{at}.{field}"),
+                    format!("there are modules 0 to {}, got {m}", modules - 1),
+                ))
+            }
+        };
+        let action = match (self.dock, self.undock, self.auto_dock) {
+            (Some(p), None, None) => Action::Dock {
+                front: module("dock.front", p.front)?,
+                rear: module("dock.rear", p.rear)?,
+            },
+            (None, Some(u), None) => Action::Undock {
+                after: module("undock.after", u.after)?,
+            },
+            (None, None, Some(p)) => Action::AutoDock {
+                front: module("auto_dock.front", p.front)?,
+                rear: module("auto_dock.rear", p.rear)?,
+            },
+            _ => {
+                return Err(invalid(
+                    at,
+                    "needs exactly one of \"dock\", \"undock\" or \"auto_dock\"",
+                ));
+            }
+        };
+        Ok(Event {
+            at: self.at,
+            action,
+        })
+    }
+}
+
+fn param(section: &str, e: ParamError) -> ScenarioError {
+    invalid(
+        format!("{section}.{}", e.field),
+        format!(
+            "must be between {} and {} {}, got {}",
+            e.lo, e.hi, e.unit, e.value
+        ),
+    )
 }
 
 #[derive(Deserialize)]
@@ -166,12 +356,14 @@ struct VersionOnly {
 }
 
 fn check_version(version: u32) -> Result<(), ScenarioError> {
-    if version == SCENARIO_VERSION {
+    if (OLDEST_VERSION..=SCENARIO_VERSION).contains(&version) {
         return Ok(());
     }
     Err(invalid(
         "version",
-        format!("this build reads version {SCENARIO_VERSION}, the file is version {version}"),
+        format!(
+            "this build reads versions {OLDEST_VERSION} to {SCENARIO_VERSION}, the file is version {version}"
+        ),
     ))
 }
 
@@ -265,6 +457,57 @@ impl RawScenario {
             ));
         }
         let chain = Chain::new(self.chain, g).map_err(|e| invalid("chain", e.to_string()))?;
+        let mut modules = chain.len();
+        let mut robots = Vec::with_capacity(self.robots.len());
+        for (i, r) in self.robots.into_iter().enumerate() {
+            let at = format!("robots[{i}]");
+            modules += r.chain.len();
+            if r.chain.is_empty() || modules > MAX_MODULES {
+                return Err(invalid(
+                    format!("{at}.chain"),
+                    format!(
+                        "the floor holds 1 to {MAX_MODULES} modules in all, this robot makes {modules}"
+                    ),
+                ));
+            }
+            symmetric(&format!("{at}.pose.x"), r.pose.x, limits::POSITION, "mm")?;
+            symmetric(&format!("{at}.pose.y"), r.pose.y, limits::POSITION, "mm")?;
+            symmetric(
+                &format!("{at}.pose.theta"),
+                r.pose.theta,
+                limits::HEADING,
+                "rad",
+            )?;
+            let c = Chain::new(r.chain, g)
+                .map_err(|e| invalid(format!("{at}.chain"), e.to_string()))?;
+            robots.push((c, r.pose));
+        }
+        if self.events.len() > MAX_EVENTS {
+            return Err(invalid(
+                "events",
+                format!("has {} events; at most {MAX_EVENTS}", self.events.len()),
+            ));
+        }
+        let mut events = self
+            .events
+            .into_iter()
+            .enumerate()
+            .map(|(i, e)| e.validate(&format!("events[{i}]"), modules))
+            .collect::<Result<Vec<_>, _>>()?;
+        events.sort_by(|a, b| a.at.total_cmp(&b.at));
+        self.contact.validate().map_err(|e| param("contact", e))?;
+        self.docking.validate().map_err(|e| param("docking", e))?;
+        let contact_steps = total / self.contact.dt;
+        if self.model == Model::Contact && contact_steps > limits::STEPS {
+            return Err(invalid(
+                "contact.dt",
+                format!(
+                    "{} s steps over {total} s make {contact_steps:.0} steps; at most {:.0}",
+                    self.contact.dt,
+                    limits::STEPS
+                ),
+            ));
+        }
         Ok(Scenario {
             chain,
             start_pose: p,
@@ -273,6 +516,13 @@ impl RawScenario {
                 dt: self.dt,
                 integrator: self.integrator,
                 motor_limit: self.motor_limit,
+            },
+            floor: FloorSetup {
+                robots,
+                events,
+                model: self.model,
+                contact: self.contact,
+                docking: self.docking,
             },
         })
     }

@@ -76,8 +76,8 @@ type Edit = Box<dyn FnOnce(&mut serde_json::Value)>;
 fn each_bad_value_is_named_with_its_field() {
     let cases: Vec<(Edit, &str)> = vec![
         (
-            Box::new(|v| v["version"] = 2.into()),
-            "version: this build reads version 1",
+            Box::new(|v| v["version"] = 3.into()),
+            "version: this build reads versions 1 to 2, the file is version 3",
         ),
         (
             Box::new(|v| v["chain"] = serde_json::json!([])),

@@ -11,6 +11,9 @@ pub struct Args {
     values: BTreeMap<String, String>,
 }
 
+/// Flags that take no value: present means on.
+const SWITCHES: &[&str] = &["compare"];
+
 /// Most characters of one argument; a longer one is a pasting accident.
 const MAX_ARG_LEN: usize = 1 << 16;
 
@@ -53,7 +56,11 @@ impl Args {
                 return Err(format!("'{command}' takes no flag --{}", shorten(name)));
             }
             let value = match inline {
+                Some(_) if SWITCHES.contains(&name) => {
+                    return Err(format!("--{name} takes no value"));
+                }
                 Some(v) => v,
+                None if SWITCHES.contains(&name) => "on".to_owned(),
                 None => it
                     .next()
                     .cloned()
@@ -73,6 +80,11 @@ impl Args {
             command: command.clone(),
             values,
         })
+    }
+
+    /// Whether a switch (a flag without a value) is given.
+    pub fn switch(&self, name: &str) -> bool {
+        self.values.contains_key(name)
     }
 
     pub fn get(&self, name: &str) -> Option<&str> {

@@ -3,7 +3,9 @@
 use std::io::Write;
 
 use omnimod_sim::limits;
-use omnimod_sim::{Integrator, Kinematics, MotorLimit, PAPER_SEGMENT_S, Preset, Sample, Scenario};
+use omnimod_sim::{
+    Integrator, Kinematics, Model, MotorLimit, PAPER_SEGMENT_S, Preset, Sample, Scenario,
+};
 use serde_json::{Value, json};
 
 use crate::args::{Args, shorten};
@@ -24,6 +26,8 @@ pub fn flags(command: &str) -> Option<&'static [&'static str]> {
             "integrator",
             "max-rpm",
             "csv",
+            "model",
+            "compare",
             "r",
             "w",
             "p",
@@ -134,6 +138,14 @@ fn load_scenario(args: &Args) -> Result<Scenario, String> {
     if let Some(limit) = args.max_rpm()? {
         scenario.config.motor_limit = limit;
     }
+    if let Some(name) = args.get("model") {
+        scenario.floor.model = Model::parse(name).ok_or_else(|| {
+            format!(
+                "--model: unknown model '{}' (kinematic or contact)",
+                shorten(name)
+            )
+        })?;
+    }
     // The flags went in after the file's checks: check the whole again.
     scenario.validate().map_err(|e| e.to_string())?;
     Ok(scenario)
@@ -154,6 +166,31 @@ fn read_scenario(path: &str) -> Result<Scenario, String> {
 
 fn run(args: &Args) -> Result<Value, String> {
     let scenario = load_scenario(args)?;
+    let model = scenario.floor.model;
+    let plain = model == Model::Kinematic
+        && scenario.floor.robots.is_empty()
+        && scenario.floor.events.is_empty();
+    let mut out = if plain {
+        run_kinematic(args, &scenario)?
+    } else {
+        run_on_floor(args, &scenario)?
+    };
+    out["model"] = json!(model.name());
+    if args.switch("compare") {
+        let c = omnimod_sim::compare(&scenario, |_, _| {}).map_err(|e| e.to_string())?;
+        out["compare"] = json!({
+            "rmse": c.rmse,
+            "samples": c.samples,
+            "dt": scenario.floor.contact.dt,
+            "kinematic_end_pose": c.kinematic.end_pose.to_array(),
+            "contact_end_pose": c.contact.end_pose.to_array(),
+        });
+    }
+    Ok(out)
+}
+
+/// The paper's kinematic run of one chain: one report per segment.
+fn run_kinematic(args: &Args, scenario: &Scenario) -> Result<Value, String> {
     let kin = Kinematics::new(scenario.chain.clone());
     let mut csv = args
         .get("csv")
@@ -182,7 +219,47 @@ fn run(args: &Args) -> Result<Value, String> {
             "saturation_scale": r.motion.saturation.scale,
             "over_limit": r.motion.saturation.over_limit,
         })).collect::<Vec<_>>(),
+        "end_pose": reports.last().map_or(scenario.start_pose, |r| r.end_pose).to_array(),
         "motor_limit": {"max_rpm": limit.max_rpm, "enforce": limit.enforce},
+    }))
+}
+
+/// A run on the floor: other robots, docking events, either model. Refused docks are
+/// events in the output, not errors.
+fn run_on_floor(args: &Args, scenario: &Scenario) -> Result<Value, String> {
+    let mut csv = None;
+    let mut csv_wheels = 0;
+    let mut rows_error = None;
+    let run = omnimod_sim::run_floor(scenario, scenario.floor.model, |s, _| {
+        // The robot of module 0 may change its number of wheels when it docks: the
+        // CSV keeps the columns it started with, padding or cutting the rest.
+        if csv.is_none()
+            && rows_error.is_none()
+            && let Some(path) = args.get("csv")
+        {
+            csv_wheels = s.wheel_speeds.len();
+            match CsvWriter::create(path, csv_wheels) {
+                Ok(w) => csv = Some(w),
+                Err(e) => rows_error = Some(e),
+            }
+        }
+        if let Some(w) = csv.as_mut() {
+            let mut s = s.clone();
+            s.wheel_speeds.resize(csv_wheels, 0.0);
+            w.row(&s);
+        }
+    })
+    .map_err(|e| e.to_string())?;
+    if let Some(e) = rows_error {
+        return Err(e);
+    }
+    if let Some(w) = csv {
+        w.finish()?;
+    }
+    Ok(json!({
+        "end_pose": run.end_pose.to_array(),
+        "events": run.events,
+        "unreached_events": run.unreached_events,
     }))
 }
 

@@ -1,4 +1,4 @@
-//! `omnimod-sim`: the kinematic model on the command line, for teachers and scripts.
+//! `omnimod-sim`: the kinematic and contact models on the command line, for teachers and scripts.
 //! Prints one JSON object on stdout; on bad input, one line on stderr and exit code 2.
 
 mod args;
@@ -16,6 +16,11 @@ USAGE
   omnimod-sim fk  --chain I,II --wheels W1,W2,W3,W4
   omnimod-sim run (--scenario FILE | --preset paper-1|paper-2|paper-3|paper-4)
                   [--segment-s T] [--dt DT] [--integrator rk4|exact] [--max-rpm R] [--csv FILE]
+                  [--model kinematic|contact] [--compare]
+
+`run --model contact` simulates the physical robot (inertia, roller friction, motors, backlash,
+docking); `--compare` adds the RMSE of x, y, theta, vx, vy, omega between the two models.
+Scenario files may hold other robots and dock, undock and auto_dock events (see README).
 
 Every command takes --r R --w W --p P (wheel radius, half-track, pitch; defaults 27.3, 66, 132).
 Wheel speeds are rad/s in the order (left, module 1), (right, module 1), (left, module 2), ...;

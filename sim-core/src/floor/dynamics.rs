@@ -1,0 +1,338 @@
+//! The contact model's step: every module a planar rigid body with two motor-driven
+//! wheels, friction at each roller and at the caster, and spring-damper couplings.
+//!
+//! Velocities are advanced implicitly: friction (a regularised Coulomb law, taken
+//! with its secant so it never overshoots), the motors' torque-speed lines and the
+//! couplings' springs and dampers all go into one banded system per group of
+//! joined modules, `(M + dt D + dt^2 K) u' = M u + dt f`. Positions then follow
+//! with the new velocities (semi-implicit Euler), so a 1 ms step is stable for any
+//! admissible stiffness.
+
+use glam::DVec2;
+
+use super::{Floor, Model, Stage};
+use crate::contact::GRAVITY;
+use crate::module::Side;
+use crate::routine::Command;
+use crate::twist::Twist;
+
+/// Unknowns per module: vx, vy, omega (world frame) and the two wheel speeds.
+const DOF: usize = 5;
+/// Stiffness of a coupling while the cone centres it, relative to the locked pin.
+const CENTRING_STIFFNESS: f64 = 0.05;
+/// Damping ratio of the couplings.
+const JOINT_DAMPING: f64 = 0.5;
+/// Height (mm) over which the caster's load fades as its arm lifts it off the floor.
+const CASTER_CLEARANCE: f64 = 1.0;
+
+impl Floor {
+    pub(super) fn step_contact(&mut self, dt: f64) {
+        self.command_wheels();
+        for group in self.joined_groups() {
+            self.step_group(&group, dt);
+        }
+        for i in 0..self.robots.len() {
+            let modules = self.robots[i].modules.clone();
+            let pose = self.mean_pose(&modules);
+            let twist = self.robot_state(modules[0]).map_or(Twist::ZERO, |s| s.1);
+            let speeds = modules
+                .iter()
+                .flat_map(|&m| self.modules[m].wheel_speed)
+                .collect();
+            let r = &mut self.robots[i];
+            r.pose = pose;
+            r.twist = twist;
+            r.wheel_speeds = speeds;
+        }
+    }
+
+    /// Each robot's command as wheel speed set points for its modules' motors.
+    fn command_wheels(&mut self) {
+        for i in 0..self.robots.len() {
+            let command = self
+                .centring_command(i)
+                .unwrap_or_else(|| self.command_of(i));
+            let limit = self.params.motor_limit;
+            let speeds = match self.robots[i].kinematics.motion(&command, &limit) {
+                Ok(m) => m.wheel_speeds,
+                Err(e) => {
+                    let head = self.robots[i].head();
+                    self.commands[head] = None;
+                    self.log("command", head, head, false, e.to_string());
+                    vec![0.0; self.robots[i].chain().wheel_count()]
+                }
+            };
+            for (k, &m) in self.robots[i].modules.iter().enumerate() {
+                self.modules[m].wheel_command = [
+                    speeds.get(2 * k).copied().unwrap_or(0.0),
+                    speeds.get(2 * k + 1).copied().unwrap_or(0.0),
+                ];
+            }
+        }
+    }
+
+    /// While the cone centres it, the rear robot drives its connector onto the socket.
+    fn centring_command(&self, i: usize) -> Option<Command> {
+        if self.model != Model::Contact {
+            return None;
+        }
+        let head = self.robots[i].head();
+        let l = self
+            .links
+            .iter()
+            .map(|e| &e.link)
+            .find(|l| l.rear == head && l.stage == Stage::Centring)?;
+        let c = self.capture_of(l.front, l.rear);
+        let d = self.params.docking;
+        let t = (d.centring_time / 2.0).max(0.05);
+        let v = d.approach_speed;
+        Some(Command::Twist(Twist::new(
+            (c.gap / t).clamp(-v, v),
+            (-c.lateral / t).clamp(-v, v),
+            -c.heading.to_radians() / t,
+        )))
+    }
+
+    /// Modules joined by a connector, each run listed front to rear.
+    fn joined_groups(&self) -> Vec<Vec<usize>> {
+        let n = self.modules.len();
+        let mut behind = vec![None; n];
+        let mut has_front = vec![false; n];
+        for e in &self.links {
+            if e.link.stage.joined() {
+                behind[e.link.front] = Some(e.link.rear);
+                has_front[e.link.rear] = true;
+            }
+        }
+        (0..n)
+            .filter(|&m| !has_front[m])
+            .map(|head| {
+                let mut g = vec![head];
+                while let Some(next) = g.last().and_then(|&m| behind[m]) {
+                    if g.contains(&next) {
+                        break;
+                    }
+                    g.push(next);
+                }
+                g
+            })
+            .collect()
+    }
+
+    fn step_group(&mut self, group: &[usize], dt: f64) {
+        let c = self.params.contact;
+        let g = self.params.geometry;
+        let latch = self.params.latch;
+        let rollers = self.params.rollers;
+        let n = group.len() * DOF;
+        let bw = if group.len() > 1 { DOF + 2 } else { DOF - 1 };
+        let mut solver =
+            std::mem::replace(&mut self.solver, crate::contact::BandCholesky::zeros(0, 0));
+        solver.reset(n, bw);
+        let mut u = vec![0.0; n];
+        let mut rhs = vec![0.0; n];
+        let (mass, inertia, jw) = (c.module_mass, c.module_inertia(), c.wheel_inertia);
+        let (w0, ts) = (c.no_load_speed(), c.stall_torque());
+        let eps = c.slip_speed;
+
+        for (k, &m) in group.iter().enumerate() {
+            let b = k * DOF;
+            let s = &self.modules[m];
+            let state = [
+                s.velocity.x,
+                s.velocity.y,
+                s.velocity.z,
+                s.wheel_speed[0],
+                s.wheel_speed[1],
+            ];
+            let inertias = [mass, mass, inertia, jw, jw];
+            for d in 0..DOF {
+                u[b + d] = state[d];
+                solver.add(b + d, b + d, inertias[d]);
+                rhs[b + d] = inertias[d] * state[d];
+            }
+            let lift = latch.caster_lift(s.latch);
+            let caster_share = c.caster_load * (1.0 - lift / CASTER_CLEARANCE).clamp(0.0, 1.0);
+            let weight = mass * GRAVITY;
+            let wheel_load = weight * (1.0 - caster_share) / 2.0;
+            let rot = DVec2::from_angle(s.pose.theta);
+            for side in 0..2 {
+                let local = wheels_of(s.ty, g.w, g.r)[side];
+                let rho = rot.rotate(local.position);
+                let drive = rot.rotate(local.drive_direction());
+                let axis = rot.rotate(local.roller_axis());
+                let across = axis.perp();
+                let phase = f64::from(rollers.count) * s.wheel_angle[side];
+                let radius = g.r - c.roller_ripple * 0.5 * (1.0 - phase.cos());
+                let wi = b + 3 + side;
+                for (dir, coeff) in [(axis, c.friction), (across, c.roller_resistance)] {
+                    let row = [
+                        (b, dir.x),
+                        (b + 1, dir.y),
+                        (b + 2, dir.dot(rho.perp())),
+                        (wi, -radius * drive.dot(dir)),
+                    ];
+                    let slip: f64 = row.iter().map(|&(i, v)| v * u[i]).sum();
+                    let damping = coeff * wheel_load / (slip * slip + eps * eps).sqrt();
+                    solver.add_outer(&row, dt * damping);
+                }
+                // The motor: a speed loop of stiffness k, whose torque the torque-speed
+                // line caps. The cap moves the loop's set point, not its stiffness, so the
+                // implicit step can never carry the wheel past what it was told.
+                let (cmd, speed) = (s.wheel_command[side], s.wheel_speed[side]);
+                let k = ts / w0 * (1.0 + c.motor_gain);
+                let torque =
+                    (k * (cmd - speed)).clamp(-ts * (1.0 + speed / w0), ts * (1.0 - speed / w0));
+                solver.add(wi, wi, dt * k);
+                rhs[wi] += dt * k * (speed + torque / k);
+            }
+            if caster_share > 0.0 {
+                let rho = rot.rotate(DVec2::new(latch.caster_x(s.latch), 0.0));
+                let v = s.point_velocity(DVec2::new(latch.caster_x(s.latch), 0.0));
+                let damping = c.caster_resistance * weight * caster_share
+                    / (v.length_squared() + eps * eps).sqrt();
+                solver.add_outer(&[(b, 1.0), (b + 2, -rho.y)], dt * damping);
+                solver.add_outer(&[(b + 1, 1.0), (b + 2, rho.x)], dt * damping);
+            }
+        }
+        self.add_joints(group, &mut solver, &mut rhs, dt);
+
+        if !solver.solve(&mut rhs) || rhs.iter().any(|v| !v.is_finite()) {
+            // Cannot happen for admissible parameters (the matrix is positive definite);
+            // if it does, the group stops rather than carrying a NaN.
+            rhs.iter_mut().for_each(|v| *v = 0.0);
+            self.log(
+                "command",
+                group[0],
+                group[0],
+                false,
+                "the contact solver failed; the robot stopped".to_owned(),
+            );
+        }
+        self.solver = solver;
+        self.integrate_group(group, &rhs, dt);
+    }
+
+    fn add_joints(
+        &self,
+        group: &[usize],
+        solver: &mut crate::contact::BandCholesky,
+        rhs: &mut [f64],
+        dt: f64,
+    ) {
+        let c = self.params.contact;
+        let half = self.params.geometry.p / 2.0;
+        let meff = c.module_mass / 2.0;
+        let ieff = c.module_inertia() / 2.0;
+        for k in 1..group.len() {
+            let (f, r) = (group[k - 1], group[k]);
+            let Some(link) = self
+                .links
+                .iter()
+                .map(|e| &e.link)
+                .find(|l| l.front == f && l.rear == r)
+            else {
+                continue;
+            };
+            let scale = if link.stage == Stage::Centring {
+                CENTRING_STIFFNESS
+            } else {
+                1.0
+            };
+            let kt = c.joint_stiffness * 1000.0 * scale;
+            let ct = 2.0 * JOINT_DAMPING * (kt * meff).sqrt();
+            let kr = c.joint_torsion * 1e6 * scale;
+            let cr = 2.0 * JOINT_DAMPING * (kr * ieff).sqrt();
+            let (bf, br) = ((k - 1) * DOF, k * DOF);
+            let (mf, mr) = (&self.modules[f], &self.modules[r]);
+            let rf = DVec2::from_angle(mf.pose.theta).rotate(DVec2::new(-half, 0.0));
+            let rr = DVec2::from_angle(mr.pose.theta).rotate(DVec2::new(half, 0.0));
+            let e = (mf.pose.position() + rf) - (mr.pose.position() + rr);
+            for axis in 0..2 {
+                let row = [
+                    (bf + axis, 1.0),
+                    (bf + 2, rf.perp()[axis]),
+                    (br + axis, -1.0),
+                    (br + 2, -rr.perp()[axis]),
+                ];
+                solver.add_outer(&row, dt * (ct + dt * kt));
+                for (i, v) in row {
+                    rhs[i] -= dt * kt * e[axis] * v;
+                }
+            }
+            let half_play = c.backlash.to_radians() / 2.0;
+            let twist = mf.pose.theta - mr.pose.theta;
+            let beyond = twist - twist.clamp(-half_play, half_play);
+            let row = [(bf + 2, 1.0), (br + 2, -1.0)];
+            if beyond == 0.0 {
+                // Inside the free play only the joint's friction acts.
+                solver.add_outer(&row, dt * 0.05 * cr);
+            } else {
+                solver.add_outer(&row, dt * (cr + dt * kr));
+                for (i, v) in row {
+                    rhs[i] -= dt * kr * beyond * v;
+                }
+            }
+        }
+    }
+
+    /// Moves a group's modules with their new velocities and updates wheels and rollers.
+    fn integrate_group(&mut self, group: &[usize], u: &[f64], dt: f64) {
+        let c = self.params.contact;
+        let g = self.params.geometry;
+        let rollers = self.params.rollers;
+        let tau = std::f64::consts::TAU;
+        for (k, &m) in group.iter().enumerate() {
+            let b = k * DOF;
+            let s = &mut self.modules[m];
+            s.velocity = glam::DVec3::new(u[b], u[b + 1], u[b + 2]);
+            s.wheel_speed = [u[b + 3], u[b + 4]];
+            s.pose.x += dt * u[b];
+            s.pose.y += dt * u[b + 1];
+            s.pose.theta += dt * u[b + 2];
+            let rot = DVec2::from_angle(s.pose.theta);
+            for side in 0..2 {
+                let local = wheels_of(s.ty, g.w, g.r)[side];
+                let rho = rot.rotate(local.position);
+                let axis = rot.rotate(local.roller_axis());
+                let drive = rot.rotate(local.drive_direction());
+                let phase = f64::from(rollers.count) * s.wheel_angle[side];
+                let radius = g.r - c.roller_ripple * 0.5 * (1.0 - phase.cos());
+                let point = s.velocity.truncate() + s.velocity.z * rho.perp();
+                let slip = point - drive * (radius * s.wheel_speed[side]);
+                s.axle_slip[side] = slip.dot(axis);
+                s.roller_rate[side] = -slip.dot(axis.perp()) / rollers.radius;
+                s.wheel_angle[side] =
+                    (s.wheel_angle[side] + dt * s.wheel_speed[side]).rem_euclid(tau);
+                s.roller_angle[side] =
+                    (s.roller_angle[side] + dt * s.roller_rate[side]).rem_euclid(tau);
+            }
+            if !(s.pose.is_finite() && s.velocity.is_finite()) {
+                // Never reached for admissible inputs (tested); a safeguard against carrying NaN.
+                s.velocity = glam::DVec3::ZERO;
+                s.wheel_speed = [0.0; 2];
+                if !s.pose.is_finite() {
+                    s.pose = crate::twist::Pose::ORIGIN;
+                }
+            }
+        }
+    }
+}
+
+/// A module's two wheels in its own frame (axle midpoint at the origin).
+fn wheels_of(ty: crate::module::ModuleType, w: f64, r: f64) -> [crate::module::Wheel; 2] {
+    let (gl, gr) = ty.roller_angles();
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    let wheel = |y: f64, beta: f64, gamma: f64, side: Side| crate::module::Wheel {
+        position: DVec2::new(0.0, y),
+        beta,
+        gamma,
+        radius: r,
+        module: 0,
+        side,
+    };
+    [
+        wheel(w, -half_pi, gl, Side::Left),
+        wheel(-w, half_pi, gr, Side::Right),
+    ]
+}

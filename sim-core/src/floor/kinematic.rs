@@ -1,0 +1,116 @@
+//! The kinematic model on the floor: each robot's R follows the twist its wheels
+//! produce (the paper's model), and its modules are placed rigidly around R.
+
+use glam::DVec2;
+
+use super::{Floor, Stage};
+use crate::roller::WheelPhases;
+use crate::twist::{Pose, Twist};
+
+impl Floor {
+    pub(super) fn step_kinematic(&mut self, dt: f64) {
+        for i in 0..self.robots.len() {
+            let command = self.command_of(i);
+            let limit = self.params.motor_limit;
+            let (twist, speeds) = match self.robots[i].kinematics.motion(&command, &limit) {
+                Ok(m) => (m.twist, m.wheel_speeds),
+                Err(e) => {
+                    let head = self.robots[i].head();
+                    // Reported once, then the robot is told to stop.
+                    self.commands[head] = None;
+                    self.log("command", head, head, false, e.to_string());
+                    (Twist::ZERO, vec![0.0; self.robots[i].chain().wheel_count()])
+                }
+            };
+            let centring = self.centring(i);
+            let pose = match centring {
+                Some((from, to, s)) => lerp(from, to, s),
+                None => self.params.integrator.step(self.robots[i].pose, twist, dt),
+            };
+            // While centring the pose moves without the wheels: the cone pushes it.
+            let robot = &mut self.robots[i];
+            let moved = robot.pose;
+            robot.pose = pose;
+            robot.twist = if centring.is_some() {
+                centring_twist(moved, pose, dt)
+            } else {
+                twist
+            };
+            robot.wheel_speeds.clone_from(&speeds);
+            self.place(i, dt);
+        }
+    }
+
+    /// The rear robot of a coupling being centred: its path and how far along it is.
+    fn centring(&self, i: usize) -> Option<(Pose, Pose, f64)> {
+        let head = self.robots[i].head();
+        let d = self.params.docking;
+        self.links.iter().find_map(|e| {
+            let (from, to) = e.path?;
+            if e.link.rear != head {
+                return None;
+            }
+            match e.link.stage {
+                Stage::Centring => {
+                    let s = if d.centring_time > 0.0 {
+                        (e.link.time / d.centring_time).clamp(0.0, 1.0)
+                    } else {
+                        1.0
+                    };
+                    Some((from, to, s * s * (3.0 - 2.0 * s)))
+                }
+                Stage::Latching => Some((from, to, 1.0)),
+                _ => None,
+            }
+        })
+    }
+
+    /// Puts robot `i`'s modules where its R and chain say, with their wheels and rollers.
+    fn place(&mut self, i: usize, dt: f64) {
+        let robot = &self.robots[i];
+        let pose = robot.pose;
+        let twist = robot.twist;
+        let wheels = robot.chain().wheels();
+        let world = pose.world_twist(twist.to_vec());
+        for (k, &m) in robot.modules.iter().enumerate() {
+            let offset = DVec2::new(robot.chain().axle_x(k), 0.0);
+            let at = pose.transform_point(offset);
+            let arm = DVec2::from_angle(pose.theta).rotate(offset);
+            let state = &mut self.modules[m];
+            state.pose = Pose::new(at.x, at.y, pose.theta);
+            state.velocity = (world.truncate() + world.z * arm.perp()).extend(world.z);
+            let mut phases = WheelPhases {
+                wheel: state.wheel_angle.to_vec(),
+                roller: state.roller_angle.to_vec(),
+            };
+            let mut rates = [0.0; 2];
+            for (side, rate) in rates.iter_mut().enumerate() {
+                let j = 2 * k + side;
+                let speed = robot.wheel_speeds.get(j).copied().unwrap_or(0.0);
+                let contact = wheels[j].contact(twist, speed, &self.params.rollers);
+                *rate = contact.roller_rate;
+                state.wheel_speed[side] = speed;
+                state.wheel_command[side] = speed;
+                state.axle_slip[side] = contact.axle_slip;
+            }
+            phases.advance(&state.wheel_speed, &rates, dt);
+            state.roller_rate = rates;
+            state.wheel_angle = [phases.wheel[0], phases.wheel[1]];
+            state.roller_angle = [phases.roller[0], phases.roller[1]];
+        }
+    }
+}
+
+fn lerp(a: Pose, b: Pose, s: f64) -> Pose {
+    Pose::new(
+        a.x + (b.x - a.x) * s,
+        a.y + (b.y - a.y) * s,
+        a.theta + (b.theta - a.theta) * s,
+    )
+}
+
+/// The robot-frame twist that moved R from `a` to `b` in `dt`.
+fn centring_twist(a: Pose, b: Pose, dt: f64) -> Twist {
+    let d = DVec2::from_angle(-b.theta).rotate(b.position() - a.position()) / dt;
+    Twist::new(d.x, d.y, (b.theta - a.theta) / dt)
+}
