@@ -2,7 +2,7 @@
 // served on 127.0.0.1, in headless Chromium (Debian's /usr/bin/chromium, driven by
 // playwright-core), once on WebGL2 (SwiftShader) and once on WebGPU (SwiftShader's Vulkan).
 //
-//   node scripts/web-e2e.mjs [--backend webgl2|webgpu|all] [--dist DIR] [--out DIR] [--bench N]
+//   node scripts/web-e2e.mjs [--backend webgl2|webgpu|all] [--dist DIR] [--out DIR] [--bench N] [--bench-contact N]
 //
 // --bench N runs no checks: it loads the page N times on each backend, each time in a fresh
 // profile (no HTTP cache, no service worker), and reports the time from navigation start to
@@ -77,7 +77,7 @@ function parseArgs(argv) {
     const out = {};
     for (let i = 0; i < argv.length; i++) {
         const name = argv[i].replace(/^--/, '');
-        if (!['backend', 'dist', 'out', 'bench'].includes(name) || i + 1 >= argv.length) {
+        if (!['backend', 'dist', 'out', 'bench', 'bench-contact'].includes(name) || i + 1 >= argv.length) {
             console.error(`web-e2e: unknown or incomplete argument ${argv[i]}`);
             process.exit(2);
         }
@@ -718,6 +718,37 @@ async function runUnsupported() {
     }
 }
 
+// --bench-contact N: the contact model's speed in the page's wasm. The app measures it at
+// start when its address ends in #bench-contact and publishes it in data-state.
+async function runContactBench(n) {
+    const server = await startServer();
+    const browser = await launch(FLAGS.webgl2);
+    const runs = [];
+    try {
+        for (let i = 0; i < n; i++) {
+            const context = await newContext(browser);
+            const { page, record } = await openPage(context, `contact bench ${i + 1}`);
+            await page.goto(`${server.url}#bench-contact`, { waitUntil: 'load' });
+            const state = await waitForState(page, record, { until: (s) => Array.isArray(s.contact_bench) });
+            runs.push(state.contact_bench);
+            await context.close();
+        }
+    } finally {
+        await browser.close();
+        await server.stop();
+    }
+    const sizes = runs[0].map((r) => r.modules);
+    const summary = sizes.map((modules, k) => {
+        const v = runs.map((run) => run[k].steps_per_s).sort((a, b) => a - b);
+        const median = v[Math.floor(v.length / 2)];
+        return { modules, steps_per_s: Math.round(median), realtime: Number((median * 0.001).toFixed(2)) };
+    });
+    for (const s of summary) {
+        console.log(`wasm contact model, ${s.modules} modules: ${s.steps_per_s} steps/s, ${s.realtime}x real time (median of ${n})`);
+    }
+    return { loads: n, summary, runs };
+}
+
 // --bench: time to the first frame, N fresh loads per backend.
 async function runBench(backend, n) {
     const server = await startServer();
@@ -771,7 +802,7 @@ async function main() {
     }
     mkdirSync(OUT, { recursive: true });
     // This run's pictures only: an old webgl2-failed.png must not outlive its failure.
-    if (args.bench === undefined) {
+    if (args.bench === undefined && args['bench-contact'] === undefined) {
         for (const name of readdirSync(OUT)) {
             if (name.endsWith('.png') || name === 'timings.json') {
                 rmSync(join(OUT, name));
@@ -782,6 +813,13 @@ async function main() {
         console.error(`web-e2e: gave up after ${TOTAL_TIMEOUT_MS / 60_000} minutes`);
         process.exit(1);
     }, TOTAL_TIMEOUT_MS);
+    if (args['bench-contact'] !== undefined) {
+        const result = await runContactBench(Math.max(1, Number.parseInt(args['bench-contact'], 10) || 1));
+        clearTimeout(timer);
+        writeFileSync(join(OUT, 'bench-contact.json'), `${JSON.stringify(result, null, 2)}\n`);
+        console.log(`bench-contact.json in ${OUT}`);
+        return;
+    }
     if (args.bench !== undefined) {
         const results = [];
         for (const backend of BACKENDS) {

@@ -51,7 +51,7 @@ fn scene(modules: usize) -> SceneSnapshot {
                 wheel_speeds: &speeds,
                 over_limit: &vec![false; speeds.len()],
                 phases: &phases,
-                latch_angle: 0.9,
+                latch_angles: &vec![0.9; chain.len()],
             },
             &Rollers::default(),
         ));

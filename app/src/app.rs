@@ -2,7 +2,8 @@
 //! floor, the drive input and the routine; sim-core steps the model; the scene
 //! draws a snapshot of it.
 
-use omnimod_sim::{Command, Latch, Motion, Pose, Rollers, Scenario, Twist};
+use omnimod_sim::scenario::FloorSetup;
+use omnimod_sim::{Command, Motion, Pose, Scenario, Twist};
 use serde::{Deserialize, Serialize};
 
 use crate::drive::{DriveInput, KeysHeld};
@@ -11,7 +12,7 @@ use crate::player::{Player, Recording};
 use crate::routine_panel::RoutineAction;
 use crate::saved::{Restored, Saved};
 use crate::scene::SceneSnapshot;
-use crate::scene::snapshot::{RobotState, RobotView};
+use crate::scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, ZoneView};
 use crate::scene_view::SceneView;
 use crate::settings::Settings;
 use crate::world::{Body, World, WorldEdit};
@@ -64,6 +65,11 @@ pub struct OmnimodApp {
     backend: Option<String>,
     /// Close the window after this many frames (the CI smoke test).
     frame_limit: Option<u64>,
+    /// The last kinematic-versus-contact comparison of the routine, shown in its window.
+    comparison: Option<crate::compare_panel::ComparisonView>,
+    comparison_open: bool,
+    /// The contact model's speed, measured at start when the page asks for it.
+    pub contact_bench: Option<Vec<crate::bench::ContactSpeed>>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -109,6 +115,9 @@ impl OmnimodApp {
             frames: 0,
             backend: None,
             frame_limit,
+            comparison: None,
+            comparison_open: false,
+            contact_bench: None,
         }
     }
 
@@ -154,18 +163,54 @@ impl OmnimodApp {
         };
         let mut config = omnimod_sim::RunConfig::default();
         config.motor_limit.enforce = self.input.enforce_limit;
+        let params = self.world.params();
+        // The other robots go along, so a shared link shows the whole floor.
+        let robots = self
+            .world
+            .bodies
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| *i != self.world.selected)
+            .map(|(_, b)| (b.robot.chain().clone(), b.motion.pose()))
+            .collect();
         Scenario {
             chain: body.robot.chain().clone(),
             start_pose: start,
             routine: self.player.routine.clone(),
             config,
+            floor: FloorSetup {
+                robots,
+                events: Vec::new(),
+                model: self.world.model(),
+                contact: params.contact,
+                docking: params.docking,
+                rollers: params.rollers,
+                latch: params.latch,
+            },
         }
     }
 
     /// Replaces the floor with `scenario`'s robot at its start, ready to play its routine.
     pub fn load(&mut self, scenario: Scenario) {
         let robot = crate::robot::Robot::from_chain(scenario.chain);
-        self.world = World::new(robot, scenario.start_pose);
+        let mut bodies = vec![Body::new(robot, scenario.start_pose)];
+        for (chain, pose) in scenario.floor.robots {
+            bodies.push(Body::new(crate::robot::Robot::from_chain(chain), pose));
+        }
+        bodies.truncate(crate::world::MAX_ROBOTS);
+        let mut world = World::from_bodies(bodies, 0);
+        let params = omnimod_sim::FloorParams {
+            contact: scenario.floor.contact,
+            docking: scenario.floor.docking,
+            rollers: scenario.floor.rollers,
+            latch: scenario.floor.latch,
+            ..*world.params()
+        };
+        // A validated scenario's parameters are admissible; if not, the defaults stay.
+        let _ = world.set_params(params);
+        world.set_model(scenario.floor.model);
+        self.world = world;
+        self.comparison = None;
         self.module = 0;
         self.input.enforce_limit = scenario.config.motor_limit.enforce;
         self.player = Player {
@@ -206,17 +251,16 @@ impl OmnimodApp {
     }
     /// What the scene shows this frame: sim state only, read by the renderer.
     fn snapshot(&self, motion: Option<&Motion>) -> SceneSnapshot {
-        let latch = Latch::default();
-        let rollers = Rollers::default();
+        let params = self.world.params();
         let mut robots = Vec::new();
         let mut trails = Vec::new();
         for (i, body) in self.world.bodies.iter().enumerate() {
             let chain = body.robot.chain();
             let mine = i == self.world.selected;
-            let zeros = vec![0.0; chain.wheel_count()];
-            let (twist, speeds, over) = match (mine, motion) {
-                (true, Some(m)) => (m.twist, &m.wheel_speeds[..], &m.saturation.over_limit[..]),
-                _ => (Twist::ZERO, &zeros[..], &[][..]),
+            let (twist, speeds) = self.world.live(i);
+            let over = match (mine, motion) {
+                (true, Some(m)) => &m.saturation.over_limit[..],
+                _ => &[][..],
             };
             // Scrubbing shows the selected robot where the recording had it.
             let scrubbed = mine
@@ -224,8 +268,9 @@ impl OmnimodApp {
                 .flatten();
             let (pose, twist, speeds) = match scrubbed {
                 Some(r) => (r.pose, r.twist, &r.wheel_speeds[..]),
-                None => (body.motion.pose(), twist, speeds),
+                None => (body.motion.pose(), twist, &speeds[..]),
             };
+            let latch_angles = self.world.latch_angles(i);
             robots.push(RobotView::new(
                 &RobotState {
                     chain,
@@ -234,19 +279,42 @@ impl OmnimodApp {
                     wheel_speeds: speeds,
                     over_limit: over,
                     phases: body.motion.phases(),
-                    // Until docking is modelled, a chain's modules are latched and a lone module's caster is down.
-                    latch_angle: if chain.len() > 1 { latch.travel } else { 0.0 },
+                    latch_angles: &latch_angles,
                 },
-                &rollers,
+                &params.rollers,
             ));
             trails.extend(body.motion.trail_views(chain));
         }
+        if let Some(c) = &self.comparison {
+            let [kinematic, contact] = c.paths();
+            trails.push(TrailView {
+                kind: TrailKind::Kinematic,
+                points: kinematic,
+            });
+            trails.push(TrailView {
+                kind: TrailKind::Contact,
+                points: contact,
+            });
+        }
+        let zones = self
+            .world
+            .capture_zones()
+            .iter()
+            .map(|z| ZoneView {
+                socket: z.socket,
+                heading: z.heading,
+                lateral: params.docking.lateral,
+                gap: params.docking.gap,
+                inside: z.inside,
+            })
+            .collect();
         SceneSnapshot {
             robots,
             trails,
-            rollers,
-            latch,
+            rollers: params.rollers,
+            latch: params.latch,
             time: self.world.selected().motion.time(),
+            zones,
         }
     }
 
@@ -282,6 +350,7 @@ impl eframe::App for OmnimodApp {
         egui::Panel::top("menu").show(ui, |ui| self.menu(ui));
 
         let mut drive_motion = None;
+        let mut compare = false;
         let mut action = None;
         let mut edit = None;
         egui::Panel::left("robot")
@@ -292,6 +361,8 @@ impl eframe::App for OmnimodApp {
                     .show(ui, |ui| {
                         ui.heading("Robot");
                         edit = chain_panel::show(ui, &self.world, &mut self.module);
+                        ui.separator();
+                        self.physics(ui);
                         ui.separator();
                         ui.horizontal(|ui| {
                             ui.selectable_value(
@@ -312,6 +383,13 @@ impl eframe::App for OmnimodApp {
                             }
                             Tab::Routine => {
                                 let wheels = robot.wheels().len();
+                                compare = ui
+                                    .button("Compare kinematic and contact models")
+                                    .on_hover_text(
+                                        "Run the routine in both models and show both paths \
+                                         and their RMSE, as the paper's Figs 7-10",
+                                    )
+                                    .clicked();
                                 action = routine_panel::show(ui, &mut self.player, wheels);
                             }
                         }
@@ -322,6 +400,9 @@ impl eframe::App for OmnimodApp {
         }
         if let Some(action) = action {
             self.routine_action(action);
+        }
+        if compare {
+            self.compare();
         }
         egui::Panel::right("jacobian")
             .default_size(360.0)
@@ -340,14 +421,20 @@ impl eframe::App for OmnimodApp {
                 if self.player.playing {
                     self.player.playing = false;
                 }
-                if let Some(m) = &drive_motion {
-                    let m = m.clone();
-                    self.live_step(&m, dt);
+                match &drive_motion {
+                    Some(m) => {
+                        let m = m.clone();
+                        self.live_step(&m, dt);
+                    }
+                    None => self.idle_step(dt),
                 }
                 drive_motion
             }
             Tab::Routine => {
                 let pieces = self.player.advance(dt);
+                if pieces.is_empty() {
+                    self.idle_step(dt);
+                }
                 let played = self.play_pieces(&pieces);
                 played.or_else(|| self.routine_motion_now())
             }
@@ -376,7 +463,7 @@ impl eframe::App for OmnimodApp {
                     .on_hover_text("Put the robot back at the origin")
                     .clicked()
                 {
-                    self.world.selected_mut().motion.place(Pose::ORIGIN);
+                    self.world.place_selected(Pose::ORIGIN);
                     self.recording.clear();
                     self.view.reset();
                 }
@@ -395,8 +482,11 @@ impl eframe::App for OmnimodApp {
             self.view.show(ui, frame, &snapshot, robot);
         });
         self.link_window(&ctx);
+        self.comparison_window(&ctx);
 
-        let moving = motion.as_ref().is_some_and(|m| m.twist != Twist::ZERO) || self.player.playing;
+        let moving = motion.as_ref().is_some_and(|m| m.twist != Twist::ZERO)
+            || self.player.playing
+            || self.world.busy();
         if moving {
             ctx.request_repaint();
         }
@@ -450,6 +540,66 @@ impl OmnimodApp {
                 self.scrub = None;
             }
         });
+    }
+}
+
+impl OmnimodApp {
+    /// The model switch and the parameters a student explores.
+    fn physics(&mut self, ui: &mut egui::Ui) {
+        let mut model = self.world.model();
+        let mut params = *self.world.params();
+        let changed = egui::CollapsingHeader::new("Physics: model and parameters")
+            .id_salt("physics")
+            .show(ui, |ui| {
+                crate::physics_panel::show(ui, &mut model, &mut params)
+            })
+            .body_returned
+            .unwrap_or(false);
+        if changed {
+            self.world.set_model(model);
+            if let Err(e) = self.world.set_params(params) {
+                self.tell(format!("those parameters were refused: {e}"), true);
+            }
+            self.recording.clear();
+        }
+    }
+
+    /// Runs the routine in both models (the paper's section IV) and opens the result.
+    pub fn compare(&mut self) {
+        let scenario = self.scenario();
+        let preset = omnimod_sim::Preset::ALL.into_iter().find(|p| {
+            let s = Scenario::preset(*p, omnimod_sim::PAPER_SEGMENT_S);
+            s.chain.modules() == scenario.chain.modules() && s.routine == scenario.routine
+        });
+        match crate::compare_panel::run(&scenario, preset) {
+            Ok(view) => {
+                self.comparison = Some(view);
+                self.comparison_open = true;
+            }
+            Err(e) => self.tell(format!("cannot compare: {e}"), true),
+        }
+    }
+
+    pub fn comparison(&self) -> Option<&crate::compare_panel::ComparisonView> {
+        self.comparison.as_ref()
+    }
+
+    fn comparison_window(&mut self, ctx: &egui::Context) {
+        let Some(view) = &self.comparison else {
+            return;
+        };
+        let mut open = self.comparison_open;
+        egui::Window::new("Kinematic vs contact model")
+            .open(&mut open)
+            .default_width(420.0)
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| crate::compare_panel::show(ui, view));
+            });
+        self.comparison_open = open;
+        if !open {
+            // Closing the window takes its paths out of the scene too.
+            self.comparison = None;
+        }
     }
 }
 

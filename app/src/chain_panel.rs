@@ -188,15 +188,31 @@ fn docking(ui: &mut Ui, world: &World, module: usize, edit: &mut Option<WorldEdi
     if world.bodies.len() < 2 {
         return;
     }
-    ui.label("Dock (snaps into place; the approach itself comes with the contact model):");
-    ui.horizontal_wrapped(|ui| {
-        for (i, _) in world.bodies.iter().enumerate().filter(|(i, _)| *i != me) {
+    let d = world.params().docking;
+    ui.label(format!(
+        "Docking: the rear module must come from behind, in capture (heading within {}°, \
+         sideways within {} mm, connectors within {} mm, closing under {} mm/s). \
+         Auto-dock drives it there.",
+        d.heading, d.lateral, d.gap, d.approach_speed
+    ));
+    if let Some(phase) = world.auto_dock_phase(me) {
+        ui.weak(format!("Auto-dock: {phase:?}"));
+    }
+    for (i, _) in world.bodies.iter().enumerate().filter(|(i, _)| *i != me) {
+        ui.horizontal_wrapped(|ui| {
             if ui.button(format!("behind robot {}", i + 1)).clicked() {
                 *edit = Some(WorldEdit::Dock { front: i, rear: me });
             }
             if ui.button(format!("in front of robot {}", i + 1)).clicked() {
                 *edit = Some(WorldEdit::Dock { front: me, rear: i });
             }
-        }
-    });
+            if ui
+                .button(format!("Auto-dock behind robot {}", i + 1))
+                .on_hover_text("Drive this robot into the rear connector of that one, then dock")
+                .clicked()
+            {
+                *edit = Some(WorldEdit::AutoDock { front: i, rear: me });
+            }
+        });
+    }
 }

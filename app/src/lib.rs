@@ -6,7 +6,9 @@
 //! the scene renderer draws a read-only snapshot of it.
 
 pub mod app;
+pub mod bench;
 mod chain_panel;
+pub mod compare_panel;
 pub mod drive;
 mod drive_panel;
 mod export;
@@ -16,6 +18,7 @@ mod jacobian_panel;
 mod joystick;
 pub mod motion;
 mod palette;
+pub mod physics_panel;
 mod platform;
 pub mod player;
 mod plots;

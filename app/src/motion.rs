@@ -77,6 +77,27 @@ impl Motion {
         }
     }
 
+    /// Takes the pose and wheel phases the floor's model gave after `dt` seconds, and
+    /// extends the trails. A non-finite pose is ignored, as in `step`.
+    pub fn follow(&mut self, chain: &Chain, pose: Pose, phases: WheelPhases, dt: f64) {
+        if !dt.is_finite() || dt <= 0.0 || !pose.is_finite() {
+            return;
+        }
+        self.fit(chain);
+        if phases.wheel.len() == chain.wheel_count() {
+            self.phases = phases;
+        }
+        self.pose = pose;
+        self.time += dt.min(MAX_DT);
+        self.reference.push(self.time, pose.position());
+        for (k, trail) in self.modules.iter_mut().enumerate() {
+            trail.push(
+                self.time,
+                pose.transform_point(DVec2::new(chain.axle_x(k), 0.0)),
+            );
+        }
+    }
+
     /// A chain of another length starts its module trails and wheel phases afresh.
     fn fit(&mut self, chain: &Chain) {
         if self.modules.len() != chain.len() {

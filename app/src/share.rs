@@ -197,6 +197,7 @@ mod tests {
                     enforce: true,
                 },
             },
+            floor: omnimod_sim::scenario::FloorSetup::default(),
         }
     }
 

@@ -17,11 +17,23 @@ pub fn start() {
         };
         // A shared link carries its scenario in the fragment; read it once, as data.
         let link = web_sys::window().and_then(|w| w.location().hash().ok());
+        // The browser test's measurement of the contact model in wasm (BENCHMARKS.md).
+        let bench = (link.as_deref() == Some("#bench-contact")).then(|| {
+            let now = || js_sys::Date::now() / 1000.0;
+            crate::bench::SIZES
+                .iter()
+                .filter_map(|&n| crate::bench::contact_speed(n, 0.5, now))
+                .collect::<Vec<_>>()
+        });
         let started = eframe::WebRunner::new()
             .start(
                 canvas,
                 eframe::WebOptions::default(),
-                Box::new(move |cc| Ok(Box::new(OmnimodApp::new(cc, None, link.as_deref())))),
+                Box::new(move |cc| {
+                    let mut app = OmnimodApp::new(cc, None, link.as_deref());
+                    app.contact_bench = bench;
+                    Ok(Box::new(app))
+                }),
             )
             .await;
         if let Err(err) = started {

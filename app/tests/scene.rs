@@ -93,7 +93,7 @@ fn robot(types: &[ModuleType], twist: Twist, phases: &WheelPhases, latch_angle: 
             wheel_speeds: &speeds,
             over_limit: &vec![false; n],
             phases,
-            latch_angle,
+            latch_angles: &vec![latch_angle; types.len()],
         },
         &Rollers::default(),
     )

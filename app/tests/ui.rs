@@ -12,6 +12,12 @@ use omnimod::world::World;
 use omnimod_sim::{ModuleType, Pose};
 
 fn harness(modules: Vec<ModuleType>) -> Harness<'static, OmnimodApp> {
+    // egui_kittest's own default frame length.
+    harness_stepping(modules, 0.25)
+}
+
+/// A harness whose frames last `dt` seconds.
+fn harness_stepping(modules: Vec<ModuleType>, dt: f32) -> Harness<'static, OmnimodApp> {
     let robot = Robot::new(modules).expect("a chain");
     let restored = Restored {
         world: World::new(robot, Pose::ORIGIN),
@@ -19,6 +25,7 @@ fn harness(modules: Vec<ModuleType>) -> Harness<'static, OmnimodApp> {
     };
     let mut harness = Harness::builder()
         .with_size([1280.0, 800.0])
+        .with_step_dt(dt)
         .wgpu()
         .build_eframe(move |_cc| OmnimodApp::from_restored(restored, None));
     harness.run_steps(3);
@@ -91,22 +98,35 @@ fn switching_between_twist_wheels_and_routine() {
 }
 
 #[test]
-fn a_lone_module_can_be_put_on_the_floor_and_docked() {
-    let mut h = harness(vec![ModuleType::I]);
+fn a_lone_module_put_on_the_floor_is_refused_from_afar_then_auto_docked() {
+    // Frames of 0.1 s (the app's longest) so that the manoeuvre takes few frames.
+    let mut h = harness_stepping(vec![ModuleType::I], 0.1);
     h.get_by_label("Lone II").click();
     h.run_steps(3);
     assert_eq!(h.state().bodies().len(), 2);
+    // Beside the other robot it is far outside capture: refused, naming the measure.
     h.get_by_label("in front of robot 1").click();
     h.run_steps(3);
-    assert_eq!(h.state().bodies().len(), 1);
+    assert_eq!(h.state().bodies().len(), 2);
+    let notice = h.state().notice().expect("a notice").clone();
+    assert!(
+        notice.error && notice.text.contains("at most"),
+        "{notice:?}"
+    );
+    // Auto-dock drives it round behind robot 1, into capture, and the latch locks.
+    h.get_by_label("Auto-dock behind robot 1").click();
+    for _ in 0..60 {
+        h.run_steps(10);
+        if h.state().bodies().len() == 1 {
+            break;
+        }
+    }
+    assert_eq!(h.state().bodies().len(), 1, "{:?}", h.state().notice());
     assert_eq!(
         h.state().world().selected().robot.modules(),
-        [ModuleType::II, ModuleType::I]
+        [ModuleType::I, ModuleType::II]
     );
-    assert!(
-        h.query_by_label_contains("cannot rotate on the spot")
-            .is_some()
-    );
+    assert!(h.query_by_label_contains("holonomic").is_some());
 }
 
 #[test]

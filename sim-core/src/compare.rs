@@ -15,9 +15,10 @@ pub fn floor_of(scenario: &Scenario, model: Model) -> Result<Floor, FloorError> 
         geometry: scenario.chain.geometry(),
         contact: scenario.floor.contact,
         docking: scenario.floor.docking,
+        rollers: scenario.floor.rollers,
+        latch: scenario.floor.latch,
         motor_limit: scenario.config.motor_limit,
         integrator: scenario.config.integrator,
-        ..FloorParams::default()
     };
     let mut floor = Floor::new(params, model)?;
     floor.add_robot(scenario.chain.modules(), scenario.start_pose)?;

@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 /// The arm's geometry, in the module's side view (x forward, z up, mm).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct Latch {
     /// Servo travel from unlocked (caster down) to locked (rad); the paper's 53 deg.
     pub travel: f64,

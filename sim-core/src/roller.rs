@@ -14,7 +14,7 @@ use crate::twist::Twist;
 
 /// The rollers around one Mecanum wheel.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct Rollers {
     /// Rollers per wheel.
     pub count: u32,

@@ -9,9 +9,11 @@ use crate::chain::{Chain, Geometry, MAX_MODULES};
 use crate::contact::{ContactParams, ParamError};
 use crate::floor::{DockingParams, Model};
 use crate::integrate::Integrator;
+use crate::latch::Latch;
 use crate::limits;
 use crate::module::ModuleType;
 use crate::motor::MotorLimit;
+use crate::roller::Rollers;
 use crate::routine::{Command, Preset, Segment};
 use crate::run::RunConfig;
 use crate::twist::{Pose, Twist};
@@ -47,6 +49,9 @@ pub struct FloorSetup {
     pub model: Model,
     pub contact: ContactParams,
     pub docking: DockingParams,
+    /// Rollers per wheel (the contact model's ripple) and the latch's caster lift.
+    pub rollers: Rollers,
+    pub latch: Latch,
 }
 
 impl Default for FloorSetup {
@@ -57,6 +62,8 @@ impl Default for FloorSetup {
             model: Model::Kinematic,
             contact: ContactParams::default(),
             docking: DockingParams::default(),
+            rollers: Rollers::default(),
+            latch: Latch::default(),
         }
     }
 }
@@ -127,6 +134,10 @@ struct RawScenario {
     contact: ContactParams,
     #[serde(default)]
     docking: DockingParams,
+    #[serde(default)]
+    rollers: Rollers,
+    #[serde(default)]
+    latch: Latch,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -270,6 +281,8 @@ impl Scenario {
             model: self.floor.model,
             contact: self.floor.contact,
             docking: self.floor.docking,
+            rollers: self.floor.rollers,
+            latch: self.floor.latch,
         }
     }
 
@@ -497,6 +510,34 @@ impl RawScenario {
         events.sort_by(|a, b| a.at.total_cmp(&b.at));
         self.contact.validate().map_err(|e| param("contact", e))?;
         self.docking.validate().map_err(|e| param("docking", e))?;
+        if !(4..=16).contains(&self.rollers.count) {
+            return Err(invalid(
+                "rollers.count",
+                format!(
+                    "must be 4 to 16 rollers per wheel, got {}",
+                    self.rollers.count
+                ),
+            ));
+        }
+        check_range("rollers.radius", self.rollers.radius, 1.0, 30.0, "mm")?;
+        check_range("latch.lift", self.latch.lift, 1.0, 40.0, "mm")?;
+        let l = self.latch;
+        let d = Latch::default();
+        let shape = [
+            (l.travel, d.travel),
+            (l.ball_radius, d.ball_radius),
+            (l.rest_angle, d.rest_angle),
+            (l.pivot_x, d.pivot_x),
+        ];
+        if shape
+            .iter()
+            .any(|(a, b)| (a - b).abs() > 1e-12 || !a.is_finite())
+        {
+            return Err(invalid(
+                "latch",
+                "only the caster lift may be changed; the arm's travel and shape are the prototype's",
+            ));
+        }
         let contact_steps = total / self.contact.dt;
         if self.model == Model::Contact && contact_steps > limits::STEPS {
             return Err(invalid(
@@ -523,6 +564,8 @@ impl RawScenario {
                 model: self.model,
                 contact: self.contact,
                 docking: self.docking,
+                rollers: self.rollers,
+                latch: self.latch,
             },
         })
     }

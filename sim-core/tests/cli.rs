@@ -372,3 +372,65 @@ fn flags_take_inline_values() {
     ]);
     assert_eq!(a, b);
 }
+
+#[test]
+fn run_compare_prints_the_rmse_of_the_contact_model_against_the_kinematic_one() {
+    let v = ok(&["run", "--preset", "paper-2", "--compare"]);
+    assert_eq!(v["model"], "kinematic");
+    let rmse = &v["compare"]["rmse"];
+    for field in ["x", "y", "theta", "vx", "vy", "omega"] {
+        let r = rmse[field].as_f64().unwrap();
+        assert!(r.is_finite() && r > 0.0, "{field}: {r}");
+    }
+    // The paper's two-module routine: tens of mm apart, as its section IV reports.
+    assert!(rmse["y"].as_f64().unwrap() > 5.0 && rmse["y"].as_f64().unwrap() < 150.0);
+    assert_eq!(v["compare"]["samples"], 20_001);
+}
+
+#[test]
+fn run_in_the_contact_model_reports_its_end_pose() {
+    let k = ok(&["run", "--preset", "paper-4", "--model", "kinematic"]);
+    let c = ok(&["run", "--preset", "paper-4", "--model", "contact"]);
+    assert_eq!(c["model"], "contact");
+    let (ke, ce) = (floats(&k["end_pose"]), floats(&c["end_pose"]));
+    let gap = ((ke[0] - ce[0]).powi(2) + (ke[1] - ce[1]).powi(2)).sqrt();
+    assert!(
+        gap > 1.0 && gap < 300.0,
+        "contact ends {gap} mm from kinematic"
+    );
+    assert_eq!(
+        fails(&["run", "--preset", "paper-4", "--model", "dynamic"]),
+        "omnimod-sim: error: --model: unknown model 'dynamic' (kinematic or contact)\n"
+    );
+    assert!(fails(&["run", "--preset", "paper-4", "--compare=yes"]).contains("takes no value"));
+}
+
+#[test]
+fn a_refused_dock_is_reported_in_the_json_not_as_a_crash() {
+    let dir = std::env::temp_dir().join(format!("omnimod-dock-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("dock.json");
+    std::fs::write(
+        &path,
+        r#"{"version": 2, "chain": ["II"], "start_pose": {"x": -300, "y": 0, "theta": 0.2},
+            "robots": [{"chain": ["I"]}],
+            "routine": [{"twist": {"vx": 0, "vy": 0, "omega": 0}, "duration": 1}],
+            "events": [{"at": 0.5, "dock": {"front": 1, "rear": 0}}]}"#,
+    )
+    .unwrap();
+    for model in ["kinematic", "contact"] {
+        let v = ok(&[
+            "run",
+            "--scenario",
+            path.to_str().unwrap(),
+            "--model",
+            model,
+        ]);
+        let e = &v["events"][0];
+        assert_eq!(e["kind"], "dock");
+        assert_eq!(e["ok"], false);
+        assert_eq!(e["message"], "heading differs by 11.5 deg; at most 5 deg");
+        assert_eq!(v["unreached_events"], 0);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -272,7 +272,7 @@ fn the_floors_kinematic_model_is_the_papers_run() {
         let kin = omnimod_sim::Kinematics::new(s.chain.clone());
         let mut want = Vec::new();
         kin.run(s.start_pose, &s.routine, &s.config, |x| {
-            want.push(x.clone())
+            want.push(x.clone());
         })
         .expect("run");
         let mut got = Vec::new();

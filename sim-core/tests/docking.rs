@@ -350,3 +350,32 @@ fn version_1_files_still_read() {
     assert!(s.floor.robots.is_empty() && s.floor.events.is_empty());
     assert_eq!(s.floor.model, Model::Kinematic);
 }
+
+#[test]
+fn rollers_and_the_caster_lift_come_from_the_file() {
+    let s = Scenario::from_json(
+        r#"{"version": 2, "chain": ["I", "II"], "rollers": {"count": 6}, "latch": {"lift": 20}}"#,
+    )
+    .expect("valid");
+    assert_eq!(s.floor.rollers.count, 6);
+    assert!((s.floor.latch.lift - 20.0).abs() < 1e-12);
+    let f = omnimod_sim::floor_of(&s, Model::Contact).expect("floor");
+    assert!(
+        (f.caster_lift(0) - 20.0).abs() < 1e-6,
+        "a chain's casters are up by s"
+    );
+    for (text, message) in [
+        (
+            r#""rollers": {"count": 2}"#,
+            "rollers.count: must be 4 to 16 rollers per wheel, got 2",
+        ),
+        (
+            r#""latch": {"travel": 1.0}"#,
+            "latch: only the caster lift may be changed; the arm's travel and shape are the prototype's",
+        ),
+    ] {
+        let e = Scenario::from_json(&format!(r#"{{"version": 2, "chain": ["I"], {text}}}"#))
+            .expect_err(text);
+        assert_eq!(e.to_string(), message);
+    }
+}

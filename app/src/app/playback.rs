@@ -44,7 +44,7 @@ impl OmnimodApp {
         self.player.playing = false;
         self.player.time = 0.0;
         let start = self.player.start;
-        self.world.selected_mut().motion.place(start);
+        self.world.place_selected(start);
         self.recording.clear();
         self.scrub = None;
     }
@@ -52,14 +52,14 @@ impl OmnimodApp {
     /// Runs routine pieces (start time, length) on the selected robot; returns the last motion.
     pub(super) fn play_pieces(&mut self, pieces: &[(f64, f64)]) -> Option<Motion> {
         let limit = self.input.limit();
+        self.world.set_enforce_limit(limit.enforce);
         let mut last = None;
         for &(t0, dt) in pieces {
             let Some((_, command)) = self.player.command_at(t0) else {
                 continue;
             };
             let command = command.clone();
-            let body = self.world.selected_mut();
-            let motion = match body.robot.command(&command, &limit) {
+            let motion = match self.world.selected().robot.command(&command, &limit) {
                 Ok(m) => m,
                 Err(e) => {
                     self.player.playing = false;
@@ -67,33 +67,50 @@ impl OmnimodApp {
                     return last;
                 }
             };
-            body.motion
-                .step(body.robot.chain(), motion.twist, &motion.wheel_speeds, dt);
-            let pose = body.motion.pose();
-            self.recording.push(Record {
-                t: t0 + dt,
-                pose,
-                twist: motion.twist,
-                wheel_speeds: motion.wheel_speeds.clone(),
-            });
+            let said = self.world.step(Some(&command), dt);
+            self.tell_events(said);
+            self.record(t0 + dt);
             last = Some(motion);
         }
         last
     }
 
+    /// A frame of the live drive: the wheels get exactly what the drive panel shows.
     pub(super) fn live_step(&mut self, motion: &Motion, dt: f64) {
         if dt <= 0.0 || !dt.is_finite() {
             return;
         }
-        let body = self.world.selected_mut();
-        body.motion
-            .step(body.robot.chain(), motion.twist, &motion.wheel_speeds, dt);
-        let (t, pose) = (body.motion.time(), body.motion.pose());
+        let command = omnimod_sim::Command::Wheels(motion.wheel_speeds.clone());
+        let said = self.world.step(Some(&command), dt);
+        self.tell_events(said);
+        let t = self.world.selected().motion.time();
+        self.record(t);
+    }
+
+    /// A frame with nothing commanded: the mechanism and auto-docks still run.
+    pub(super) fn idle_step(&mut self, dt: f64) {
+        if self.world.busy() {
+            let said = self.world.step(None, dt);
+            self.tell_events(said);
+        }
+    }
+
+    fn record(&mut self, t: f64) {
+        let i = self.world.selected;
+        let (twist, wheel_speeds) = self.world.live(i);
+        let pose = self.world.selected().motion.pose();
         self.recording.push(Record {
             t,
             pose,
-            twist: motion.twist,
-            wheel_speeds: motion.wheel_speeds.clone(),
+            twist,
+            wheel_speeds,
         });
+    }
+
+    /// The mechanism's news goes to the notice line; the last word wins.
+    fn tell_events(&mut self, said: Vec<(String, bool)>) {
+        if let Some((text, ok)) = said.into_iter().last() {
+            self.tell(text, !ok);
+        }
     }
 }

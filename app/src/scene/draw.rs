@@ -9,7 +9,7 @@ use omnimod_sim::glam::{DQuat, DVec2, DVec3};
 use super::glyphs;
 use super::mesh::Kind;
 use super::paint::{Paint, colors};
-use super::snapshot::{SceneSnapshot, TrailKind, TrailView};
+use super::snapshot::{SceneSnapshot, TrailKind, TrailView, ZoneView};
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
@@ -202,10 +202,40 @@ pub fn build(snapshot: &SceneSnapshot, origin: DVec3, right: DVec2) -> DrawList 
     for trail in &snapshot.trails {
         draw_trail(&mut b, trail, snapshot.time);
     }
+    for zone in &snapshot.zones {
+        draw_zone(&mut b, zone);
+    }
     for robot in &snapshot.robots {
         robot::draw(&mut b, robot, &snapshot.rollers, &snapshot.latch);
     }
     b.list
+}
+
+/// The capture zone: a box behind the socket as deep as the capture gap and as wide
+/// as twice the lateral tolerance, with a dashed lane leading into it.
+fn draw_zone(b: &mut Builder, zone: &ZoneView) {
+    let paint = if zone.inside {
+        colors::capture_inside()
+    } else {
+        colors::capture_outside()
+    }
+    .unlit();
+    let along = DVec2::from_angle(zone.heading);
+    let across = along.perp();
+    let z = 1.8;
+    let at = |back: f64, side: f64| (zone.socket - along * back + across * side).extend(z);
+    let (d, w) = (zone.gap.max(1.0), zone.lateral.max(1.0));
+    for (a, c) in [
+        (at(0.0, w), at(d, w)),
+        (at(d, w), at(d, -w)),
+        (at(d, -w), at(0.0, -w)),
+        (at(0.0, -w), at(0.0, w)),
+    ] {
+        b.beam(a, c, 2.5, 0.8, paint);
+    }
+    for side in [w, -w] {
+        b.dashed(at(d, side), at(d + 250.0, side), 12.0, 1.5, paint);
+    }
 }
 
 fn floor_labels(b: &mut Builder) {
@@ -238,16 +268,24 @@ fn draw_trail(b: &mut Builder, trail: &TrailView, now: f64) {
     let (paint, width, z) = match trail.kind {
         TrailKind::Reference => (colors::reference_trail(), 5.0, 1.4),
         TrailKind::Module(ty) => (colors::module(ty), 3.0, 1.0),
+        TrailKind::Kinematic => (colors::kinematic_path(), 6.0, 1.6),
+        TrailKind::Contact => (colors::contact_path(), 6.0, 1.6),
     };
     let paint = paint.unlit();
     let Some(&(t0, _)) = trail.points.first() else {
         return;
     };
     let span = (now - t0).max(1e-9);
+    // A comparison's paths are a finished run: they do not fade.
+    let fades = matches!(trail.kind, TrailKind::Reference | TrailKind::Module(_));
     for w in trail.points.windows(2) {
         let (t, a) = w[0];
         let (_, c) = w[1];
-        let age = ((now - t) / span) as f32;
+        let age = if fades {
+            ((now - t) / span) as f32
+        } else {
+            0.0
+        };
         let faded = paint.mix(colors::floor().unlit(), age * TRAIL_FADE);
         b.beam(a.extend(z), c.extend(z), width, 0.8, faded);
     }
@@ -299,7 +337,7 @@ mod tests {
                 wheel_speeds: &vec![0.0; n],
                 over_limit: &vec![false; n],
                 phases: &phases,
-                latch_angle: 0.0,
+                latch_angles: &[],
             },
             &Rollers::default(),
         )

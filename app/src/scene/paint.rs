@@ -108,4 +108,18 @@ pub mod colors {
     pub fn reference_trail() -> Paint {
         Paint::srgb(40, 42, 48)
     }
+    /// The comparison's paths: the paper's analytical model and the physical one.
+    pub fn kinematic_path() -> Paint {
+        Paint::srgb(20, 110, 220)
+    }
+    pub fn contact_path() -> Paint {
+        Paint::srgb(230, 80, 20)
+    }
+    /// A capture zone: green when a dock would be accepted, amber while outside it.
+    pub fn capture_inside() -> Paint {
+        Paint::srgb(30, 170, 70)
+    }
+    pub fn capture_outside() -> Paint {
+        Paint::srgb(235, 170, 20)
+    }
 }

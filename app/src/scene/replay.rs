@@ -76,7 +76,7 @@ pub fn snapshot_at(scenario: &Scenario, t: f64) -> Result<SceneSnapshot, ModelEr
             over_limit: &over_limit,
             phases: &phases,
             // A chain's modules are docked and latched; a lone module's caster is down.
-            latch_angle: if n > 1 { latch.travel } else { 0.0 },
+            latch_angles: &vec![if n > 1 { latch.travel } else { 0.0 }; n],
         },
         &rollers,
     );
@@ -93,6 +93,7 @@ pub fn snapshot_at(scenario: &Scenario, t: f64) -> Result<SceneSnapshot, ModelEr
         rollers,
         latch,
         time: sample.t,
+        zones: Vec::new(),
     })
 }
 

@@ -19,6 +19,21 @@ pub struct SceneSnapshot {
     pub latch: Latch,
     /// Simulated time (s), for the trails' fading.
     pub time: f64,
+    /// Capture zones behind robots that another one is approaching.
+    pub zones: Vec<ZoneView>,
+}
+
+/// Where a male connector must arrive to be captured by a female socket.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ZoneView {
+    /// The socket (world, mm) and the heading the approaching module must share.
+    pub socket: DVec2,
+    pub heading: f64,
+    /// The capture tolerances: sideways half-width and depth (mm).
+    pub lateral: f64,
+    pub gap: f64,
+    /// The approaching connector is in capture now: a dock would be accepted.
+    pub inside: bool,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -76,6 +91,9 @@ pub enum TrailKind {
     Reference,
     /// One module's axle centre.
     Module(ModuleType),
+    /// R's path in the kinematic and in the contact model, from a comparison.
+    Kinematic,
+    Contact,
 }
 
 impl TrailView {
@@ -96,8 +114,8 @@ pub struct RobotState<'a> {
     pub wheel_speeds: &'a [f64],
     pub over_limit: &'a [bool],
     pub phases: &'a WheelPhases,
-    /// Every module's latch angle; a coupled chain has them all locked.
-    pub latch_angle: f64,
+    /// Each module's latch angle, front first (a missing one is unlocked).
+    pub latch_angles: &'a [f64],
 }
 
 impl RobotView {
@@ -110,7 +128,7 @@ impl RobotView {
             .map(|(k, &ty)| ModuleView {
                 ty,
                 axle_x: chain.axle_x(k),
-                latch_angle: state.latch_angle,
+                latch_angle: state.latch_angles.get(k).copied().unwrap_or(0.0),
                 docked_front: k > 0,
             })
             .collect();
