@@ -591,7 +591,8 @@ impl OmnimodApp {
         let mut open = self.comparison_open;
         egui::Window::new("Kinematic vs contact model")
             .open(&mut open)
-            .default_width(420.0)
+            .default_width(440.0)
+            .default_height(560.0)
             .show(ctx, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| crate::compare_panel::show(ui, view));
             });

@@ -16,6 +16,8 @@ pub enum Cli {
         open: Option<Opening>,
         /// Start playing the routine at once.
         play: bool,
+        /// Open the kinematic-versus-contact comparison of the routine at once.
+        compare: bool,
     },
     /// Render the scene at a moment to a PNG, with no window.
     Screenshot(ScreenshotArgs),
@@ -51,7 +53,7 @@ pub struct ScreenshotArgs {
 pub const USAGE: &str = "\
 omnimod: a sandbox for the kinematics of modular omnidirectional robots
 
-usage: omnimod [--preset NAME | --scenario FILE | --link LINK] [--play] [--frames N]
+usage: omnimod [--preset NAME | --scenario FILE | --link LINK] [--play] [--compare] [--frames N]
        omnimod screenshot --out FILE.png [--preset NAME | --scenario FILE]
                           [--t SECONDS] [--size WxH] [--camera orbit|top]
 
@@ -59,6 +61,7 @@ usage: omnimod [--preset NAME | --scenario FILE | --link LINK] [--play] [--frame
   --scenario FILE  open a scenario file instead of the last session
   --link LINK      open a shared link (or its #scenario=... part)
   --play           start playing the routine at once
+  --compare        run the routine in the kinematic and the contact model and show both
   --frames N       render N frames, then close the window (a smoke test for CI)
   -h, --help       print this help
 
@@ -83,6 +86,7 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
     let mut frames = None;
     let mut open = None;
     let mut play = false;
+    let mut compare = false;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let (flag, inline) = match arg.split_once('=') {
@@ -92,6 +96,7 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
         match flag {
             "-h" | "--help" if inline.is_none() => return Ok(Cli::Help),
             "--play" if inline.is_none() => play = true,
+            "--compare" if inline.is_none() => compare = true,
             "--frames" => {
                 if frames.is_some() {
                     return Err("--frames is given twice".to_owned());
@@ -122,7 +127,12 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
             }
         }
     }
-    Ok(Cli::Run { frames, open, play })
+    Ok(Cli::Run {
+        frames,
+        open,
+        play,
+        compare,
+    })
 }
 
 fn parse_preset(value: &str) -> Result<Preset, String> {
@@ -277,7 +287,8 @@ mod tests {
             Ok(Cli::Run {
                 frames: None,
                 open: None,
-                play: false
+                play: false,
+                compare: false,
             })
         );
     }
@@ -288,6 +299,7 @@ mod tests {
             frames: Some(200),
             open: None,
             play: false,
+            compare: false,
         });
         assert_eq!(parse(&args(&["--frames", "200"])), want);
         assert_eq!(parse(&args(&["--frames=200"])), want);
@@ -301,6 +313,12 @@ mod tests {
         };
         assert_eq!(open, Some(Opening::Source(Source::Preset(Preset::Paper3))));
         assert!(play);
+        let Ok(Cli::Run { compare, .. }) = parse(&args(&["--preset", "paper-2", "--compare"]))
+        else {
+            panic!("--compare opens the comparison");
+        };
+        assert!(compare);
+        assert!(parse(&args(&["--compare=1"])).is_err());
         let Ok(Cli::Run { open, .. }) = parse(&args(&["--link=#scenario=abc"])) else {
             unreachable!("a link was refused");
         };

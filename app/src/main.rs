@@ -24,7 +24,12 @@ fn main() -> std::process::ExitCode {
             Ok(()) => ExitCode::SUCCESS,
             Err(_) => ExitCode::FAILURE,
         },
-        Ok(cli::Cli::Run { frames, open, play }) => {
+        Ok(cli::Cli::Run {
+            frames,
+            open,
+            play,
+            compare,
+        }) => {
             // A file or link that cannot be read is refused here, before a window opens.
             let scenario = match open {
                 Some(cli::Opening::Source(source)) => match screenshot::load(&source) {
@@ -47,7 +52,7 @@ fn main() -> std::process::ExitCode {
                 },
                 None => None,
             };
-            run_native(frames, scenario, play)
+            run_native(frames, scenario, play, compare)
         }
         Ok(cli::Cli::Screenshot(args)) => match screenshot::run(&args) {
             Ok(report) => {
@@ -71,6 +76,7 @@ fn run_native(
     frames: Option<u64>,
     scenario: Option<omnimod_sim::Scenario>,
     play: bool,
+    compare: bool,
 ) -> std::process::ExitCode {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -89,6 +95,9 @@ fn run_native(
             }
             if play {
                 app.play();
+            }
+            if compare {
+                app.compare();
             }
             Ok(Box::new(app))
         }),

@@ -253,3 +253,49 @@ fn dragging_a_palette_module_onto_the_rear_connector_docks_it() {
     );
     assert!(h.query_by_label("rank J = 3").is_some());
 }
+
+#[test]
+fn comparing_the_models_shows_both_paths_and_the_papers_rmse() {
+    let mut h = harness(vec![ModuleType::I, ModuleType::II]);
+    h.get_by_label("Routine").click();
+    h.run_steps(2);
+    h.get_by_label("paper-2").click();
+    h.run_steps(2);
+    h.get_by_label("Compare kinematic and contact models").click();
+    h.run_steps(3);
+    let rmse = h.state().comparison().expect("a comparison").rmse;
+    assert!(rmse.y > 5.0 && rmse.y < 150.0, "{rmse:?}");
+    assert!(h.query_by_label("Kinematic vs contact model").is_some());
+    assert!(h.query_by_label("the paper (multibody vs analytical)").is_some());
+    // The paper's two-module y RMSE beside ours.
+    assert!(h.query_by_label("24.79").is_some());
+    h.snapshot_options(
+        "ui_compare_paper_2",
+        &SnapshotOptions::new()
+            .threshold(1.5)
+            .max_failed_pixels(3000),
+    );
+}
+
+#[test]
+fn the_contact_model_drives_the_robot_physically() {
+    let mut h = harness(vec![ModuleType::I, ModuleType::II]);
+    h.get_by_label("Physics: model and parameters").click();
+    h.run_steps(2);
+    h.get_by_label("Contact").click();
+    h.run_steps(2);
+    assert_eq!(h.state().world().model(), omnimod_sim::Model::Contact);
+    h.get_by_label("Stop").click();
+    h.run_steps(2);
+    h.key_down(egui::Key::W);
+    h.run_steps(12);
+    h.key_up(egui::Key::W);
+    let moved = h.state().world().selected().motion.pose();
+    assert!(moved.x > 10.0, "W drove it forward: {moved:?}");
+    // Let go and it coasts to a stop within a few frames, as a body with inertia.
+    h.run_steps(12);
+    let stopped = h.state().world().selected().motion.pose();
+    h.run_steps(4);
+    let later = h.state().world().selected().motion.pose();
+    assert!((later.x - stopped.x).abs() < 0.5, "{stopped:?} then {later:?}");
+}

@@ -62,3 +62,16 @@ fn the_web_build_does_not_pull_cli_only_dependencies() {
         ]
     );
 }
+
+#[test]
+fn the_readmes_scenario_file_reads_and_its_events_all_happen() {
+    let readme = read("README.md");
+    let start = readme.find("```json\n").expect("a JSON example") + "```json\n".len();
+    let text = &readme[start..start + readme[start..].find("```").expect("closed")];
+    let scenario = omnimod_sim::Scenario::from_json(text).unwrap_or_else(|e| panic!("{e}"));
+    let run = omnimod_sim::run_floor(&scenario, scenario.floor.model, |_, _| {}).unwrap();
+    assert_eq!(run.unreached_events, 0);
+    let kinds: Vec<_> = run.events.iter().map(|e| (e.kind, e.ok)).collect();
+    assert!(kinds.contains(&("locked", true)), "{:?}", run.events);
+    assert!(kinds.contains(&("separated", true)), "{:?}", run.events);
+}

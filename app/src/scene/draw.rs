@@ -212,7 +212,7 @@ pub fn build(snapshot: &SceneSnapshot, origin: DVec3, right: DVec2) -> DrawList 
 }
 
 /// The capture zone: a box behind the socket as deep as the capture gap and as wide
-/// as twice the lateral tolerance, with a dashed lane leading into it.
+/// as twice the lateral tolerance, a funnel leading into it, and its state in words.
 fn draw_zone(b: &mut Builder, zone: &ZoneView) {
     let paint = if zone.inside {
         colors::capture_inside()
@@ -231,11 +231,20 @@ fn draw_zone(b: &mut Builder, zone: &ZoneView) {
         (at(d, -w), at(0.0, -w)),
         (at(0.0, -w), at(0.0, w)),
     ] {
-        b.beam(a, c, 2.5, 0.8, paint);
+        b.beam(a, c, 3.0, 0.8, paint);
     }
-    for side in [w, -w] {
-        b.dashed(at(d, side), at(d + 250.0, side), 12.0, 1.5, paint);
+    // The funnel is drawn wider than the tolerance so it shows at a classroom's distance.
+    for side in [1.0, -1.0] {
+        b.dashed(
+            at(d, side * w),
+            at(d + 250.0, side * (w + 60.0)),
+            14.0,
+            2.5,
+            paint,
+        );
     }
+    let text = if zone.inside { "IN CAPTURE" } else { "CAPTURE" };
+    b.label(text, at(d + 200.0, -(w + 150.0)), 5.0, paint);
 }
 
 fn floor_labels(b: &mut Builder) {
@@ -348,6 +357,40 @@ mod tests {
             robots,
             ..SceneSnapshot::default()
         }
+    }
+
+    #[test]
+    fn a_capture_zone_is_drawn_green_inside_and_amber_outside() {
+        let zone = |inside| ZoneView {
+            socket: DVec2::new(-66.0, 0.0),
+            heading: 0.3,
+            lateral: 6.0,
+            gap: 12.0,
+            inside,
+        };
+        let none = build(&SceneSnapshot::default(), DVec3::ZERO, DVec2::X).len();
+        let colours = |inside| {
+            let snap = SceneSnapshot {
+                zones: vec![zone(inside)],
+                ..SceneSnapshot::default()
+            };
+            let list = build(&snap, DVec3::ZERO, DVec2::X);
+            assert!(
+                list.len() > none + 10,
+                "the zone adds its box, funnel and label"
+            );
+            list.by_kind
+                .iter()
+                .flatten()
+                .map(|i| i.color)
+                .collect::<Vec<_>>()
+        };
+        let green = colors::capture_inside().unlit();
+        let amber = colors::capture_outside().unlit();
+        let (inside, outside) = (colours(true), colours(false));
+        let has = |list: &[[f32; 4]], p: Paint| list.iter().any(|c| *c == p.instance_color());
+        assert!(has(&inside, green) && !has(&inside, amber));
+        assert!(has(&outside, amber) && !has(&outside, green));
     }
 
     #[test]

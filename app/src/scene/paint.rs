@@ -108,12 +108,13 @@ pub mod colors {
     pub fn reference_trail() -> Paint {
         Paint::srgb(40, 42, 48)
     }
-    /// The comparison's paths: the paper's analytical model and the physical one.
+    /// The comparison's paths: the paper's analytical model and the physical one, in
+    /// the colours of the comparison window's plots.
     pub fn kinematic_path() -> Paint {
-        Paint::srgb(20, 110, 220)
+        Paint::srgb(60, 150, 90)
     }
     pub fn contact_path() -> Paint {
-        Paint::srgb(230, 80, 20)
+        Paint::srgb(200, 70, 160)
     }
     /// A capture zone: green when a dock would be accepted, amber while outside it.
     pub fn capture_inside() -> Paint {
