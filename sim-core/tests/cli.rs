@@ -434,3 +434,94 @@ fn a_refused_dock_is_reported_in_the_json_not_as_a_crash() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn exercise_list_names_every_builtin_with_its_level() {
+    let v = ok(&["exercise", "list"]);
+    let list = v.as_array().unwrap();
+    assert!(list.len() >= 12);
+    assert!(
+        list.iter()
+            .any(|e| e["id"] == "parallel-park" && e["level"] == 1 && e["kind"] == "drive")
+    );
+    assert!(
+        list.iter()
+            .any(|e| e["id"] == "lone-rank" && e["kind"] == "question")
+    );
+}
+
+#[test]
+fn exercise_check_grades_a_class_of_attempts() {
+    let dir = std::env::temp_dir().join(format!("omnimod-grade-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("good.json");
+    let bad = dir.join("bad.json");
+    std::fs::write(
+        &good,
+        r#"{"routine": [{"twist": {"vx": 80, "vy": 0, "omega": 0}, "duration": 5}]}"#,
+    )
+    .unwrap();
+    std::fs::write(
+        &bad,
+        r#"{"routine": [{"twist": {"vx": 120, "vy": 0, "omega": 0}, "duration": 3.334}]}"#,
+    )
+    .unwrap();
+    let pass = ok(&[
+        "exercise",
+        "check",
+        "motor-limit",
+        "--attempt",
+        good.to_str().unwrap(),
+    ]);
+    assert_eq!(pass["passed"], true);
+    assert_eq!(pass["stars"], 3);
+    let fail = ok(&[
+        "exercise",
+        "check",
+        "motor-limit",
+        "--attempt",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(fail["passed"], false);
+    let reasons: Vec<&str> = fail["reasons"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_str().unwrap())
+        .collect();
+    assert!(
+        reasons[0].starts_with("ended 114 mm from the target"),
+        "{reasons:?}"
+    );
+    // An exercise file given by path works as well as a built-in's id.
+    let file = dir.join("ex.json");
+    std::fs::write(
+        &file,
+        omnimod_sim::exercise::builtin("motor-limit")
+            .unwrap()
+            .to_json(),
+    )
+    .unwrap();
+    let by_path = ok(&[
+        "exercise",
+        "check",
+        file.to_str().unwrap(),
+        "--attempt",
+        good.to_str().unwrap(),
+    ]);
+    assert_eq!(by_path["passed"], true);
+    std::fs::write(&bad, "{\"routine\": [").unwrap();
+    assert!(
+        fails(&[
+            "exercise",
+            "check",
+            "motor-limit",
+            "--attempt",
+            bad.to_str().unwrap()
+        ])
+        .contains("--attempt")
+    );
+    assert!(fails(&["exercise", "check", "motor-limit"]).contains("needs --attempt FILE"));
+    assert!(fails(&["exercise", "grade"]).contains("usage: omnimod-sim exercise"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -3,6 +3,7 @@
 
 mod args;
 mod commands;
+mod exercise_cmd;
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -17,10 +18,14 @@ USAGE
   omnimod-sim run (--scenario FILE | --preset paper-1|paper-2|paper-3|paper-4)
                   [--segment-s T] [--dt DT] [--integrator rk4|exact] [--max-rpm R] [--csv FILE]
                   [--model kinematic|contact] [--compare]
+  omnimod-sim exercise list
+  omnimod-sim exercise check FILE_OR_ID --attempt ATTEMPT.json
 
 `run --model contact` simulates the physical robot (inertia, roller friction, motors, backlash,
 docking); `--compare` adds the RMSE of x, y, theta, vx, vy, omega between the two models.
 Scenario files may hold other robots and dock, undock and auto_dock events (see README).
+`exercise list` prints the built-in exercises; `exercise check` grades an attempt (a JSON
+file with \"routine\", \"events\" and \"answer\") and prints the verdict with its reasons.
 
 Every command takes --r R --w W --p P (wheel radius, half-track, pitch; defaults 27.3, 66, 132).
 Wheel speeds are rad/s in the order (left, module 1), (right, module 1), (left, module 2), ...;
@@ -46,7 +51,10 @@ fn main() -> ExitCode {
             concat!("omnimod-sim ", env!("CARGO_PKG_VERSION"), "\n"),
         );
     }
-    let result = args::Args::parse(&argv, commands::flags).and_then(|a| commands::run_command(&a));
+    let result = match argv.split_first() {
+        Some((first, rest)) if first == "exercise" => exercise_cmd::run(rest),
+        _ => args::Args::parse(&argv, commands::flags).and_then(|a| commands::run_command(&a)),
+    };
     match result {
         Ok(value) => emit(&mut std::io::stdout(), &format!("{value}\n")),
         Err(message) => {
