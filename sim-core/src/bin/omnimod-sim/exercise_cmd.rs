@@ -30,7 +30,7 @@ pub fn run(args: &[String]) -> Result<Value, String> {
                 "passed": verdict.passed,
                 "stars": verdict.stars,
                 "reasons": verdict.reasons,
-                "end_pose": verdict.end_pose.map(|p| p.to_array()),
+                "end_pose": verdict.end_pose.map(omnimod_sim::Pose::to_array),
             }))
         }
         _ => Err(USAGE.to_owned()),
