@@ -91,6 +91,8 @@ cargo test --workspace --locked --no-run
 stage "test"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 chmod 0700 "$XDG_RUNTIME_DIR"
+# The UI fuzz test's event count (issue 7: at least 10 000; a local `cargo test` runs 1000).
+export OMNIMOD_UI_FUZZ_EVENTS=10000
 cargo test --workspace --locked
 
 stage "screenshots of the paper's routines"

@@ -547,6 +547,27 @@ async function runBackend(backend) {
             cleanRecord(linkedRecord);
             await fresh.close();
         }
+        // A link to a docking lesson in the contact model: a lone module behind a pair, the
+        // physics model and its parameters travel with the link.
+        if (scenario) {
+            const lesson = {
+                ...scenario,
+                chain: ['I', 'II'],
+                robots: [{ chain: ['I'], pose: { x: -350, y: 0, theta: 0 } }],
+                model: 'contact',
+                contact: { ...(scenario.contact ?? {}), backlash: 3 },
+            };
+            const crafted = `#scenario=${base64urlEncode(JSON.stringify(lesson))}`;
+            const fresh = await newContext(browser);
+            const { page: linked, record: linkedRecord } = await openPage(fresh, `${backend} contact lesson`);
+            await linked.goto(new URL(crafted, server.url).href, { waitUntil: 'load' });
+            const s = await waitForState(linked, linkedRecord);
+            check(s.model === 'contact', `${backend}: a contact-model link opens in the contact model`, JSON.stringify(s.model));
+            check(s.robots === 2, `${backend}: that link puts both robots on the floor`, JSON.stringify(s.robots));
+            check(s.error === null, `${backend}: that link opens without an error`, JSON.stringify(s.error));
+            cleanRecord(linkedRecord);
+            await fresh.close();
+        }
 
         // 5. A damaged link: the app runs, says what is wrong, and starts with the default modules.
         {

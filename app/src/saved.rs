@@ -450,14 +450,45 @@ mod tests {
     }
 
     #[test]
-    fn another_version_is_named_and_an_oversized_record_is_not_parsed() {
+    fn another_version_is_named() {
         let good = full_storage().0[eframe::APP_KEY].clone();
         let older = good.replacen(&format!("version:{VERSION}"), "version:1", 1);
         let why = Saved::read(&older).err().unwrap_or_default();
         assert!(why.contains("version 1"), "{why}");
+    }
+
+    /// Found writing the saved-state fuzz target: any record was parsed whole, however long.
+    #[test]
+    fn an_oversized_saved_record_is_not_parsed() {
+        let good = full_storage().0[eframe::APP_KEY].clone();
         let huge = format!("{good}{}", " ".repeat(MAX_RECORD_BYTES));
         let why = Saved::read(&huge).err().unwrap_or_default();
         assert!(why.contains("bytes"), "{why}");
+    }
+
+    /// Found writing the saved-state fuzz target: a heading of 1e300 was restored,
+    /// past what a scenario file may hold.
+    #[test]
+    fn a_saved_heading_out_of_range_falls_back() {
+        let world = World::new(Robot::paper(), Pose::new(0.0, 0.0, 1e300));
+        let text = record_text(&world, &DriveInput::default());
+        assert!(Saved::read(&text).is_err());
+    }
+
+    /// Found writing the saved-state fuzz target: a wheel list of any length was restored.
+    #[test]
+    fn a_saved_wheel_list_is_cut_to_the_longest_chain() {
+        let mut input = DriveInput::default();
+        input.wheels = vec![1.0; 100_000];
+        let text = record_text(&World::default(), &input);
+        let back = Saved::read(&text).map(|r| r.input.wheels.len());
+        assert_eq!(back, Ok(2 * MAX_MODULES));
+    }
+
+    fn record_text(world: &World, input: &DriveInput) -> String {
+        let mut storage = MemoryStorage::default();
+        Saved::capture(world, &[], input, Settings::default(), Tab::Drive).store(&mut storage);
+        storage.0.remove(eframe::APP_KEY).unwrap_or_default()
     }
 
     #[test]

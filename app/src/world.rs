@@ -299,7 +299,7 @@ impl World {
             // Every body's front module is on the floor: the numbers come from it.
             let _ = self.floor.set_command(numbers[0], told);
         }
-        let before = self.floor.events().len();
+        let before = self.floor.event_count();
         let sub = match self.model {
             Model::Kinematic => 1,
             Model::Contact => (dt / self.params.contact.dt).ceil().max(1.0) as usize,
@@ -307,7 +307,9 @@ impl World {
         for _ in 0..sub {
             self.floor.step(dt / sub as f64);
         }
-        let said = self.floor.events()[before..]
+        let events = self.floor.events();
+        let new = (self.floor.event_count() - before).min(events.len());
+        let said = events[events.len() - new..]
             .iter()
             .map(|e| (format!("{}: {}", e.kind.replace('_', "-"), e.message), e.ok))
             .collect();

@@ -217,14 +217,13 @@ impl Scenario {
         if let Ok(VersionOnly { version }) = serde_json::from_str(text) {
             check_version(version)?;
         }
+        require_object(text)?;
         let mut de = serde_json::Deserializer::from_str(text);
-        let raw: RawScenario = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-            let path = e.path().to_string();
-            ScenarioError::Syntax {
-                path: one_line(if path == "." { "file" } else { &path }),
+        let raw: RawScenario =
+            serde_path_to_error::deserialize(&mut de).map_err(|e| ScenarioError::Syntax {
+                path: error_path(&e.path().to_string()),
                 message: one_line(&e.into_inner().to_string()),
-            }
-        })?;
+            })?;
         raw.validate()
     }
 
@@ -380,17 +379,49 @@ fn check_version(version: u32) -> Result<(), ScenarioError> {
     ))
 }
 
-/// Messages echo the file's text; a control character would break the one-line rule.
-fn one_line(s: &str) -> String {
-    s.chars()
-        .map(|c| {
+/// Most characters of the file's text a message echoes: a pasted megabyte is not a message.
+const ECHO_CHARS: usize = 200;
+
+/// Messages echo the file's text; a control character would break the one-line rule,
+/// and a long text would drown it.
+pub(crate) fn one_line(s: &str) -> String {
+    let mut out: String = s
+        .chars()
+        .take(ECHO_CHARS)
+        .flat_map(|c| {
             if c.is_control() {
-                c.escape_default().to_string()
+                c.escape_default().collect::<Vec<_>>()
             } else {
-                c.to_string()
+                vec![c]
             }
         })
-        .collect()
+        .collect();
+    if s.chars().nth(ECHO_CHARS).is_some() {
+        out.push_str("...");
+    }
+    out
+}
+
+/// The path of a syntax error as the message names it: the file itself at the top,
+/// or where an empty key leaves nothing to name.
+pub(crate) fn error_path(path: &str) -> String {
+    if path.trim().is_empty() || path == "." {
+        "file".to_owned()
+    } else {
+        one_line(path)
+    }
+}
+
+/// A file's text must be a JSON object: serde would also read a struct from an array,
+/// field by position, a shape nobody writes and whose meaning shifts with the fields.
+pub(crate) fn require_object(text: &str) -> Result<(), ScenarioError> {
+    match text.trim_start().chars().next() {
+        Some('{') | None => Ok(()),
+        Some(_) => Err(ScenarioError::Syntax {
+            path: "file".to_owned(),
+            message: "must be a JSON object, {...}".to_owned(),
+        }),
+    }
 }
 
 /// `v` within `[-max, max]`, or the message naming `field`.

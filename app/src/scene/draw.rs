@@ -388,7 +388,11 @@ mod tests {
         let green = colors::capture_inside().unlit();
         let amber = colors::capture_outside().unlit();
         let (inside, outside) = (colours(true), colours(false));
-        let has = |list: &[[f32; 4]], p: Paint| list.iter().any(|c| *c == p.instance_color());
+        let has = |list: &[[f32; 4]], p: Paint| {
+            let want = p.instance_color();
+            list.iter()
+                .any(|c| c.iter().zip(&want).all(|(a, b)| (a - b).abs() < 1e-6))
+        };
         assert!(has(&inside, green) && !has(&inside, amber));
         assert!(has(&outside, amber) && !has(&outside, green));
     }

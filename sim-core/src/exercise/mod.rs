@@ -190,12 +190,17 @@ fn parse<T: serde::de::DeserializeOwned>(text: &str, what: &str) -> Result<T, Sc
     if text.len() > limits::FILE_BYTES {
         return Err(ScenarioError::TooLarge(text.len()));
     }
+    crate::scenario::require_object(text)?;
     let mut de = serde_json::Deserializer::from_str(text);
     serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let path = e.path().to_string();
+        let path = crate::scenario::error_path(&e.path().to_string());
         ScenarioError::Syntax {
-            path: if path == "." { what.to_owned() } else { path },
-            message: e.into_inner().to_string().replace(['\n', '\r'], " "),
+            path: if path == "file" {
+                what.to_owned()
+            } else {
+                path
+            },
+            message: crate::scenario::one_line(&e.into_inner().to_string()),
         }
     })
 }

@@ -71,7 +71,8 @@ pub struct FloorParams {
     pub integrator: Integrator,
 }
 
-/// Most events a floor keeps; later ones are counted, not stored.
+/// Most events a floor keeps: past it the oldest half is dropped (and counted), so a
+/// long lesson keeps its latest news in bounded memory.
 pub const MAX_EVENTS: usize = 4096;
 
 /// One module's state.
@@ -314,9 +315,17 @@ impl Floor {
         self.links.iter().map(|l| &l.link)
     }
 
+    /// The latest events, oldest first (at most `MAX_EVENTS`).
     #[must_use]
     pub fn events(&self) -> &[FloorEvent] {
         &self.events
+    }
+
+    /// How many events there have ever been, kept or dropped: the difference between two
+    /// readings is how many happened in between (the newest that many of `events`).
+    #[must_use]
+    pub fn event_count(&self) -> usize {
+        self.dropped_events + self.events.len()
     }
 
     /// The robot module `m` belongs to.
@@ -480,8 +489,9 @@ impl Floor {
 
     fn log(&mut self, kind: &'static str, front: usize, rear: usize, ok: bool, message: String) {
         if self.events.len() >= MAX_EVENTS {
-            self.dropped_events += 1;
-            return;
+            let half = MAX_EVENTS / 2;
+            self.events.drain(..half);
+            self.dropped_events += half;
         }
         self.events.push(FloorEvent {
             t: self.time,

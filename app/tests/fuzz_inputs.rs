@@ -1,0 +1,44 @@
+//! Bounded fuzzing of the app's parsers of outside data: shared links (fragments and
+//! query strings), the desktop command line, the saved state. Every input gets an
+//! answer (a value in range, or a one-line error saying what is wrong) and none
+//! panics. Deterministic; `OMNIMOD_FUZZ_CASES` and `OMNIMOD_FUZZ_SEED` run more or
+//! others. The engine is sim-core's; counts and timings are in RELIABILITY.md.
+#![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
+
+#[path = "../../sim-core/tests/fuzzing/mod.rs"]
+mod fuzzing;
+mod inputs;
+
+use fuzzing::Strategy;
+
+/// One test per parser and strategy: adding a parser is one line here.
+macro_rules! fuzz_tests {
+    ($($name:ident: $target:expr, $strategy:ident, $cases:expr;)*) => {$(
+        #[test]
+        fn $name() {
+            let report = fuzzing::run(
+                &$target,
+                Strategy::$strategy,
+                fuzzing::cases($cases),
+                fuzzing::seed(0x11_4b5),
+            );
+            assert_eq!(report.cases, fuzzing::cases($cases));
+        }
+    )*};
+}
+
+fuzz_tests! {
+    share_link_structured: inputs::SHARE_LINK, Structured, 20_000;
+    share_link_raw_bytes: inputs::SHARE_LINK, Raw, 30_000;
+    app_cli_arguments: inputs::APP_CLI, Raw, 30_000;
+    saved_record_raw_bytes: inputs::SAVED_RECORD, Raw, 20_000;
+}
+
+/// Regression for a finding of this fuzzer: the app's command line quotes an unknown
+/// argument as it is, so one holding a line break prints a two-line error.
+#[test]
+#[ignore = "app/src/cli.rs: shorten() does not escape control characters; owner to escape them"]
+fn app_cli_error_echoes_a_line_break() {
+    let message = omnimod::cli::parse(&["--fast\nest".to_owned()]).expect_err("unknown");
+    assert!(!message.contains('\n'), "{message}");
+}

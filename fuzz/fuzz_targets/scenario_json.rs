@@ -1,0 +1,10 @@
+//! Scenario files through `Scenario::from_json`: an accepted file passes every check
+//! and survives its own round trip; a refused one gets one line naming the field.
+#![no_main]
+
+#[path = "../../sim-core/tests/fuzzing/mod.rs"]
+mod fuzzing;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    let _ = (fuzzing::scenario_json::TARGET.check)(data);
+});
