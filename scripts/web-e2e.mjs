@@ -568,6 +568,20 @@ async function runBackend(backend) {
             cleanRecord(linkedRecord);
             await fresh.close();
         }
+        // A teacher's link to a set of exercises: the known ones open as the set, the
+        // unknown one is named in the message.
+        {
+            const fresh = await newContext(browser);
+            const { page: set, record: setRecord } = await openPage(fresh, `${backend} teacher's set`);
+            await set.goto(new URL('?exercises=lone-rank,parallel-park,no-such-one', server.url).href, { waitUntil: 'load' });
+            const s = await waitForState(set, setRecord);
+            const ids = s.exercise_progress?.teacher_set ?? [];
+            check(JSON.stringify(ids) === JSON.stringify(['lone-rank', 'parallel-park']), `${backend}: ?exercises= opens the teacher's set`, JSON.stringify(s.exercise_progress));
+            check(typeof s.error === 'string' && s.error.includes('no-such-one'), `${backend}: an unknown exercise in the link is named`, JSON.stringify(s.error));
+            check(s.exercise_progress?.exercises >= 12, `${backend}: the built-in exercises are there`, JSON.stringify(s.exercise_progress));
+            cleanRecord(setRecord);
+            await fresh.close();
+        }
 
         // 5. A damaged link: the app runs, says what is wrong, and starts with the default modules.
         {

@@ -7,6 +7,7 @@ use omnimod_sim::{Command, Motion, Pose, Scenario, Twist};
 use serde::{Deserialize, Serialize};
 
 use crate::drive::{DriveInput, KeysHeld};
+use crate::exercises::{Exercises, Progress};
 use crate::files::Files;
 use crate::player::{Player, Recording};
 use crate::routine_panel::RoutineAction;
@@ -18,6 +19,7 @@ use crate::settings::Settings;
 use crate::world::{Body, World, WorldEdit};
 use crate::{chain_panel, drive_panel, format, jacobian_panel, plots, routine_panel, share};
 
+mod exercise;
 mod menu;
 mod playback;
 
@@ -27,6 +29,8 @@ pub enum Tab {
     #[default]
     Drive,
     Routine,
+    /// Classroom exercises: the routine plays as in the Routine tab.
+    Exercises,
 }
 
 /// A line under the menu: what just happened, or what went wrong.
@@ -68,13 +72,19 @@ pub struct OmnimodApp {
     /// The last kinematic-versus-contact comparison of the routine, shown in its window.
     comparison: Option<crate::compare_panel::ComparisonView>,
     comparison_open: bool,
+    /// The desktop's own file of our records (atomic writes); `None` on the web and in tests.
+    #[cfg(not(target_arch = "wasm32"))]
+    state_file: Option<crate::persist::StateFile>,
     /// The contact model's speed, measured at start when the page asks for it.
     pub contact_bench: Option<Vec<crate::bench::ContactSpeed>>,
+    /// The Exercises tab: exercises, the student's attempt and progress.
+    exercises: Exercises,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum FilePurpose {
     OpenScenario,
+    OpenExercise,
 }
 
 impl OmnimodApp {
@@ -84,9 +94,51 @@ impl OmnimodApp {
         frame_limit: Option<u64>,
         link: Option<&str>,
     ) -> Self {
-        let mut app = Self::from_restored(Saved::restore(cc.storage), frame_limit);
+        let mut app = Self::from_storage(cc.storage, frame_limit);
         if let Some(link) = link {
             app.open_link(link);
+        }
+        app
+    }
+
+    /// The desktop app: our records from their own atomically written file, over eframe's.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn new_desktop(
+        cc: &eframe::CreationContext<'_>,
+        frame_limit: Option<u64>,
+        file: Option<crate::persist::StateFile>,
+    ) -> Self {
+        let Some(file) = file else {
+            return Self::new(cc, frame_limit, None);
+        };
+        let mut app = {
+            let reading = file.reading(cc.storage);
+            Self::from_storage(Some(&reading), frame_limit)
+        };
+        app.state_file = Some(file);
+        app
+    }
+
+    /// The app as the last session left it: its saved state and the exercise progress.
+    pub fn from_storage(storage: Option<&dyn eframe::Storage>, frame_limit: Option<u64>) -> Self {
+        let restored = Saved::restore(storage);
+        let lost = restored.unreadable.clone();
+        let mut app = Self::from_restored(restored, frame_limit);
+        if let Some(why) = lost {
+            app.tell(
+                format!(
+                    "the last session could not be read ({why}); it starts afresh and a copy of the old one is kept"
+                ),
+                true,
+            );
+        }
+        let (progress, unreadable) = Progress::restore(storage);
+        app.exercises.progress = progress;
+        if let Some(why) = unreadable {
+            app.tell(
+                format!("the saved exercise progress could not be read ({why}); starting afresh"),
+                true,
+            );
         }
         app
     }
@@ -117,7 +169,10 @@ impl OmnimodApp {
             frame_limit,
             comparison: None,
             comparison_open: false,
+            #[cfg(not(target_arch = "wasm32"))]
+            state_file: None,
             contact_bench: None,
+            exercises: Exercises::default(),
         }
     }
 
@@ -127,6 +182,10 @@ impl OmnimodApp {
 
     pub fn notice(&self) -> Option<&Notice> {
         self.notice.as_ref()
+    }
+
+    pub fn tab(&self) -> Tab {
+        self.tab
     }
 
     fn tell(&mut self, text: impl Into<String>, error: bool) {
@@ -210,6 +269,7 @@ impl OmnimodApp {
         let _ = world.set_params(params);
         world.set_model(scenario.floor.model);
         self.world = world;
+        self.exercises.left();
         self.comparison = None;
         self.module = 0;
         self.input.enforce_limit = scenario.config.motor_limit.enforce;
@@ -228,8 +288,24 @@ impl OmnimodApp {
         self.scrub = None;
     }
 
-    /// Loads a shared link's scenario; a broken link changes nothing and says why.
+    /// Loads a shared link's scenario or exercise; a broken link changes nothing and says why.
     pub fn open_link(&mut self, link: &str) {
+        match crate::exercises::teacher::from_link(link) {
+            Ok(Some(e)) => {
+                let title = e.title.clone();
+                self.open_teacher_set(vec![e]);
+                self.tell(
+                    format!("Opened the exercise \"{title}\" from the link."),
+                    false,
+                );
+                return;
+            }
+            Ok(None) => {}
+            Err(e) => {
+                self.tell(format!("{e}; nothing was loaded"), true);
+                return;
+            }
+        }
         match share::from_link(link) {
             Ok(Some(scenario)) => {
                 self.load(scenario);
@@ -352,6 +428,7 @@ impl eframe::App for OmnimodApp {
         let mut drive_motion = None;
         let mut compare = false;
         let mut action = None;
+        let mut exercise_action = None;
         let mut edit = None;
         egui::Panel::left("robot")
             .default_size(360.0)
@@ -375,6 +452,11 @@ impl eframe::App for OmnimodApp {
                                 Tab::Routine,
                                 egui::RichText::new("Routine").heading(),
                             );
+                            ui.selectable_value(
+                                &mut self.tab,
+                                Tab::Exercises,
+                                egui::RichText::new("Exercises").heading(),
+                            );
                         });
                         let robot = &self.world.selected().robot;
                         match self.tab {
@@ -392,6 +474,18 @@ impl eframe::App for OmnimodApp {
                                     .clicked();
                                 action = routine_panel::show(ui, &mut self.player, wheels);
                             }
+                            Tab::Exercises => {
+                                let floor = crate::exercises::panel::Floor {
+                                    wheels: robot.wheels().len(),
+                                    modules: self.world.floor().modules().len(),
+                                };
+                                exercise_action = crate::exercises::panel::show(
+                                    ui,
+                                    &mut self.exercises,
+                                    &mut self.player,
+                                    floor,
+                                );
+                            }
                         }
                     });
             });
@@ -400,6 +494,9 @@ impl eframe::App for OmnimodApp {
         }
         if let Some(action) = action {
             self.routine_action(action);
+        }
+        if let Some(action) = exercise_action {
+            self.exercise_action(action);
         }
         if compare {
             self.compare();
@@ -430,7 +527,7 @@ impl eframe::App for OmnimodApp {
                 }
                 drive_motion
             }
-            Tab::Routine => {
+            Tab::Routine | Tab::Exercises => {
                 let pieces = self.player.advance(dt);
                 if pieces.is_empty() {
                     self.idle_step(dt);
@@ -482,6 +579,7 @@ impl eframe::App for OmnimodApp {
             self.view.show(ui, frame, &snapshot, robot);
         });
         self.link_window(&ctx);
+        self.export_window(&ctx);
         self.comparison_window(&ctx);
 
         let moving = motion.as_ref().is_some_and(|m| m.twist != Twist::ZERO)
@@ -496,14 +594,27 @@ impl eframe::App for OmnimodApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        Saved::capture(
+        let saved = Saved::capture(
             &self.world,
             &self.player.routine,
             &self.input,
             self.settings,
             self.tab,
-        )
-        .store(storage);
+        );
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(file) = &mut self.state_file {
+            {
+                let mut layered = file.layer(Some(storage));
+                saved.store(&mut layered);
+                self.exercises.progress.store(&mut layered);
+            }
+            if let Err(e) = file.flush() {
+                log::warn!("could not save the session: {e}");
+            }
+            return;
+        }
+        saved.store(storage);
+        self.exercises.progress.store(storage);
     }
 }
 

@@ -18,6 +18,10 @@ pub enum Cli {
         play: bool,
         /// Open the kinematic-versus-contact comparison of the routine at once.
         compare: bool,
+        /// Built-in exercises to open as the teacher's set ("id1,id2"), unchecked.
+        exercises: Option<String>,
+        /// An exercise file to open in the Exercises tab.
+        exercise: Option<PathBuf>,
     },
     /// Render the scene at a moment to a PNG, with no window.
     Screenshot(ScreenshotArgs),
@@ -54,15 +58,19 @@ pub const USAGE: &str = "\
 omnimod: a sandbox for the kinematics of modular omnidirectional robots
 
 usage: omnimod [--preset NAME | --scenario FILE | --link LINK] [--play] [--compare] [--frames N]
+               [--exercises ID,ID,...] [--exercise FILE]
        omnimod screenshot --out FILE.png [--preset NAME | --scenario FILE]
                           [--t SECONDS] [--size WxH] [--camera orbit|top]
 
   --preset NAME    open one of the paper's routines (paper-1 ... paper-4)
   --scenario FILE  open a scenario file instead of the last session
-  --link LINK      open a shared link (or its #scenario=... part)
+  --link LINK      open a shared link (or its #scenario=... or #exercise=... part)
   --play           start playing the routine at once
   --compare        run the routine in the kinematic and the contact model and show both
   --frames N       render N frames, then close the window (a smoke test for CI)
+  --exercises IDS  open these built-in exercises as the teacher's set (comma-separated;
+                   `omnimod-sim exercise list` names them)
+  --exercise FILE  open an exercise file in the Exercises tab
   -h, --help       print this help
 
 screenshot renders the 3D scene at simulated time t to a PNG, with no window:
@@ -87,6 +95,8 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
     let mut open = None;
     let mut play = false;
     let mut compare = false;
+    let mut exercises = None;
+    let mut exercise = None;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let (flag, inline) = match arg.split_once('=') {
@@ -95,6 +105,19 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
         };
         match flag {
             "-h" | "--help" if inline.is_none() => return Ok(Cli::Help),
+            "--exercises" | "--exercise" => {
+                let value = inline
+                    .or_else(|| it.next().map(String::as_str))
+                    .ok_or_else(|| format!("{flag} needs a value"))?;
+                let twice = format!("{flag} is given twice");
+                if flag == "--exercises" {
+                    if exercises.replace(value.to_owned()).is_some() {
+                        return Err(twice);
+                    }
+                } else if exercise.replace(PathBuf::from(value)).is_some() {
+                    return Err(twice);
+                }
+            }
             "--play" if inline.is_none() => play = true,
             "--compare" if inline.is_none() => compare = true,
             "--frames" => {
@@ -132,6 +155,8 @@ pub fn parse(args: &[String]) -> Result<Cli, String> {
         open,
         play,
         compare,
+        exercises,
+        exercise,
     })
 }
 
@@ -264,11 +289,15 @@ fn parse_frames(value: &str) -> Result<u64, String> {
 }
 
 /// Keeps an error line readable when someone pastes a whole file as an argument.
+/// An argument as an error quotes it: at most 40 characters, control characters
+/// escaped, so the error stays one line.
 fn shorten(s: &str) -> String {
     const MAX: usize = 40;
-    match s.char_indices().nth(MAX) {
-        Some((i, _)) => format!("{}...", &s[..i]),
-        None => s.to_owned(),
+    let escaped: String = s.chars().take(MAX).flat_map(char::escape_debug).collect();
+    if s.chars().nth(MAX).is_some() {
+        format!("{escaped}...")
+    } else {
+        escaped
     }
 }
 
@@ -289,6 +318,8 @@ mod tests {
                 open: None,
                 play: false,
                 compare: false,
+                exercises: None,
+                exercise: None,
             })
         );
     }
@@ -300,6 +331,8 @@ mod tests {
             open: None,
             play: false,
             compare: false,
+            exercises: None,
+            exercise: None,
         });
         assert_eq!(parse(&args(&["--frames", "200"])), want);
         assert_eq!(parse(&args(&["--frames=200"])), want);
@@ -325,6 +358,36 @@ mod tests {
         assert_eq!(open, Some(Opening::Link("#scenario=abc".to_owned())));
         assert!(parse(&args(&["--preset", "paper-1", "--scenario", "x.json"])).is_err());
         assert!(parse(&args(&["--play=yes"])).is_err());
+    }
+
+    #[test]
+    fn the_window_can_open_exercises() {
+        let Ok(Cli::Run {
+            exercises,
+            exercise,
+            open,
+            ..
+        }) = parse(&args(&[
+            "--exercises",
+            "lone-drive,order-matters",
+            "--exercise=mine.json",
+            "--preset",
+            "paper-1",
+        ]))
+        else {
+            unreachable!("exercises were refused");
+        };
+        assert_eq!(exercises.as_deref(), Some("lone-drive,order-matters"));
+        assert_eq!(exercise, Some(PathBuf::from("mine.json")));
+        assert_eq!(open, Some(Opening::Source(Source::Preset(Preset::Paper1))));
+        for bad in [
+            &["--exercises"][..],
+            &["--exercise"],
+            &["--exercises", "a", "--exercises=b"],
+            &["--exercise", "a.json", "--exercise", "b.json"],
+        ] {
+            assert!(parse(&args(bad)).is_err(), "{bad:?} was accepted");
+        }
     }
 
     #[test]

@@ -11,6 +11,7 @@ mod chain_panel;
 pub mod compare_panel;
 pub mod drive;
 mod drive_panel;
+pub mod exercises;
 mod export;
 pub mod files;
 mod format;
@@ -33,6 +34,8 @@ pub mod world;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod persist;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod screenshot;
 #[cfg(target_arch = "wasm32")]

@@ -29,8 +29,11 @@ fn main() -> std::process::ExitCode {
             open,
             play,
             compare,
+            exercises,
+            exercise,
         }) => {
             // A file or link that cannot be read is refused here, before a window opens.
+            let mut linked = None;
             let scenario = match open {
                 Some(cli::Opening::Source(source)) => match screenshot::load(&source) {
                     Ok(s) => Some(s),
@@ -39,20 +42,50 @@ fn main() -> std::process::ExitCode {
                         return ExitCode::from(2);
                     }
                 },
-                Some(cli::Opening::Link(link)) => match omnimod::share::from_link(&link) {
-                    Ok(Some(s)) => Some(s),
-                    Ok(None) => {
-                        eprintln!("omnimod: the link carries no scenario");
-                        return ExitCode::from(2);
+                Some(cli::Opening::Link(link)) => {
+                    match omnimod::exercises::teacher::from_link(&link) {
+                        Ok(Some(e)) => {
+                            linked = Some(e);
+                            None
+                        }
+                        Ok(None) => match omnimod::share::from_link(&link) {
+                            Ok(Some(s)) => Some(s),
+                            Ok(None) => {
+                                eprintln!("omnimod: the link carries no scenario or exercise");
+                                return ExitCode::from(2);
+                            }
+                            Err(e) => {
+                                eprintln!("omnimod: {e}");
+                                return ExitCode::from(2);
+                            }
+                        },
+                        Err(e) => {
+                            eprintln!("omnimod: {e}");
+                            return ExitCode::from(2);
+                        }
                     }
-                    Err(e) => {
-                        eprintln!("omnimod: {e}");
-                        return ExitCode::from(2);
-                    }
-                },
+                }
                 None => None,
             };
-            run_native(frames, scenario, play, compare)
+            let set = match teacher_set(exercises.as_deref(), exercise.as_deref()) {
+                Ok(mut set) => {
+                    set.extend(linked);
+                    set
+                }
+                Err(message) => {
+                    eprintln!("omnimod: {message}");
+                    return ExitCode::from(2);
+                }
+            };
+            run_native(
+                frames,
+                Opened {
+                    scenario,
+                    play,
+                    compare,
+                    set,
+                },
+            )
         }
         Ok(cli::Cli::Screenshot(args)) => match screenshot::run(&args) {
             Ok(report) => {
@@ -71,13 +104,56 @@ fn main() -> std::process::ExitCode {
     }
 }
 
+/// The teacher's set the command line names: built-ins by id and an exercise file.
+/// On the command line an unknown id is refused, before a window opens.
 #[cfg(not(target_arch = "wasm32"))]
-fn run_native(
-    frames: Option<u64>,
+fn teacher_set(
+    ids: Option<&str>,
+    file: Option<&std::path::Path>,
+) -> Result<Vec<omnimod_sim::Exercise>, String> {
+    use omnimod::exercises::teacher;
+    let mut set = Vec::new();
+    if let Some(ids) = ids {
+        let named = teacher::named(ids);
+        if let Some(names) = named.unknown_names() {
+            return Err(format!(
+                "--exercises: no built-in exercise is called {names}; `omnimod-sim exercise list` names them"
+            ));
+        }
+        if named.ignored > 0 {
+            return Err(format!(
+                "--exercises names more than {} exercises",
+                teacher::MAX_IDS
+            ));
+        }
+        if named.exercises.is_empty() {
+            return Err("--exercises needs ids, such as lone-drive,order-matters".to_owned());
+        }
+        set = named.exercises;
+    }
+    if let Some(path) = file {
+        set.push(teacher::read_file(path)?);
+    }
+    Ok(set)
+}
+
+/// What the window opens with.
+#[cfg(not(target_arch = "wasm32"))]
+struct Opened {
     scenario: Option<omnimod_sim::Scenario>,
     play: bool,
     compare: bool,
-) -> std::process::ExitCode {
+    set: Vec<omnimod_sim::Exercise>,
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn run_native(frames: Option<u64>, opened: Opened) -> std::process::ExitCode {
+    let Opened {
+        scenario,
+        play,
+        compare,
+        set,
+    } = opened;
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Omnimod")
@@ -85,11 +161,13 @@ fn run_native(
             .with_min_inner_size([800.0, 500.0]),
         ..Default::default()
     };
+    // Our records go to a file of their own, written atomically (eframe's is not).
+    let state_file = omnimod::persist::StateFile::desktop("Omnimod");
     let started = eframe::run_native(
         "Omnimod",
         options,
         Box::new(move |cc| {
-            let mut app = app::OmnimodApp::new(cc, frames, None);
+            let mut app = app::OmnimodApp::new_desktop(cc, frames, state_file);
             if let Some(s) = scenario {
                 app.load(s);
             }
@@ -99,6 +177,7 @@ fn run_native(
             if compare {
                 app.compare();
             }
+            app.open_teacher_set(set);
             Ok(Box::new(app))
         }),
     );

@@ -41,7 +41,7 @@ pub fn show(ui: &mut Ui, player: &mut Player, wheels: usize) -> Option<RoutineAc
     action
 }
 
-fn controls(ui: &mut Ui, player: &mut Player, action: &mut Option<RoutineAction>) {
+pub fn controls(ui: &mut Ui, player: &mut Player, action: &mut Option<RoutineAction>) {
     ui.horizontal_wrapped(|ui| {
         let empty = player.routine.is_empty();
         if player.playing {
@@ -95,7 +95,7 @@ fn controls(ui: &mut Ui, player: &mut Player, action: &mut Option<RoutineAction>
     ));
 }
 
-fn segments(ui: &mut Ui, player: &mut Player, wheels: usize) {
+pub fn segments(ui: &mut Ui, player: &mut Player, wheels: usize) {
     ui.strong("Segments");
     let mut remove = None;
     let mut move_up = None;

@@ -72,6 +72,12 @@ pub fn from_link(text: &str) -> Result<Option<Scenario>, LinkError> {
 
 /// The value of the fragment's `scenario` key, if it has one.
 fn scenario_value(text: &str) -> Option<&str> {
+    fragment_value(text, KEY)
+}
+
+/// The value of `key` in a link's fragment (a whole address, `#key=...`, or the
+/// text after `#`), if it has one; other keys (`&view=top`) are skipped.
+pub fn fragment_value<'a>(text: &'a str, key: &str) -> Option<&'a str> {
     let fragment = match text.split_once('#') {
         Some((_, after)) => after,
         // An address without a fragment is an ordinary link, even if its query
@@ -81,7 +87,18 @@ fn scenario_value(text: &str) -> Option<&str> {
     };
     fragment
         .split('&')
-        .find_map(|pair| pair.strip_prefix(KEY)?.strip_prefix('='))
+        .find_map(|pair| pair.strip_prefix(key)?.strip_prefix('='))
+}
+
+/// `bytes` in base64url without padding, as links carry files.
+#[must_use]
+pub fn encode_base64url(bytes: &[u8]) -> String {
+    encode(bytes)
+}
+
+/// The bytes base64url `text` holds (padding tolerated), or why it is damaged.
+pub fn decode_base64url(text: &str) -> Result<Vec<u8>, LinkError> {
+    decode(text)
 }
 
 const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";

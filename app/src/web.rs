@@ -15,8 +15,10 @@ pub fn start() {
             log::error!("omnimod: this page has no <canvas id=\"{CANVAS_ID}\">");
             return;
         };
-        // A shared link carries its scenario in the fragment; read it once, as data.
+        // A shared link carries its scenario or exercise in the fragment; read it once, as data.
         let link = web_sys::window().and_then(|w| w.location().hash().ok());
+        // A teacher's link names built-in exercises in the query: `?exercises=id,id`.
+        let query = web_sys::window().and_then(|w| w.location().search().ok());
         // The browser test's measurement of the contact model in wasm (BENCHMARKS.md).
         let bench = (link.as_deref() == Some("#bench-contact")).then(|| {
             let now = || js_sys::Date::now() / 1000.0;
@@ -31,6 +33,9 @@ pub fn start() {
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
                     let mut app = OmnimodApp::new(cc, None, link.as_deref());
+                    if let Some(query) = &query {
+                        app.open_exercises_query(query);
+                    }
                     app.contact_bench = bench;
                     Ok(Box::new(app))
                 }),

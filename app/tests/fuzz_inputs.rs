@@ -37,7 +37,6 @@ fuzz_tests! {
 /// Regression for a finding of this fuzzer: the app's command line quotes an unknown
 /// argument as it is, so one holding a line break prints a two-line error.
 #[test]
-#[ignore = "app/src/cli.rs: shorten() does not escape control characters; owner to escape them"]
 fn app_cli_error_echoes_a_line_break() {
     let message = omnimod::cli::parse(&["--fast\nest".to_owned()]).expect_err("unknown");
     assert!(!message.contains('\n'), "{message}");

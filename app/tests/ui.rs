@@ -261,12 +261,16 @@ fn comparing_the_models_shows_both_paths_and_the_papers_rmse() {
     h.run_steps(2);
     h.get_by_label("paper-2").click();
     h.run_steps(2);
-    h.get_by_label("Compare kinematic and contact models").click();
+    h.get_by_label("Compare kinematic and contact models")
+        .click();
     h.run_steps(3);
     let rmse = h.state().comparison().expect("a comparison").rmse;
     assert!(rmse.y > 5.0 && rmse.y < 150.0, "{rmse:?}");
     assert!(h.query_by_label("Kinematic vs contact model").is_some());
-    assert!(h.query_by_label("the paper (multibody vs analytical)").is_some());
+    assert!(
+        h.query_by_label("the paper (multibody vs analytical)")
+            .is_some()
+    );
     // The paper's two-module y RMSE beside ours.
     assert!(h.query_by_label("24.79").is_some());
     h.snapshot_options(
@@ -297,5 +301,8 @@ fn the_contact_model_drives_the_robot_physically() {
     let stopped = h.state().world().selected().motion.pose();
     h.run_steps(4);
     let later = h.state().world().selected().motion.pose();
-    assert!((later.x - stopped.x).abs() < 0.5, "{stopped:?} then {later:?}");
+    assert!(
+        (later.x - stopped.x).abs() < 0.5,
+        "{stopped:?} then {later:?}"
+    );
 }

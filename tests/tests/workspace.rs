@@ -1,5 +1,5 @@
 //! The workspace as CI sees it.
-#![allow(clippy::unwrap_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use omnimod_tests::{locked_versions, workspace_root};
 

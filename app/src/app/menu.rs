@@ -23,6 +23,25 @@ impl OmnimodApp {
                     );
                 }
                 ui.separator();
+                if ui
+                    .button("Open exercise…")
+                    .on_hover_text("An exercise file from a teacher: it opens in the Exercises tab")
+                    .clicked()
+                {
+                    self.file_purpose = Some(FilePurpose::OpenExercise);
+                    self.files.open("Open an exercise", "json");
+                }
+                if ui
+                    .button("Export as exercise…")
+                    .on_hover_text(
+                        "For teachers: the robot's start and this routine become an exercise \
+                         to save or share as a link",
+                    )
+                    .clicked()
+                {
+                    self.exercises.export_title = Some("My exercise".to_owned());
+                }
+                ui.separator();
                 if ui.button("Export run as CSV…").clicked() {
                     let csv = export::csv(&self.recording, self.world.selected().robot.wheels());
                     self.files
@@ -95,10 +114,15 @@ impl OmnimodApp {
                 go = ui.button("Open").clicked();
             });
         if go {
-            match share::from_link(&text) {
-                Ok(Some(_)) => self.open_link(&text),
-                Ok(None) => self.tell("That link carries no scenario; nothing was loaded.", true),
-                Err(e) => self.tell(format!("{e}; nothing was loaded"), true),
+            let empty = matches!(crate::exercises::teacher::from_link(&text), Ok(None))
+                && matches!(share::from_link(&text), Ok(None));
+            if empty {
+                self.tell(
+                    "That link carries no scenario or exercise; nothing was loaded.",
+                    true,
+                );
+            } else {
+                self.open_link(&text);
             }
         } else if open {
             self.link_text = Some(text);
@@ -110,17 +134,17 @@ impl OmnimodApp {
             return;
         };
         match event {
-            FileEvent::Opened { name, text } => {
-                if self.file_purpose.take() == Some(FilePurpose::OpenScenario) {
-                    match Scenario::from_json(&text) {
-                        Ok(s) => {
-                            self.load(s);
-                            self.tell(format!("Opened {name}."), false);
-                        }
-                        Err(e) => self.tell(format!("{name}: {e}; nothing was loaded"), true),
+            FileEvent::Opened { name, text } => match self.file_purpose.take() {
+                Some(FilePurpose::OpenScenario) => match Scenario::from_json(&text) {
+                    Ok(s) => {
+                        self.load(s);
+                        self.tell(format!("Opened {name}."), false);
                     }
-                }
-            }
+                    Err(e) => self.tell(format!("{name}: {e}; nothing was loaded"), true),
+                },
+                Some(FilePurpose::OpenExercise) => self.open_exercise_text(&name, &text),
+                None => {}
+            },
             FileEvent::Saved { name } => self.tell(format!("Saved {name}."), false),
             FileEvent::Failed(why) => {
                 self.file_purpose = None;
@@ -153,6 +177,7 @@ impl OmnimodApp {
             .as_ref()
             .filter(|n| n.error)
             .map(|n| n.text.clone());
+        let (exercise, exercise_progress) = self.exercise_summary();
         serde_json::json!({
             "frame": self.frames,
             "modules": modules,
@@ -166,6 +191,8 @@ impl OmnimodApp {
             "backend": self.backend,
             "link": self.link(),
             "error": error,
+            "exercise": exercise,
+            "exercise_progress": exercise_progress,
         })
         .to_string()
     }

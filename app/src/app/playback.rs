@@ -67,6 +67,8 @@ impl OmnimodApp {
                     return last;
                 }
             };
+            // An exercise's docking events run with the routine, as the checker runs them.
+            self.exercise_events(t0, dt);
             let said = self.world.step(Some(&command), dt);
             self.tell_events(said);
             self.record(t0 + dt);

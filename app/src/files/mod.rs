@@ -7,7 +7,7 @@
 #[cfg(not(target_arch = "wasm32"))]
 mod dialog;
 #[cfg(not(target_arch = "wasm32"))]
-mod disk;
+pub(crate) mod disk;
 #[cfg(target_arch = "wasm32")]
 mod web;
 

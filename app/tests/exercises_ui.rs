@@ -1,0 +1,203 @@
+//! The Exercises tab as a student uses it, through `egui_kittest`: answering a
+//! question, showing a driving exercise's answer, a wrong answer's reason, and the
+//! progress surviving a save and a restart.
+#![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
+
+use std::collections::HashMap;
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use omnimod::app::{OmnimodApp, Tab};
+
+#[derive(Clone, Debug, Default)]
+struct MemoryStorage(HashMap<String, String>);
+
+impl eframe::Storage for MemoryStorage {
+    fn get_string(&self, key: &str) -> Option<String> {
+        self.0.get(key).cloned()
+    }
+    fn set_string(&mut self, key: &str, value: String) {
+        self.0.insert(key.to_owned(), value);
+    }
+    fn remove_string(&mut self, key: &str) {
+        self.0.remove(key);
+    }
+    fn flush(&mut self) {}
+}
+
+fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 1000.0])
+        .wgpu()
+        .build_eframe(move |_cc| {
+            OmnimodApp::from_storage(storage.as_ref().map(|s| s as &dyn eframe::Storage), None)
+        });
+    harness.run_steps(3);
+    harness
+}
+
+fn click(h: &mut Harness<'static, OmnimodApp>, label: &str) {
+    h.get_by_label(label).click_accesskit();
+    h.run_steps(2);
+}
+
+fn type_answer(h: &mut Harness<'static, OmnimodApp>, text: &str) {
+    h.get_by_role(Role::TextInput).focus();
+    h.run_steps(1);
+    h.get_by_role(Role::TextInput).type_text(text);
+    h.run_steps(2);
+}
+
+#[test]
+fn a_student_answers_checks_shows_an_answer_and_keeps_progress() {
+    let mut h = harness(None);
+    click(&mut h, "Exercises");
+    assert!(h.state().summary().contains("\"tab\":\"Exercises\""));
+    assert!(h.query_by_label("Level 1").is_some());
+    assert!(h.query_by_label_contains("0 of 42 stars").is_some());
+
+    // A question: the rank of a lone module's J.
+    click(&mut h, "Why a lone module cannot strafe");
+    type_answer(&mut h, "2");
+    click(&mut h, "Check");
+    assert!(h.query_by_label("Passed: 3 stars").is_some());
+    assert!(h.query_by_label_contains("Why it works:").is_some());
+    assert!(h.query_by_label_contains("3 of 42 stars").is_some());
+    let summary = h.state().summary();
+    assert!(
+        summary.contains("\"id\":\"lone-rank\"") && summary.contains("\"passed\":true"),
+        "{summary}"
+    );
+
+    // A driving exercise: the reference solution passes, but earns nothing.
+    click(&mut h, "Drive a lone module");
+    click(&mut h, "Show answer");
+    assert_eq!(h.state().world().selected().robot.modules().len(), 1);
+    assert_eq!(
+        h.state().scenario().routine.len(),
+        2,
+        "the solution is in the routine table"
+    );
+    click(&mut h, "Check");
+    assert!(
+        h.query_by_label("Passed, but the answer was shown: no stars")
+            .is_some()
+    );
+    let record = h.state().exercises().progress.record("lone-drive");
+    assert_eq!((record.attempts, record.stars), (1, 0));
+    assert!(record.answer_shown && !record.solved);
+    let summary = h.state().summary();
+    assert!(
+        summary.contains("\"id\":\"lone-drive\"")
+            && summary.contains("\"stars\":0")
+            && summary.contains("\"answer_shown\":true"),
+        "{summary}"
+    );
+
+    // A wrong answer gets a reason in words, and a hint is one click away.
+    click(&mut h, "The point Q");
+    type_answer(&mut h, "10");
+    click(&mut h, "Check");
+    assert!(h.query_by_label("Not yet:").is_some());
+    assert!(h.query_by_label_contains("Q is not at x = 10 mm").is_some());
+    click(&mut h, "Show hint 1 of 2");
+    assert!(h.query_by_label_contains("Hint 1 of 2:").is_some());
+
+    // Saved and restarted: the progress is still there.
+    let mut storage = MemoryStorage::default();
+    eframe::App::save(h.state_mut(), &mut storage);
+    let mut again = harness(Some(storage));
+    assert_eq!(again.state().tab(), Tab::Exercises);
+    let p = &again.state().exercises().progress;
+    assert_eq!(p.record("lone-rank").stars, 3);
+    assert_eq!(p.record("free-point").attempts, 1);
+    assert!(p.record("lone-drive").answer_shown);
+    again.run_steps(2);
+    assert!(again.query_by_label_contains("3 of 42 stars").is_some());
+}
+
+#[test]
+fn a_driving_exercise_is_started_built_and_checked_from_the_tab() {
+    let mut h = harness(None);
+    click(&mut h, "Exercises");
+    click(&mut h, "Drive a lone module");
+    click(&mut h, "Start");
+    assert!(h.state().scenario().routine.is_empty());
+    // A routine that only drives forward ends facing the wrong way.
+    click(&mut h, "+ Twist segment");
+    click(&mut h, "Check");
+    assert!(h.query_by_label("Not yet:").is_some());
+    assert!(h.query_by_label_contains("heading is 90 deg").is_some());
+    // Play runs it in the scene, from the exercise's start.
+    click(&mut h, "Play");
+    h.run_steps(6);
+    assert!(h.state().world().selected().motion.pose().x > 10.0);
+    click(&mut h, "Try again");
+    assert_eq!(
+        h.state().world().selected().motion.pose(),
+        omnimod_sim::Pose::ORIGIN
+    );
+    assert_eq!(h.state().scenario().routine.len(), 1, "the routine stays");
+}
+
+#[test]
+fn a_teachers_link_opens_its_set_and_a_bad_one_changes_nothing() {
+    let mut h = harness(None);
+    // The teacher's side: the scene and its routine exported, as a link.
+    click(&mut h, "File");
+    click(&mut h, "Export as exercise…");
+    // The menu closes; the window stays.
+    h.key_press(egui::Key::Escape);
+    h.run_steps(2);
+    assert!(h.query_by_label("Export as exercise").is_some());
+    click(&mut h, "Copy link");
+    let notice = h.state().notice().expect("a notice").clone();
+    assert!(
+        !notice.error && notice.text.contains("Link copied"),
+        "{notice:?}"
+    );
+    h.state_mut()
+        .open_exercises_query("?exercises=order-matters,no-such-thing");
+    h.run_steps(2);
+    let notice = h.state().notice().expect("a notice").clone();
+    assert!(
+        notice.error && notice.text.contains("'no-such-thing'"),
+        "{notice:?}"
+    );
+    assert!(h.query_by_label("Teacher's set").is_some());
+    assert_eq!(h.state().exercises().teacher().len(), 1);
+    // An exercise exported from the scene travels in a link.
+    let exercise = h
+        .state()
+        .export_exercise("Retrace the routine")
+        .expect("the paper-2 routine exports");
+    let link = omnimod::exercises::teacher::fragment(&exercise);
+    h.state_mut().open_link(&link);
+    h.run_steps(2);
+    assert_eq!(h.state().exercises().teacher().len(), 2);
+    assert!(
+        h.query_by_label("Teacher's set: Retrace the routine")
+            .is_some()
+    );
+    h.state_mut().open_link("#exercise=AAAA*");
+    h.run_steps(2);
+    assert!(h.state().notice().is_some_and(|n| n.error));
+    assert_eq!(h.state().exercises().teacher().len(), 2, "nothing was lost");
+    // A file as File > Open exercise reads it: a bad one is named, and nothing is lost.
+    let bad = exercise.to_json().replace("\"level\": 1", "\"level\": 12");
+    h.state_mut().open_exercise_text("lesson.json", &bad);
+    h.run_steps(2);
+    let notice = h.state().notice().expect("a notice").clone();
+    assert!(
+        notice.error && notice.text.contains("lesson.json: level"),
+        "{notice:?}"
+    );
+    assert_eq!(h.state().exercises().teacher().len(), 2, "nothing was lost");
+    h.state_mut().open_exercise_text(
+        "lesson.json",
+        &exercise.to_json().replace("retrace", "other"),
+    );
+    h.run_steps(2);
+    assert_eq!(h.state().exercises().teacher().len(), 3);
+}
