@@ -17,6 +17,7 @@ pub mod files;
 mod format;
 mod jacobian_panel;
 mod joystick;
+pub mod memory_storage;
 pub mod motion;
 mod palette;
 pub mod physics_panel;

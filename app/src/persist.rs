@@ -145,28 +145,12 @@ impl eframe::Storage for Reading<'_> {
 
 #[cfg(test)]
 mod tests {
-    use std::collections::HashMap;
-
     use eframe::Storage as _;
 
     use super::*;
     use crate::files::disk::TempFolder;
 
-    #[derive(Default)]
-    struct Memory(HashMap<String, String>);
-
-    impl eframe::Storage for Memory {
-        fn get_string(&self, key: &str) -> Option<String> {
-            self.0.get(key).cloned()
-        }
-        fn set_string(&mut self, key: &str, value: String) {
-            self.0.insert(key.to_owned(), value);
-        }
-        fn remove_string(&mut self, key: &str) {
-            self.0.remove(key);
-        }
-        fn flush(&mut self) {}
-    }
+    use crate::memory_storage::MemoryStorage as Memory;
 
     #[test]
     fn our_records_survive_a_cut_eframe_file() {

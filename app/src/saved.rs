@@ -228,27 +228,11 @@ pub fn clamp_twist(t: Twist) -> Twist {
 
 #[cfg(test)]
 mod tests {
-    use std::collections::HashMap;
-
     use eframe::Storage as _;
 
     use super::*;
 
-    #[derive(Clone, Default)]
-    struct MemoryStorage(HashMap<String, String>);
-
-    impl eframe::Storage for MemoryStorage {
-        fn get_string(&self, key: &str) -> Option<String> {
-            self.0.get(key).cloned()
-        }
-        fn set_string(&mut self, key: &str, value: String) {
-            self.0.insert(key.to_owned(), value);
-        }
-        fn remove_string(&mut self, key: &str) {
-            self.0.remove(key);
-        }
-        fn flush(&mut self) {}
-    }
+    use crate::memory_storage::MemoryStorage;
 
     #[test]
     fn a_saved_floor_comes_back() -> Result<(), omnimod_sim::ModelError> {

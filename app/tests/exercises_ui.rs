@@ -3,28 +3,11 @@
 //! progress surviving a save and a restart.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
-use std::collections::HashMap;
-
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use omnimod::app::{OmnimodApp, Tab};
-
-#[derive(Clone, Debug, Default)]
-struct MemoryStorage(HashMap<String, String>);
-
-impl eframe::Storage for MemoryStorage {
-    fn get_string(&self, key: &str) -> Option<String> {
-        self.0.get(key).cloned()
-    }
-    fn set_string(&mut self, key: &str, value: String) {
-        self.0.insert(key.to_owned(), value);
-    }
-    fn remove_string(&mut self, key: &str) {
-        self.0.remove(key);
-    }
-    fn flush(&mut self) {}
-}
+use omnimod::memory_storage::MemoryStorage;
 
 fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
     let mut harness = Harness::builder()

@@ -9,25 +9,8 @@
 mod fuzzing;
 mod inputs;
 
-use fuzzing::Strategy;
-
-/// One test per parser and strategy: adding a parser is one line here.
-macro_rules! fuzz_tests {
-    ($($name:ident: $target:expr, $strategy:ident, $cases:expr;)*) => {$(
-        #[test]
-        fn $name() {
-            let report = fuzzing::run(
-                &$target,
-                Strategy::$strategy,
-                fuzzing::cases($cases),
-                fuzzing::seed(0x11_4b5),
-            );
-            assert_eq!(report.cases, fuzzing::cases($cases));
-        }
-    )*};
-}
-
-fuzz_tests! {
+fuzzing::fuzz_tests! {
+    seed: 0x11_4b5;
     share_link_structured: inputs::SHARE_LINK, Structured, 20_000;
     share_link_raw_bytes: inputs::SHARE_LINK, Raw, 30_000;
     app_cli_arguments: inputs::APP_CLI, Raw, 30_000;

@@ -8,8 +8,9 @@ fn main() {
     divan::main();
 }
 
-fn driving(modules: usize) -> Floor {
-    let mut floor = Floor::new(FloorParams::default(), Model::Contact).unwrap();
+/// A chain of `modules` told the paper's combined motion, in `model`.
+fn driving(modules: usize, model: Model) -> Floor {
+    let mut floor = Floor::new(FloorParams::default(), model).unwrap();
     floor
         .add_robot(Chain::paper(modules).modules(), Pose::ORIGIN)
         .unwrap();
@@ -25,18 +26,12 @@ fn driving(modules: usize) -> Floor {
 
 #[divan::bench(args = [1, 4, 64])]
 fn contact_step(bencher: divan::Bencher<'_, '_>, modules: usize) {
-    let mut floor = driving(modules);
+    let mut floor = driving(modules, Model::Contact);
     bencher.bench_local(|| floor.step(divan::black_box(0.001)));
 }
 
 #[divan::bench(args = [1, 4, 64])]
 fn kinematic_floor_step(bencher: divan::Bencher<'_, '_>, modules: usize) {
-    let mut floor = Floor::new(FloorParams::default(), Model::Kinematic).unwrap();
-    floor
-        .add_robot(Chain::paper(modules).modules(), Pose::ORIGIN)
-        .unwrap();
-    floor
-        .set_command(0, Command::Twist(Twist::new(60.0, 20.0, 0.2)))
-        .unwrap();
+    let mut floor = driving(modules, Model::Kinematic);
     bencher.bench_local(|| floor.step(divan::black_box(0.001)));
 }

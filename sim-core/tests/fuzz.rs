@@ -13,26 +13,11 @@ mod args;
 #[path = "../src/bin/omnimod-sim/commands.rs"]
 mod commands;
 
-use fuzzing::{Strategy, Target, exercise_json, one_line, scenario_json};
+use fuzzing::{Target, exercise_json, one_line, scenario_json};
 use omnimod_sim::{Geometry, Scenario};
 
-/// One test per parser and strategy: adding a parser is one line here.
-macro_rules! fuzz_tests {
-    ($($name:ident: $target:expr, $strategy:ident, $cases:expr;)*) => {$(
-        #[test]
-        fn $name() {
-            let report = fuzzing::run(
-                &$target,
-                Strategy::$strategy,
-                fuzzing::cases($cases),
-                fuzzing::seed(0x0b5e_55ed),
-            );
-            assert_eq!(report.cases, fuzzing::cases($cases));
-        }
-    )*};
-}
-
-fuzz_tests! {
+fuzzing::fuzz_tests! {
+    seed: 0x0b5e_55ed;
     scenario_json_structured: scenario_json::TARGET, Structured, 50_000;
     scenario_json_raw_bytes: scenario_json::TARGET, Raw, 50_000;
     exercise_json_raw_bytes: exercise_json::EXERCISE, Raw, 20_000;

@@ -208,27 +208,11 @@ impl Progress {
 
 #[cfg(test)]
 mod tests {
-    use std::collections::HashMap;
-
     use eframe::Storage as _;
 
     use super::*;
 
-    #[derive(Clone, Default)]
-    struct MemoryStorage(HashMap<String, String>);
-
-    impl eframe::Storage for MemoryStorage {
-        fn get_string(&self, key: &str) -> Option<String> {
-            self.0.get(key).cloned()
-        }
-        fn set_string(&mut self, key: &str, value: String) {
-            self.0.insert(key.to_owned(), value);
-        }
-        fn remove_string(&mut self, key: &str) {
-            self.0.remove(key);
-        }
-        fn flush(&mut self) {}
-    }
+    use crate::memory_storage::MemoryStorage;
 
     fn verdict(passed: bool, stars: u8) -> Verdict {
         Verdict {

@@ -6,8 +6,6 @@
 // Each includer uses the targets it needs.
 #![allow(dead_code)]
 
-use std::collections::HashMap;
-
 use omnimod::cli::{self, Cli};
 use omnimod::saved::{self, Restored, Saved, UNREADABLE_KEY};
 use omnimod::share::{self, LinkError};
@@ -274,22 +272,7 @@ fn check_cli(data: &[u8]) -> Option<String> {
 // ----------------------------------------------------------------------------
 // The saved state
 
-/// eframe's storage in memory: what a browser's local storage or the desktop's file holds.
-#[derive(Clone, Debug, Default)]
-pub struct MemoryStorage(pub HashMap<String, String>);
-
-impl eframe::Storage for MemoryStorage {
-    fn get_string(&self, key: &str) -> Option<String> {
-        self.0.get(key).cloned()
-    }
-    fn set_string(&mut self, key: &str, value: String) {
-        self.0.insert(key.to_owned(), value);
-    }
-    fn remove_string(&mut self, key: &str) {
-        self.0.remove(key);
-    }
-    fn flush(&mut self) {}
-}
+pub use omnimod::memory_storage::MemoryStorage;
 
 /// The record `restored` saves as, as eframe stores it.
 pub fn record_of(restored: &Restored) -> String {

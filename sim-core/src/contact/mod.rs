@@ -121,7 +121,7 @@ impl ContactParams {
 
     /// Every field with its admissible range and unit.
     #[must_use]
-    pub fn fields(&self) -> [(&'static str, f64, f64, f64, &'static str); 15] {
+    pub fn fields(&self) -> [Field; 15] {
         [
             ("dt", self.dt, 1e-5, 0.005, "s"),
             ("module_mass", self.module_mass, 0.05, 20.0, "kg"),
@@ -155,18 +155,7 @@ impl ContactParams {
 
     /// Checks every field, naming the first outside its range.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (field, value, lo, hi, unit) in self.fields() {
-            if !(value.is_finite() && (lo..=hi).contains(&value)) {
-                return Err(ParamError {
-                    field,
-                    value,
-                    lo,
-                    hi,
-                    unit,
-                });
-            }
-        }
-        Ok(())
+        check_fields(&self.fields())
     }
 
     /// Yaw inertia of one module (kg mm^2): a plate of the module's 143.5 x 176 mm footprint.
@@ -187,6 +176,25 @@ impl ContactParams {
     pub fn stall_torque(&self) -> f64 {
         self.motor_stall_torque * 9.81 * 10.0 * 1000.0
     }
+}
+
+/// A parameter as (name, value, lowest, highest, unit).
+pub type Field = (&'static str, f64, f64, f64, &'static str);
+
+/// The first field outside its range (or not finite), named with its range.
+pub fn check_fields(fields: &[Field]) -> Result<(), ParamError> {
+    for &(field, value, lo, hi, unit) in fields {
+        if !(value.is_finite() && (lo..=hi).contains(&value)) {
+            return Err(ParamError {
+                field,
+                value,
+                lo,
+                hi,
+                unit,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The module's footprint (mm): the paper's coupled pair is 278.5 mm long, so one

@@ -4,7 +4,7 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use crate::contact::ParamError;
+use crate::contact::{ParamError, check_fields};
 use crate::twist::Pose;
 
 /// Capture tolerances of the pin-hole connector and the mechanism's timing.
@@ -68,18 +68,7 @@ impl DockingParams {
                 "mm/s",
             ),
         ];
-        for (field, value, lo, hi, unit) in fields {
-            if !(value.is_finite() && (lo..=hi).contains(&value)) {
-                return Err(ParamError {
-                    field,
-                    value,
-                    lo,
-                    hi,
-                    unit,
-                });
-            }
-        }
-        Ok(())
+        check_fields(&fields)
     }
 }
 

@@ -108,6 +108,24 @@ pub struct Report {
 }
 
 /// Cases per strategy: `default`, or `OMNIMOD_FUZZ_CASES` if set (a CI can raise it).
+/// One test per parser and strategy, all from one seed: adding a parser is one line
+/// in the table. The including test crate declares this module as `fuzzing` at its root.
+macro_rules! fuzz_tests {
+    (seed: $seed:expr; $($name:ident: $target:expr, $strategy:ident, $cases:expr;)*) => {$(
+        #[test]
+        fn $name() {
+            let report = $crate::fuzzing::run(
+                &$target,
+                $crate::fuzzing::Strategy::$strategy,
+                $crate::fuzzing::cases($cases),
+                $crate::fuzzing::seed($seed),
+            );
+            assert_eq!(report.cases, $crate::fuzzing::cases($cases));
+        }
+    )*};
+}
+pub(crate) use fuzz_tests;
+
 pub fn cases(default: usize) -> usize {
     std::env::var("OMNIMOD_FUZZ_CASES")
         .ok()
