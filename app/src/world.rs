@@ -267,7 +267,7 @@ impl World {
     /// contact model) a body still coasting.
     pub fn busy(&self) -> bool {
         self.floor.links().any(|l| l.stage != Stage::Locked)
-            || (0..self.floor.modules().len()).any(|m| self.floor.auto_dock_phase(m).is_some())
+            || self.floor.auto_docking()
             || (self.model == Model::Contact
                 && self
                     .floor

@@ -158,6 +158,16 @@ impl<'a> Runner<'a> {
             .sum()
     }
 
+    /// What the run came to so far: where module 0's robot is, and the floor's events.
+    #[must_use]
+    pub fn finish(&self) -> FloorRun {
+        FloorRun {
+            end_pose: self.sample().pose,
+            events: self.floor.events().to_vec(),
+            unreached_events: self.unreached_events(),
+        }
+    }
+
     /// Events that were never reached because the routine ended first.
     #[must_use]
     pub fn unreached_events(&self) -> usize {
@@ -184,11 +194,7 @@ pub fn run_floor(
     while runner.advance() {
         on_sample(&runner.sample(), runner.floor());
     }
-    Ok(FloorRun {
-        end_pose: runner.sample().pose,
-        events: runner.floor().events().to_vec(),
-        unreached_events: runner.unreached_events(),
-    })
+    Ok(runner.finish())
 }
 
 /// Root-mean-square differences between two runs (mm, rad, mm/s, rad/s).
@@ -200,6 +206,21 @@ pub struct Rmse {
     pub vx: f64,
     pub vy: f64,
     pub omega: f64,
+}
+
+impl Rmse {
+    /// The quantities' names, as files and the CLI write them.
+    pub const NAMES: [&'static str; 6] = ["x", "y", "theta", "vx", "vy", "omega"];
+
+    /// The quantity called `name` (one of [`Rmse::NAMES`]).
+    #[must_use]
+    pub fn by_name(&self, name: &str) -> Option<f64> {
+        let values = [self.x, self.y, self.theta, self.vx, self.vy, self.omega];
+        Self::NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| values[i])
+    }
 }
 
 /// The kinematic and the contact model run side by side.
@@ -243,11 +264,6 @@ pub fn compare(
         }
     }
     let r = sum.map(|s| (s / n as f64).sqrt());
-    let finish = |runner: &Runner<'_>| FloorRun {
-        end_pose: runner.sample().pose,
-        events: runner.floor().events().to_vec(),
-        unreached_events: runner.unreached_events(),
-    };
     Ok(Comparison {
         rmse: Rmse {
             x: r[0],
@@ -257,8 +273,8 @@ pub fn compare(
             vy: r[4],
             omega: r[5],
         },
-        kinematic: finish(&kin),
-        contact: finish(&con),
+        kinematic: kin.finish(),
+        contact: con.finish(),
         samples: n,
     })
 }

@@ -151,7 +151,7 @@ mod tests {
         let e = exercise(&scenario, "Two robots").unwrap();
         let start = e.scenario(&Attempt::default()).unwrap();
         assert_eq!(start.floor.robots, scenario.floor.robots);
-        assert_eq!(e.model(), omnimod_sim::Model::Contact);
+        assert_eq!(start.floor.model, omnimod_sim::Model::Contact);
         assert!(check(&e, &e.solution).passed);
     }
 

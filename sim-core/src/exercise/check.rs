@@ -379,15 +379,8 @@ fn rmse_of(preset: crate::Preset, quantity: &str) -> Result<f64, String> {
     let r = compare(&Scenario::preset(preset, crate::PAPER_SEGMENT_S), |_, _| {})
         .map_err(|e| e.to_string())?
         .rmse;
-    Ok(match quantity {
-        "x" => r.x,
-        "y" => r.y,
-        "theta" => r.theta,
-        "vx" => r.vx,
-        "vy" => r.vy,
-        "omega" => r.omega,
-        _ => return Err(format!("unknown quantity '{quantity}'")),
-    })
+    r.by_name(quantity)
+        .ok_or_else(|| format!("unknown quantity '{quantity}'"))
 }
 
 /// A goal's numbers must make sense before anyone is judged against them.
@@ -491,7 +484,7 @@ pub(super) fn validate_goal(e: &Exercise) -> Result<(), ScenarioError> {
                 tolerance,
                 ..
             } => {
-                if !["x", "y", "theta", "vx", "vy", "omega"].contains(&quantity.as_str()) {
+                if !crate::Rmse::NAMES.contains(&quantity.as_str()) {
                     return Err(invalid(
                         "goal.question.quantity",
                         "one of x, y, theta, vx, vy, omega",

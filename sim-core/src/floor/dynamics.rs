@@ -33,8 +33,9 @@ impl Floor {
         }
         for i in 0..self.robots.len() {
             let modules = self.robots[i].modules.clone();
-            let pose = self.mean_pose(&modules);
-            let twist = self.robot_state(modules[0]).map_or(Twist::ZERO, |s| s.1);
+            let Some((pose, twist)) = self.robot_state(modules[0]) else {
+                continue;
+            };
             let speeds = modules
                 .iter()
                 .flat_map(|&m| self.modules[m].wheel_speed)
@@ -162,8 +163,7 @@ impl Floor {
                 let drive = rot.rotate(local.drive_direction());
                 let axis = rot.rotate(local.roller_axis());
                 let across = axis.perp();
-                let phase = f64::from(rollers.count) * s.wheel_angle[side];
-                let radius = g.r - c.roller_ripple * 0.5 * (1.0 - phase.cos());
+                let radius = rolling_radius(g.r, &c, &rollers, s.wheel_angle[side]);
                 let wi = b + 3 + side;
                 for (dir, coeff) in [(axis, c.friction), (across, c.roller_resistance)] {
                     let row = [
@@ -296,8 +296,7 @@ impl Floor {
                 let rho = rot.rotate(local.position);
                 let axis = rot.rotate(local.roller_axis());
                 let drive = rot.rotate(local.drive_direction());
-                let phase = f64::from(rollers.count) * s.wheel_angle[side];
-                let radius = g.r - c.roller_ripple * 0.5 * (1.0 - phase.cos());
+                let radius = rolling_radius(g.r, &c, &rollers, s.wheel_angle[side]);
                 let point = s.velocity.truncate() + s.velocity.z * rho.perp();
                 let slip = point - drive * (radius * s.wheel_speed[side]);
                 s.axle_slip[side] = slip.dot(axis);
@@ -317,6 +316,18 @@ impl Floor {
             }
         }
     }
+}
+
+/// The wheel's rolling radius at wheel angle `angle`: it dips by the ripple between
+/// two rollers, once per roller as the wheel turns.
+fn rolling_radius(
+    r: f64,
+    c: &crate::contact::ContactParams,
+    rollers: &crate::roller::Rollers,
+    angle: f64,
+) -> f64 {
+    let phase = f64::from(rollers.count) * angle;
+    r - c.roller_ripple * 0.5 * (1.0 - phase.cos())
 }
 
 /// A module's two wheels in its own frame (axle midpoint at the origin).

@@ -344,6 +344,12 @@ impl Floor {
             .map(|a| a.phase)
     }
 
+    /// Whether an auto-dock is driving any robot.
+    #[must_use]
+    pub fn auto_docking(&self) -> bool {
+        !self.autodocks.is_empty()
+    }
+
     /// Tells the robot of module `m` what to do from now on.
     pub fn set_command(&mut self, m: usize, command: Command) -> Result<(), FloorError> {
         let head = self.robot_of(m).ok_or(FloorError::NoModule(m))?.head();

@@ -152,16 +152,21 @@ fn load_scenario(args: &Args) -> Result<Scenario, String> {
 }
 
 fn read_scenario(path: &str) -> Result<Scenario, String> {
-    let file =
-        std::fs::File::open(path).map_err(|e| format!("--scenario {}: {e}", shorten(path)))?;
+    let text = read_capped(path, "--scenario")?;
+    Scenario::from_json(&text).map_err(|e| format!("--scenario {}: {e}", shorten(path)))
+}
+
+/// A file's text, at most one byte past the cap, so an oversized file is reported by
+/// its parser rather than truncated; errors name `what` and the path.
+pub fn read_capped(path: &str, what: &str) -> Result<String, String> {
+    let file = std::fs::File::open(path).map_err(|e| format!("{what} {}: {e}", shorten(path)))?;
     let mut text = String::new();
-    // Read one byte past the cap so an oversized file is reported, not truncated.
     std::io::Read::read_to_string(
         &mut std::io::Read::take(file, limits::FILE_BYTES as u64 + 1),
         &mut text,
     )
-    .map_err(|e| format!("--scenario {}: {e}", shorten(path)))?;
-    Scenario::from_json(&text).map_err(|e| format!("--scenario {}: {e}", shorten(path)))
+    .map_err(|e| format!("{what} {}: {e}", shorten(path)))?;
+    Ok(text)
 }
 
 fn run(args: &Args) -> Result<Value, String> {

@@ -2,10 +2,11 @@
 //! grading a class's attempts in a script. A failed attempt is a verdict, not an error.
 
 use omnimod_sim::exercise::{builtin, builtins, check};
-use omnimod_sim::{Attempt, Exercise, limits};
+use omnimod_sim::{Attempt, Exercise};
 use serde_json::{Value, json};
 
 use crate::args::shorten;
+use crate::commands::read_capped;
 
 pub const USAGE: &str =
     "usage: omnimod-sim exercise list | exercise check FILE_OR_ID --attempt FILE";
@@ -21,7 +22,7 @@ pub fn run(args: &[String]) -> Result<Value, String> {
                 _ => return Err(needs()),
             };
             let exercise = load_exercise(target)?;
-            let text = read(attempt_path, "--attempt")?;
+            let text = read_capped(attempt_path, "--attempt")?;
             let attempt = Attempt::from_json(&text)
                 .map_err(|e| format!("--attempt {}: {e}", shorten(attempt_path)))?;
             let verdict = check(&exercise, &attempt);
@@ -68,17 +69,6 @@ fn load_exercise(target: &str) -> Result<Exercise, String> {
             shorten(target)
         ));
     }
-    let text = read(target, "exercise")?;
+    let text = read_capped(target, "exercise")?;
     Exercise::from_json(&text).map_err(|e| format!("{}: {e}", shorten(target)))
-}
-
-fn read(path: &str, what: &str) -> Result<String, String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("{what} {}: {e}", shorten(path)))?;
-    let mut text = String::new();
-    std::io::Read::read_to_string(
-        &mut std::io::Read::take(file, limits::FILE_BYTES as u64 + 1),
-        &mut text,
-    )
-    .map_err(|e| format!("{what} {}: {e}", shorten(path)))?;
-    Ok(text)
 }
