@@ -3,7 +3,13 @@
 //! into a chain of n modules it becomes a 2n-wheel robot that can be holonomic.
 
 #[cfg(not(target_arch = "wasm32"))]
-use omnimod::{app, cli, screenshot};
+use omnimod::app;
+#[cfg(not(target_arch = "wasm32"))]
+use omnimod::command::Command;
+#[cfg(not(target_arch = "wasm32"))]
+use omnimod::platform::{cli, screenshot};
+#[cfg(not(target_arch = "wasm32"))]
+use omnimod::state::{Playback, Tab};
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
@@ -42,29 +48,27 @@ fn main() -> std::process::ExitCode {
                         return ExitCode::from(2);
                     }
                 },
-                Some(cli::Opening::Link(link)) => {
-                    match omnimod::exercises::teacher::from_link(&link) {
-                        Ok(Some(e)) => {
-                            linked = Some(e);
-                            None
+                Some(cli::Opening::Link(link)) => match omnimod::io::teacher::from_link(&link) {
+                    Ok(Some(e)) => {
+                        linked = Some(e);
+                        None
+                    }
+                    Ok(None) => match omnimod::io::share::from_link(&link) {
+                        Ok(Some(s)) => Some(s),
+                        Ok(None) => {
+                            eprintln!("omnimod: the link carries no scenario or exercise");
+                            return ExitCode::from(2);
                         }
-                        Ok(None) => match omnimod::share::from_link(&link) {
-                            Ok(Some(s)) => Some(s),
-                            Ok(None) => {
-                                eprintln!("omnimod: the link carries no scenario or exercise");
-                                return ExitCode::from(2);
-                            }
-                            Err(e) => {
-                                eprintln!("omnimod: {e}");
-                                return ExitCode::from(2);
-                            }
-                        },
                         Err(e) => {
                             eprintln!("omnimod: {e}");
                             return ExitCode::from(2);
                         }
+                    },
+                    Err(e) => {
+                        eprintln!("omnimod: {e}");
+                        return ExitCode::from(2);
                     }
-                }
+                },
                 None => None,
             };
             let set = match teacher_set(exercises.as_deref(), exercise.as_deref()) {
@@ -111,7 +115,7 @@ fn teacher_set(
     ids: Option<&str>,
     file: Option<&std::path::Path>,
 ) -> Result<Vec<omnimod_sim::Exercise>, String> {
-    use omnimod::exercises::teacher;
+    use omnimod::io::teacher;
     let mut set = Vec::new();
     if let Some(ids) = ids {
         let named = teacher::named(ids);
@@ -162,22 +166,23 @@ fn run_native(frames: Option<u64>, opened: Opened) -> std::process::ExitCode {
         ..Default::default()
     };
     // Our records go to a file of their own, written atomically (eframe's is not).
-    let state_file = omnimod::persist::StateFile::desktop("Omnimod");
+    let state_file = omnimod::io::persist::StateFile::desktop("Omnimod");
     let started = eframe::run_native(
         "Omnimod",
         options,
         Box::new(move |cc| {
             let mut app = app::OmnimodApp::new_desktop(cc, frames, state_file);
             if let Some(s) = scenario {
-                app.load(s);
+                app.command(Command::LoadScenario(Box::new(s)));
             }
             if play {
-                app.play();
+                app.command(Command::SetTab(Tab::Routine));
+                app.command(Command::Playback(Playback::Play));
             }
             if compare {
-                app.compare();
+                app.command(Command::Compare);
             }
-            app.open_teacher_set(set);
+            app.command(Command::OpenTeacherSet(set));
             Ok(Box::new(app))
         }),
     );
@@ -192,5 +197,5 @@ fn run_native(frames: Option<u64>, opened: Opened) -> std::process::ExitCode {
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    omnimod::web::start();
+    omnimod::platform::web::start();
 }

@@ -6,8 +6,9 @@
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use omnimod::app::{OmnimodApp, Tab};
-use omnimod::memory_storage::MemoryStorage;
+use omnimod::app::OmnimodApp;
+use omnimod::io::memory_storage::MemoryStorage;
+use omnimod::state::Tab;
 
 fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
     let mut harness = Harness::builder()
@@ -56,9 +57,12 @@ fn a_student_answers_checks_shows_an_answer_and_keeps_progress() {
     // A driving exercise: the reference solution passes, but earns nothing.
     click(&mut h, "Drive a lone module");
     click(&mut h, "Show answer");
-    assert_eq!(h.state().world().selected().robot.modules().len(), 1);
     assert_eq!(
-        h.state().scenario().routine.len(),
+        h.state().state().world().selected().robot.modules().len(),
+        1
+    );
+    assert_eq!(
+        h.state().state().scenario().routine.len(),
         2,
         "the solution is in the routine table"
     );
@@ -67,7 +71,7 @@ fn a_student_answers_checks_shows_an_answer_and_keeps_progress() {
         h.query_by_label("Passed, but the answer was shown: no stars")
             .is_some()
     );
-    let record = h.state().exercises().progress.record("lone-drive");
+    let record = h.state().state().exercises().progress.record("lone-drive");
     assert_eq!((record.attempts, record.stars), (1, 0));
     assert!(record.answer_shown && !record.solved);
     let summary = h.state().summary();
@@ -91,8 +95,8 @@ fn a_student_answers_checks_shows_an_answer_and_keeps_progress() {
     let mut storage = MemoryStorage::default();
     eframe::App::save(h.state_mut(), &mut storage);
     let mut again = harness(Some(storage));
-    assert_eq!(again.state().tab(), Tab::Exercises);
-    let p = &again.state().exercises().progress;
+    assert_eq!(again.state().state().tab(), Tab::Exercises);
+    let p = &again.state().state().exercises().progress;
     assert_eq!(p.record("lone-rank").stars, 3);
     assert_eq!(p.record("free-point").attempts, 1);
     assert!(p.record("lone-drive").answer_shown);
@@ -106,7 +110,7 @@ fn a_driving_exercise_is_started_built_and_checked_from_the_tab() {
     click(&mut h, "Exercises");
     click(&mut h, "Drive a lone module");
     click(&mut h, "Start");
-    assert!(h.state().scenario().routine.is_empty());
+    assert!(h.state().state().scenario().routine.is_empty());
     // A routine that only drives forward ends facing the wrong way.
     click(&mut h, "+ Twist segment");
     click(&mut h, "Check");
@@ -115,13 +119,17 @@ fn a_driving_exercise_is_started_built_and_checked_from_the_tab() {
     // Play runs it in the scene, from the exercise's start.
     click(&mut h, "Play");
     h.run_steps(6);
-    assert!(h.state().world().selected().motion.pose().x > 10.0);
+    assert!(h.state().state().world().selected().track.pose().x > 10.0);
     click(&mut h, "Try again");
     assert_eq!(
-        h.state().world().selected().motion.pose(),
+        h.state().state().world().selected().track.pose(),
         omnimod_sim::Pose::ORIGIN
     );
-    assert_eq!(h.state().scenario().routine.len(), 1, "the routine stays");
+    assert_eq!(
+        h.state().state().scenario().routine.len(),
+        1,
+        "the routine stays"
+    );
 }
 
 #[test]
@@ -135,7 +143,7 @@ fn a_teachers_link_opens_its_set_and_a_bad_one_changes_nothing() {
     h.run_steps(2);
     assert!(h.query_by_label("Export as exercise").is_some());
     click(&mut h, "Copy link");
-    let notice = h.state().notice().expect("a notice").clone();
+    let notice = h.state().state().notice().expect("a notice").clone();
     assert!(
         !notice.error && notice.text.contains("Link copied"),
         "{notice:?}"
@@ -143,44 +151,53 @@ fn a_teachers_link_opens_its_set_and_a_bad_one_changes_nothing() {
     h.state_mut()
         .open_exercises_query("?exercises=order-matters,no-such-thing");
     h.run_steps(2);
-    let notice = h.state().notice().expect("a notice").clone();
+    let notice = h.state().state().notice().expect("a notice").clone();
     assert!(
         notice.error && notice.text.contains("'no-such-thing'"),
         "{notice:?}"
     );
     assert!(h.query_by_label("Teacher's set").is_some());
-    assert_eq!(h.state().exercises().teacher().len(), 1);
+    assert_eq!(h.state().state().exercises().teacher().len(), 1);
     // An exercise exported from the scene travels in a link.
     let exercise = h
         .state()
+        .state()
         .export_exercise("Retrace the routine")
         .expect("the paper-2 routine exports");
-    let link = omnimod::exercises::teacher::fragment(&exercise);
+    let link = omnimod::io::teacher::fragment(&exercise);
     h.state_mut().open_link(&link);
     h.run_steps(2);
-    assert_eq!(h.state().exercises().teacher().len(), 2);
+    assert_eq!(h.state().state().exercises().teacher().len(), 2);
     assert!(
         h.query_by_label("Teacher's set: Retrace the routine")
             .is_some()
     );
     h.state_mut().open_link("#exercise=AAAA*");
     h.run_steps(2);
-    assert!(h.state().notice().is_some_and(|n| n.error));
-    assert_eq!(h.state().exercises().teacher().len(), 2, "nothing was lost");
+    assert!(h.state().state().notice().is_some_and(|n| n.error));
+    assert_eq!(
+        h.state().state().exercises().teacher().len(),
+        2,
+        "nothing was lost"
+    );
     // A file as File > Open exercise reads it: a bad one is named, and nothing is lost.
     let bad = exercise.to_json().replace("\"level\": 1", "\"level\": 12");
     h.state_mut().open_exercise_text("lesson.json", &bad);
     h.run_steps(2);
-    let notice = h.state().notice().expect("a notice").clone();
+    let notice = h.state().state().notice().expect("a notice").clone();
     assert!(
         notice.error && notice.text.contains("lesson.json: level"),
         "{notice:?}"
     );
-    assert_eq!(h.state().exercises().teacher().len(), 2, "nothing was lost");
+    assert_eq!(
+        h.state().state().exercises().teacher().len(),
+        2,
+        "nothing was lost"
+    );
     h.state_mut().open_exercise_text(
         "lesson.json",
         &exercise.to_json().replace("retrace", "other"),
     );
     h.run_steps(2);
-    assert_eq!(h.state().exercises().teacher().len(), 3);
+    assert_eq!(h.state().state().exercises().teacher().len(), 3);
 }

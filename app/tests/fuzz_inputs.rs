@@ -21,6 +21,6 @@ fuzzing::fuzz_tests! {
 /// argument as it is, so one holding a line break prints a two-line error.
 #[test]
 fn app_cli_error_echoes_a_line_break() {
-    let message = omnimod::cli::parse(&["--fast\nest".to_owned()]).expect_err("unknown");
+    let message = omnimod::platform::cli::parse(&["--fast\nest".to_owned()]).expect_err("unknown");
     assert!(!message.contains('\n'), "{message}");
 }

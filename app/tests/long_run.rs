@@ -5,9 +5,9 @@
 //! the hour must come out the same, bit for bit, when run again.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
-use omnimod::player::{Player, RECORD_CAPACITY, Record, Recording};
 use omnimod::scene::trail::TRAIL_CAPACITY;
-use omnimod::world::World;
+use omnimod::state::player::{Player, RECORD_CAPACITY, Recording, RunSample};
+use omnimod::state::world::World;
 use omnimod_sim::{Pose, Preset, RunConfig};
 
 /// One simulated hour: the paper's two-module routine, its four segments 15 minutes each.
@@ -18,14 +18,14 @@ const HOUR_S: f64 = 3600.0;
 struct End {
     pose: Pose,
     time: f64,
-    records: Vec<Record>,
+    records: Vec<RunSample>,
     trails: Vec<Vec<(f64, [f64; 2])>>,
 }
 
 /// Bytes the bounded buffers may hold at most, for a chain of `wheels` wheels: the
 /// recording full, and every trail (one per module and R's) full.
 fn bound_bytes(wheels: usize) -> usize {
-    let record = size_of::<Record>() + wheels * size_of::<f64>();
+    let record = size_of::<RunSample>() + wheels * size_of::<f64>();
     let trails = wheels / 2 + 1;
     RECORD_CAPACITY * record + trails * TRAIL_CAPACITY * size_of::<(f64, [f64; 2])>()
 }
@@ -50,9 +50,9 @@ fn play_an_hour(mut sample: impl FnMut(f64)) -> End {
             let command = command.clone();
             let _ = world.step(Some(&command), piece);
             let (twist, wheel_speeds) = world.live(world.selected);
-            recording.push(Record {
+            recording.push(RunSample {
                 t: t0 + piece,
-                pose: world.selected().motion.pose(),
+                pose: world.selected().track.pose(),
                 twist,
                 wheel_speeds,
             });
@@ -63,7 +63,7 @@ fn play_an_hour(mut sample: impl FnMut(f64)) -> End {
         );
         if frame % 6000 == 0 {
             let body = world.selected();
-            for view in body.motion.trail_views(body.robot.chain()) {
+            for view in body.track.trail_views(body.robot.chain()) {
                 assert!(view.points.len() <= TRAIL_CAPACITY, "frame {frame}");
             }
             sample(frame as f64 * dt);
@@ -73,11 +73,11 @@ fn play_an_hour(mut sample: impl FnMut(f64)) -> End {
     assert!((player.time - HOUR_S).abs() < 1e-6, "{}", player.time);
     let body = world.selected();
     let end = End {
-        pose: body.motion.pose(),
-        time: body.motion.time(),
+        pose: body.track.pose(),
+        time: body.track.time(),
         records: recording.records().to_vec(),
         trails: body
-            .motion
+            .track
             .trail_views(body.robot.chain())
             .iter()
             .map(|v| v.points.iter().map(|(t, p)| (*t, [p.x, p.y])).collect())
@@ -115,7 +115,7 @@ fn an_hour_of_a_routine_stays_bounded_and_deterministic() {
 
     let wheels = first.records[0].wheel_speeds.len();
     let bound = bound_bytes(wheels);
-    let held = first.records.len() * (size_of::<Record>() + wheels * size_of::<f64>())
+    let held = first.records.len() * (size_of::<RunSample>() + wheels * size_of::<f64>())
         + first.trails.iter().map(Vec::len).sum::<usize>() * size_of::<(f64, [f64; 2])>();
     assert!(held <= bound, "{held} bytes held, bound {bound}");
     // Once the buffers are full (well before 10 minutes) the process stops growing:
@@ -151,7 +151,7 @@ fn an_hour_of_a_routine_stays_bounded_and_deterministic() {
 /// again says that an auto-dock docked or a latch locked.
 #[test]
 fn floor_news_stops_after_4096_events() {
-    use omnimod::world::WorldEdit;
+    use omnimod::state::world::WorldEdit;
     let mut world = World::default();
     world
         .apply(WorldEdit::AddRobot(omnimod_sim::ModuleType::I))

@@ -125,7 +125,7 @@ fn the_four_paper_routines_match_their_reference_images() {
     ] {
         let scenario = Scenario::preset(preset, PAPER_SEGMENT_S);
         let snapshot = replay::snapshot_at(&scenario, t).expect("replay");
-        let camera = omnimod::screenshot::framed(&snapshot, camera, 16.0 / 9.0);
+        let camera = omnimod::platform::screenshot::framed(&snapshot, camera, 16.0 / 9.0);
         let (image, stats) = render(&gpu, &camera, &snapshot, 640, 360);
         assert!(stats.draw_calls <= 7, "{stats:?}");
         // lavapipe renders the same pixels run to run; the tolerance absorbs other drivers' rounding.
@@ -267,7 +267,7 @@ fn a_longer_run_does_not_grow_the_trail_past_its_bound() {
         );
     }
     let gpu = gpu();
-    let camera = omnimod::screenshot::framed(&long, Projection::Top, 1.0);
+    let camera = omnimod::platform::screenshot::framed(&long, Projection::Top, 1.0);
     let (_, stats) = render(&gpu, &camera, &long, 256, 256);
     assert!(stats.instances < 3 * bound as u32 + 2000, "{stats:?}");
 }
@@ -305,7 +305,7 @@ fn impossible_targets_are_refused_with_a_message() {
     let mut single = SceneRenderer::with_samples(&gpu.device, 1);
     let snapshot = replay::snapshot_at(&Scenario::preset(Preset::Paper2, PAPER_SEGMENT_S), 1.0)
         .expect("replay");
-    let camera = omnimod::screenshot::framed(&snapshot, Projection::Orbit, 1.0);
+    let camera = omnimod::platform::screenshot::framed(&snapshot, Projection::Orbit, 1.0);
     let (image, _) = render_image(&gpu, &mut single, &camera, &snapshot, 96, 96)
         .expect("a single-sample render");
     let mut colours: Vec<[u8; 4]> = image.pixels().map(|p| p.0).collect();

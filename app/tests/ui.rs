@@ -6,9 +6,9 @@
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::{Harness, SnapshotOptions};
 use omnimod::app::OmnimodApp;
-use omnimod::robot::Robot;
-use omnimod::saved::Restored;
-use omnimod::world::World;
+use omnimod::io::saved::Restored;
+use omnimod::state::chain_model::ChainModel;
+use omnimod::state::world::World;
 use omnimod_sim::{ModuleType, Pose};
 
 fn harness(modules: Vec<ModuleType>) -> Harness<'static, OmnimodApp> {
@@ -18,7 +18,7 @@ fn harness(modules: Vec<ModuleType>) -> Harness<'static, OmnimodApp> {
 
 /// A harness whose frames last `dt` seconds.
 fn harness_stepping(modules: Vec<ModuleType>, dt: f32) -> Harness<'static, OmnimodApp> {
-    let robot = Robot::new(modules).expect("a chain");
+    let robot = ChainModel::new(modules).expect("a chain");
     let restored = Restored {
         world: World::new(robot, Pose::ORIGIN),
         ..Restored::default()
@@ -54,7 +54,7 @@ fn adding_a_second_module_makes_the_chain_holonomic() {
             .is_some()
     );
     assert_eq!(
-        h.state().world().selected().robot.modules(),
+        h.state().state().world().selected().robot.modules(),
         [ModuleType::I, ModuleType::II]
     );
     h.snapshot_options(
@@ -87,7 +87,10 @@ fn switching_between_twist_wheels_and_routine() {
     assert!(h.query_by_label("Play").is_some());
     h.get_by_label("paper-4").click();
     h.run_steps(3);
-    assert_eq!(h.state().world().selected().robot.modules().len(), 4);
+    assert_eq!(
+        h.state().state().world().selected().robot.modules().len(),
+        4
+    );
     assert!(h.query_by_label_contains("t = 0.00 s of 20.00 s").is_some());
     h.snapshot_options(
         "ui_routine_paper_4",
@@ -103,12 +106,12 @@ fn a_lone_module_put_on_the_floor_is_refused_from_afar_then_auto_docked() {
     let mut h = harness_stepping(vec![ModuleType::I], 0.1);
     h.get_by_label("Lone II").click();
     h.run_steps(3);
-    assert_eq!(h.state().bodies().len(), 2);
+    assert_eq!(h.state().state().bodies().len(), 2);
     // Beside the other robot it is far outside capture: refused, naming the measure.
     h.get_by_label("in front of robot 1").click();
     h.run_steps(3);
-    assert_eq!(h.state().bodies().len(), 2);
-    let notice = h.state().notice().expect("a notice").clone();
+    assert_eq!(h.state().state().bodies().len(), 2);
+    let notice = h.state().state().notice().expect("a notice").clone();
     assert!(
         notice.error && notice.text.contains("at most"),
         "{notice:?}"
@@ -117,13 +120,18 @@ fn a_lone_module_put_on_the_floor_is_refused_from_afar_then_auto_docked() {
     h.get_by_label("Auto-dock behind robot 1").click();
     for _ in 0..60 {
         h.run_steps(10);
-        if h.state().bodies().len() == 1 {
+        if h.state().state().bodies().len() == 1 {
             break;
         }
     }
-    assert_eq!(h.state().bodies().len(), 1, "{:?}", h.state().notice());
     assert_eq!(
-        h.state().world().selected().robot.modules(),
+        h.state().state().bodies().len(),
+        1,
+        "{:?}",
+        h.state().state().notice()
+    );
+    assert_eq!(
+        h.state().state().world().selected().robot.modules(),
         [ModuleType::I, ModuleType::II]
     );
     assert!(h.query_by_label_contains("holonomic").is_some());
@@ -138,30 +146,33 @@ fn a_routine_plays_pauses_steps_and_resets() {
     h.run_steps(2);
     h.get_by_label("Play").click();
     h.run_steps(30);
-    let moved = h.state().world().selected().motion.pose();
+    let moved = h.state().state().world().selected().track.pose();
     assert!(
         moved.position().length() > 1.0,
         "playing moved the robot: {moved:?}"
     );
     h.get_by_label("Pause").click();
     h.run_steps(2);
-    let paused = h.state().world().selected().motion.pose();
+    let paused = h.state().state().world().selected().track.pose();
     h.run_steps(10);
     assert_eq!(
-        h.state().world().selected().motion.pose(),
+        h.state().state().world().selected().track.pose(),
         paused,
         "paused means still"
     );
     h.get_by_label("Step").click();
     h.run_steps(2);
     assert_ne!(
-        h.state().world().selected().motion.pose(),
+        h.state().state().world().selected().track.pose(),
         paused,
         "a step moves it"
     );
     h.get_by_label("Reset").click();
     h.run_steps(2);
-    assert_eq!(h.state().world().selected().motion.pose(), Pose::ORIGIN);
+    assert_eq!(
+        h.state().state().world().selected().track.pose(),
+        Pose::ORIGIN
+    );
 }
 
 #[test]
@@ -169,19 +180,19 @@ fn holding_w_drives_forward_and_letting_go_stops() {
     let mut h = harness(vec![ModuleType::I, ModuleType::II]);
     h.get_by_label("Stop").click();
     h.run_steps(2);
-    let start = h.state().world().selected().motion.pose();
+    let start = h.state().state().world().selected().track.pose();
     h.key_down(egui::Key::W);
     h.run_steps(20);
     h.key_up(egui::Key::W);
     h.run_steps(2);
-    let after = h.state().world().selected().motion.pose();
+    let after = h.state().state().world().selected().track.pose();
     assert!(
         after.x - start.x > 5.0,
         "W drove forward: {start:?} -> {after:?}"
     );
     h.run_steps(10);
     assert_eq!(
-        h.state().world().selected().motion.pose(),
+        h.state().state().world().selected().track.pose(),
         after,
         "letting go stops"
     );
@@ -199,19 +210,29 @@ fn a_shared_link_opens_the_same_robot_and_routine() {
         .open_link(&format!("https://example.org/omnimod/{link}"));
     other.run_steps(2);
     assert_eq!(
-        other.state().world().selected().robot.modules(),
+        other.state().state().world().selected().robot.modules(),
         [ModuleType::II, ModuleType::I, ModuleType::I]
     );
     assert_eq!(
-        other.state().scenario().routine,
-        h.state().scenario().routine
+        other.state().state().scenario().routine,
+        h.state().state().scenario().routine
     );
     // A damaged link says so and changes nothing.
     other.state_mut().open_link("#scenario=%%%not-base64");
     other.run_steps(2);
-    assert_eq!(other.state().world().selected().robot.modules().len(), 3);
+    assert_eq!(
+        other
+            .state()
+            .state()
+            .world()
+            .selected()
+            .robot
+            .modules()
+            .len(),
+        3
+    );
     assert!(
-        other.state().notice().is_some_and(|n| n.error),
+        other.state().state().notice().is_some_and(|n| n.error),
         "a message about the link"
     );
 }
@@ -248,7 +269,7 @@ fn dragging_a_palette_module_onto_the_rear_connector_docks_it() {
     h.drop_at(to);
     h.run_steps(3);
     assert_eq!(
-        h.state().world().selected().robot.modules(),
+        h.state().state().world().selected().robot.modules(),
         [ModuleType::I, ModuleType::II]
     );
     assert!(h.query_by_label("rank J = 3").is_some());
@@ -263,8 +284,9 @@ fn comparing_the_models_shows_both_paths_and_the_papers_rmse() {
     h.run_steps(2);
     h.get_by_label("Compare kinematic and contact models")
         .click();
-    h.run_steps(3);
-    let rmse = h.state().comparison().expect("a comparison").rmse;
+    // The click's command applies at the end of its frame; the window sizes itself over the next ones.
+    h.run_steps(4);
+    let rmse = h.state().state().comparison().expect("a comparison").rmse;
     assert!(rmse.y > 5.0 && rmse.y < 150.0, "{rmse:?}");
     assert!(h.query_by_label("Kinematic vs contact model").is_some());
     assert!(
@@ -288,19 +310,22 @@ fn the_contact_model_drives_the_robot_physically() {
     h.run_steps(2);
     h.get_by_label("Contact").click();
     h.run_steps(2);
-    assert_eq!(h.state().world().model(), omnimod_sim::Model::Contact);
+    assert_eq!(
+        h.state().state().world().model(),
+        omnimod_sim::Model::Contact
+    );
     h.get_by_label("Stop").click();
     h.run_steps(2);
     h.key_down(egui::Key::W);
     h.run_steps(12);
     h.key_up(egui::Key::W);
-    let moved = h.state().world().selected().motion.pose();
+    let moved = h.state().state().world().selected().track.pose();
     assert!(moved.x > 10.0, "W drove it forward: {moved:?}");
     // Let go and it coasts to a stop within a few frames, as a body with inertia.
     h.run_steps(12);
-    let stopped = h.state().world().selected().motion.pose();
+    let stopped = h.state().state().world().selected().track.pose();
     h.run_steps(4);
-    let later = h.state().world().selected().motion.pose();
+    let later = h.state().state().world().selected().track.pose();
     assert!(
         (later.x - stopped.x).abs() < 0.5,
         "{stopped:?} then {later:?}"

@@ -16,9 +16,11 @@ use egui::{Event, Key, Modifiers, PointerButton, Pos2, Vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::NodeT as _;
 use omnimod::app::OmnimodApp;
-use omnimod::robot::Robot;
-use omnimod::saved::Restored;
-use omnimod::world::{MAX_ROBOTS, World, WorldEdit};
+use omnimod::command::Command;
+use omnimod::io::saved::Restored;
+use omnimod::state::chain_model::ChainModel;
+use omnimod::state::world::{MAX_ROBOTS, World, WorldEdit};
+use omnimod::state::{Playback, Tab};
 use omnimod_sim::{MAX_MODULES, ModuleType, Pose, Preset, Scenario};
 
 /// A small deterministic generator: the same run every time, so a failure reproduces.
@@ -92,7 +94,7 @@ fn the_paper_pair_with_the_scene_rendered() {
 fn a_lone_module() {
     let restored = Restored {
         world: World::new(
-            Robot::new(vec![ModuleType::II]).expect("a module"),
+            ChainModel::new(vec![ModuleType::II]).expect("a module"),
             Pose::ORIGIN,
         ),
         ..Restored::default()
@@ -103,8 +105,12 @@ fn a_lone_module() {
 #[test]
 fn the_four_module_routine_playing() {
     fuzz(0x4_0d01e5, 3, false, Restored::default(), |app| {
-        app.load(Scenario::preset(Preset::Paper4, 5.0));
-        app.play();
+        app.command(Command::LoadScenario(Box::new(Scenario::preset(
+            Preset::Paper4,
+            5.0,
+        ))));
+        app.command(Command::SetTab(Tab::Routine));
+        app.command(Command::Playback(Playback::Play));
     });
 }
 
@@ -255,20 +261,20 @@ fn event(
 /// accessibility tree for what the Jacobian panel shows.
 fn check(h: &Harness<'_, OmnimodApp>, step: usize, what: &str) {
     let app = h.state();
-    let bodies = app.bodies();
+    let bodies = app.state().bodies();
     assert!(
         (1..=MAX_ROBOTS).contains(&bodies.len()),
         "step {step} ({what}): {} robots",
         bodies.len()
     );
     for body in bodies {
-        let pose = body.motion.pose();
+        let pose = body.track.pose();
         assert!(
             pose.is_finite(),
             "step {step} ({what}): a pose is not finite: {pose:?}"
         );
         assert!(body.robot.modules().len() <= MAX_MODULES);
-        for view in body.motion.trail_views(body.robot.chain()) {
+        for view in body.track.trail_views(body.robot.chain()) {
             assert!(
                 view.points.len() <= omnimod::scene::trail::TRAIL_CAPACITY,
                 "step {step} ({what}): a trail grew to {}",
@@ -276,13 +282,13 @@ fn check(h: &Harness<'_, OmnimodApp>, step: usize, what: &str) {
             );
         }
     }
-    let records = app.recording_len();
+    let records = app.state().recording_len();
     assert!(
-        records <= omnimod::player::RECORD_CAPACITY,
+        records <= omnimod::state::player::RECORD_CAPACITY,
         "step {step} ({what}): {records} recorded samples"
     );
 
-    let robot = &app.world().selected().robot;
+    let robot = &app.state().world().selected().robot;
     let (rank, modules) = (robot.mobility().rank, robot.modules().len());
     let mut ranks = Vec::new();
     let mut last_row = 0;

@@ -1,9 +1,12 @@
 //! Workspace-level checks that no single crate can make: the lock file holds one
-//! egui and one wgpu, and CI runs the test command the README gives.
+//! egui and one wgpu, CI runs the test command the README gives, and the crates'
+//! import graphs have no cycle (`imports`).
 //!
 //! The helpers here read files relative to the workspace root.
 
 use std::path::{Path, PathBuf};
+
+pub mod imports;
 
 /// The workspace root (this crate lives in `tests/`).
 #[must_use]

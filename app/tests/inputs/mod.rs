@@ -6,9 +6,10 @@
 // Each includer uses the targets it needs.
 #![allow(dead_code)]
 
-use omnimod::cli::{self, Cli};
-use omnimod::saved::{self, Restored, Saved, UNREADABLE_KEY};
-use omnimod::share::{self, LinkError};
+use omnimod::io::saved::{self, Restored, Saved, UNREADABLE_KEY};
+use omnimod::io::share::{self, LinkError};
+use omnimod::platform::cli::{self, Cli};
+use omnimod::state::drive;
 use omnimod_sim::{MAX_MODULES, Preset, Scenario, limits};
 
 use crate::fuzzing::scenario_json::{self, check_scenario};
@@ -272,7 +273,7 @@ fn check_cli(data: &[u8]) -> Option<String> {
 // ----------------------------------------------------------------------------
 // The saved state
 
-pub use omnimod::memory_storage::MemoryStorage;
+pub use omnimod::io::memory_storage::MemoryStorage;
 
 /// The record `restored` saves as, as eframe stores it.
 pub fn record_of(restored: &Restored) -> String {
@@ -329,10 +330,10 @@ fn check_record(data: &[u8]) -> Option<String> {
 /// What every state the app starts with keeps to.
 pub fn check_restored(r: &Restored) {
     let bodies = &r.world.bodies;
-    assert!((1..=omnimod::world::MAX_ROBOTS).contains(&bodies.len()));
+    assert!((1..=omnimod::state::world::MAX_ROBOTS).contains(&bodies.len()));
     assert!(r.world.selected < bodies.len());
     for body in bodies {
-        let pose = body.motion.pose();
+        let pose = body.track.pose();
         assert!(pose.is_finite(), "{pose:?}");
         assert!(pose.x.abs() <= limits::POSITION && pose.y.abs() <= limits::POSITION);
         assert!(pose.theta.abs() <= limits::HEADING, "{pose:?}");
@@ -344,7 +345,10 @@ pub fn check_restored(r: &Restored) {
         assert!(scenario.validate().is_ok(), "{:?}", r.routine);
     }
     let t = r.input.twist;
-    assert!(t.is_finite() && saved::SPEED_RANGE.contains(&t.vx), "{t:?}");
-    assert!(saved::SPEED_RANGE.contains(&t.vy) && saved::OMEGA_RANGE.contains(&t.omega));
+    assert!(
+        t.is_finite() && drive::TWIST_SPEED_RANGE.contains(&t.vx),
+        "{t:?}"
+    );
+    assert!(drive::TWIST_SPEED_RANGE.contains(&t.vy) && drive::OMEGA_RANGE.contains(&t.omega));
     assert!(r.input.wheels.len() <= 2 * MAX_MODULES);
 }

@@ -1,0 +1,236 @@
+//! The one place commands are applied (rerun's `command_handling`): state changes go
+//! to the state's methods; files, links, the clipboard and exports are done here.
+
+use omnimod_sim::{Exercise, Scenario};
+
+use super::{FilePurpose, OmnimodApp};
+use crate::command::Command;
+use crate::io::files::FileEvent;
+use crate::io::{export, share, teacher};
+
+impl OmnimodApp {
+    pub(super) fn handle(&mut self, command: Command) {
+        let state = &mut self.state;
+        match command {
+            Command::LoadScenario(scenario) => state.load(*scenario),
+            Command::Edit(edit) => state.edit(edit),
+            Command::ResetPose => state.reset_pose(),
+            Command::SetPhysics(physics) => state.set_physics(physics.0, physics.1),
+            Command::SetTab(tab) => state.set_tab(tab),
+            Command::SetDrive(input) => state.set_input(input),
+            Command::Keys(held) => state.keys(held),
+            Command::SetRoutine(routine) => state.set_routine(routine),
+            Command::Playback(button) => state.playback(button),
+            Command::SetPlaybackSpeed(speed) => state.set_playback_speed(speed),
+            Command::LoadPreset(preset) => state.load_preset(preset),
+            Command::Scrub(t) => state.scrub_to(t),
+            Command::Compare => state.compare(),
+            Command::CloseComparison => state.close_comparison(),
+            Command::OpenTeacherSet(set) => state.open_teacher_set(set),
+            Command::SetLevel(level) => state.exercises_mut().level = level,
+            Command::SelectExercise(pick) => state.exercises_mut().select(pick),
+            Command::SetAnswer(answer) => state.exercises_mut().answer = answer,
+            Command::SetEvents(rows) => state.exercises_mut().events = rows,
+            Command::RevealHint => state.exercises_mut().reveal_hint(),
+            Command::Exercise(step) => state.exercise_step(step),
+            Command::SetSettings(settings) => state.set_settings(settings.checked()),
+            Command::DismissNotice => state.dismiss_notice(),
+            Command::OpenScenarioFile => {
+                self.file_purpose = Some(FilePurpose::OpenScenario);
+                self.files.open("Open a scenario", "json");
+            }
+            Command::SaveScenarioFile => self.files.save(
+                "omnimod-scenario.json",
+                state.scenario().to_json().into_bytes(),
+                "application/json",
+            ),
+            Command::OpenExerciseFile => {
+                self.file_purpose = Some(FilePurpose::OpenExercise);
+                self.files.open("Open an exercise", "json");
+            }
+            Command::ExportCsv => {
+                let csv = export::csv(state.recording(), state.robot().wheels());
+                self.files
+                    .save("omnimod-run.csv", csv.into_bytes(), "text/csv");
+            }
+            Command::ExportPng => self.request_png(),
+            Command::CopyLink => {
+                let link = crate::io::page::page_url(&self.link());
+                self.copy_text(link);
+                self.state.tell(
+                    "Link copied: paste it to share this robot and its routine.",
+                    false,
+                );
+            }
+            Command::ShowOpenLink => self.panels.open_link.open(),
+            Command::OpenLink(text) => {
+                let empty = matches!(teacher::from_link(&text), Ok(None))
+                    && matches!(share::from_link(&text), Ok(None));
+                if empty {
+                    self.state.tell(
+                        "That link carries no scenario or exercise; nothing was loaded.",
+                        true,
+                    );
+                } else {
+                    self.open_link(&text);
+                }
+            }
+            Command::ShowExportExercise => self.panels.export_exercise.open(),
+            Command::SaveExercise { title } => match state.export_exercise(&title) {
+                Ok(e) => self.files.save(
+                    &format!("{}.json", e.id),
+                    e.to_json().into_bytes(),
+                    "application/json",
+                ),
+                Err(why) => state.tell(why, true),
+            },
+            Command::CopyExerciseLink { title } => match state.export_exercise(&title) {
+                Ok(e) => {
+                    let link = crate::io::page::page_url(&teacher::fragment(&e));
+                    self.copy_text(link);
+                    self.state.tell(
+                        "Link copied: it opens this exercise in the Exercises tab.",
+                        false,
+                    );
+                }
+                Err(why) => state.tell(why, true),
+            },
+        }
+    }
+
+    /// Loads a shared link's scenario or exercise; a broken link changes nothing and says why.
+    pub fn open_link(&mut self, link: &str) {
+        match teacher::from_link(link) {
+            Ok(Some(e)) => {
+                let title = e.title.clone();
+                self.state.open_teacher_set(vec![e]);
+                self.state.tell(
+                    format!("Opened the exercise \"{title}\" from the link."),
+                    false,
+                );
+                return;
+            }
+            Ok(None) => {}
+            Err(e) => {
+                self.state.tell(format!("{e}; nothing was loaded"), true);
+                return;
+            }
+        }
+        match share::from_link(link) {
+            Ok(Some(scenario)) => {
+                self.state.load(scenario);
+                self.state.tell("Opened the scenario from the link.", false);
+            }
+            Ok(None) => {}
+            Err(e) => self.state.tell(format!("{e}; nothing was loaded"), true),
+        }
+    }
+
+    /// The page's query: `?exercises=id1,id2` opens those built-ins as the teacher's set;
+    /// unknown ids are named, the rest still open.
+    pub fn open_exercises_query(&mut self, query: &str) {
+        let Some(named) = teacher::from_query(query) else {
+            return;
+        };
+        let message = named.message();
+        let count = named.exercises.len();
+        self.open_teacher_set(named.exercises);
+        match message {
+            Some(m) => self.state.tell(m, true),
+            None if count > 0 => self.state.tell(
+                format!(
+                    "Opened the teacher's set of {count} exercise{}.",
+                    if count == 1 { "" } else { "s" }
+                ),
+                false,
+            ),
+            None => self.state.tell("the link names no exercises", true),
+        }
+    }
+
+    /// Adds exercises to the teacher's set and opens it in the Exercises tab.
+    pub fn open_teacher_set(&mut self, set: Vec<Exercise>) {
+        self.state.open_teacher_set(set);
+    }
+
+    /// Opens an exercise file's text (from a file or a link); a bad one changes nothing and says why.
+    pub fn open_exercise_text(&mut self, name: &str, text: &str) {
+        match Exercise::from_json(text) {
+            Ok(e) => {
+                let title = e.title.clone();
+                self.state.open_teacher_set(vec![e]);
+                self.state.tell(
+                    format!("Opened the exercise \"{title}\" from {name}."),
+                    false,
+                );
+            }
+            Err(e) => self
+                .state
+                .tell(format!("{name}: {e}; nothing was loaded"), true),
+        }
+    }
+
+    /// What the file dialogs finished since the last frame.
+    pub(super) fn file_events(&mut self, ctx: &egui::Context) {
+        let Some(event) = self.files.show(ctx) else {
+            return;
+        };
+        match event {
+            FileEvent::Opened { name, text } => match self.file_purpose.take() {
+                Some(FilePurpose::OpenScenario) => match Scenario::from_json(&text) {
+                    Ok(s) => {
+                        self.state.load(s);
+                        self.state.tell(format!("Opened {name}."), false);
+                    }
+                    Err(e) => self
+                        .state
+                        .tell(format!("{name}: {e}; nothing was loaded"), true),
+                },
+                Some(FilePurpose::OpenExercise) => self.open_exercise_text(&name, &text),
+                None => {}
+            },
+            FileEvent::Saved { name } => self.state.tell(format!("Saved {name}."), false),
+            FileEvent::Failed(why) => {
+                self.file_purpose = None;
+                self.state.tell(why, true);
+            }
+        }
+    }
+
+    fn request_png(&mut self) {
+        self.png_request = Some(self.panels.scene.view.rect());
+        let Some(ctx) = self.ctx.clone() else {
+            return;
+        };
+        let slot = std::sync::Arc::clone(&self.shot);
+        let repaint = ctx.clone();
+        ctx.request_screenshot(move |image| {
+            // A poisoned slot means an earlier export panicked; this one is dropped.
+            if let Ok(mut s) = slot.lock() {
+                *s = Some(image);
+            }
+            repaint.request_repaint();
+        });
+    }
+
+    /// The PNG of the view, once the screenshot asked for has arrived.
+    pub(super) fn screenshot_events(&mut self, ctx: &egui::Context) {
+        let Some(rect) = self.png_request else {
+            return;
+        };
+        let Some(image) = self.shot.lock().ok().and_then(|mut s| s.take()) else {
+            return;
+        };
+        self.png_request = None;
+        match export::png(&image, rect, ctx.pixels_per_point()) {
+            Ok(bytes) => self.files.save("omnimod-view.png", bytes, "image/png"),
+            Err(e) => self.state.tell(e, true),
+        }
+    }
+
+    fn copy_text(&self, text: String) {
+        if let Some(ctx) = &self.ctx {
+            ctx.copy_text(text);
+        }
+    }
+}

@@ -1,0 +1,75 @@
+//! A short JSON summary of the app for the browser test, written into the page's
+//! `data-state`: read-only, it changes nothing in the app.
+
+use serde_json::{Value, json};
+
+use super::OmnimodApp;
+use crate::state::AppState;
+use crate::state::exercises::Feedback;
+
+impl OmnimodApp {
+    pub fn summary(&self) -> String {
+        let state = &self.state;
+        let body = state.world().selected();
+        let pose = body.track.pose();
+        let modules: Vec<&str> = body.robot.modules().iter().map(|m| m.name()).collect();
+        let error = state.notice().filter(|n| n.error).map(|n| n.text.clone());
+        let (exercise, exercise_progress) = exercise_summary(state);
+        json!({
+            "frame": self.frames,
+            "modules": modules,
+            "robots": state.bodies().len(),
+            "rank": body.robot.mobility().rank,
+            "model": state.world().model().name(),
+            "comparison": state.comparison().map(|c| c.rmse),
+            "contact_bench": self.contact_bench,
+            "pose": [pose.x, pose.y, pose.theta],
+            "tab": format!("{:?}", state.tab()),
+            "backend": self.backend,
+            "link": self.link(),
+            "error": error,
+            "exercise": exercise,
+            "exercise_progress": exercise_progress,
+        })
+        .to_string()
+    }
+}
+
+/// The summary's part about exercises.
+fn exercise_summary(state: &AppState) -> (Value, Value) {
+    let x = state.exercises();
+    let exercise = x.selected().map(|e| {
+        let record = x.progress.record(&e.id);
+        // The stars this check earned: none once the answer was shown.
+        let (passed, stars, reasons) = match x.feedback() {
+            Some(Feedback::Checked {
+                verdict,
+                answer_shown,
+            }) => (
+                Some(verdict.passed),
+                Some(if *answer_shown { 0 } else { verdict.stars }),
+                verdict.reasons.clone(),
+            ),
+            _ => (None, None, Vec::new()),
+        };
+        json!({
+            "id": e.id,
+            "started": x.is_active(),
+            "passed": passed,
+            "stars": stars,
+            "reasons": reasons,
+            "attempts": record.attempts,
+            "best_stars": record.stars,
+            "answer_shown": record.answer_shown,
+        })
+    });
+    let (stars, most, solved, count) = x.builtin_totals();
+    let progress = json!({
+        "stars": stars,
+        "max_stars": most,
+        "solved": solved,
+        "exercises": count,
+        "teacher_set": x.teacher().iter().map(|e| e.id.as_str()).collect::<Vec<_>>(),
+    });
+    (json!(exercise), progress)
+}

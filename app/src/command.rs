@@ -1,0 +1,75 @@
+//! What a panel can ask for. Panels read the state and push commands; the app shell
+//! applies all of a frame's commands in one place (`app/handle.rs`), then steps the
+//! simulation, so data flows one way: UI -> Command -> state -> sim-core -> snapshot.
+
+use omnimod_sim::{Exercise, FloorParams, Model, Preset, Scenario, Segment};
+
+use crate::state::drive::{DriveInput, KeysHeld};
+use crate::state::exercises::events::EventRow;
+use crate::state::exercises::{Level, Pick};
+use crate::state::settings::Settings;
+use crate::state::world::WorldEdit;
+use crate::state::{ExerciseStep, Playback, Tab};
+
+/// One request from the UI, applied after the frame's layout.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    // The floor and its robots.
+    /// Replace the floor with a scenario's robots, ready to play its routine.
+    LoadScenario(Box<Scenario>),
+    /// Change a chain, add or take off a robot, select one, dock or undock.
+    Edit(WorldEdit),
+    /// Put the selected robot back at the origin.
+    ResetPose,
+    /// The model switch and the parameters (boxed: they are large, the other commands small).
+    SetPhysics(Box<(Model, FloorParams)>),
+
+    // Driving.
+    SetTab(Tab),
+    SetDrive(DriveInput),
+    /// The drive keys held this frame (read only while the Drive tab is open).
+    Keys(KeysHeld),
+
+    // The routine.
+    SetRoutine(Vec<Segment>),
+    Playback(Playback),
+    SetPlaybackSpeed(f64),
+    LoadPreset(Preset),
+    /// Show the recording at this time (`None`: back to now).
+    Scrub(Option<f64>),
+    Compare,
+    CloseComparison,
+
+    // Exercises.
+    /// Add exercises to the teacher's set and open it.
+    OpenTeacherSet(Vec<Exercise>),
+    SetLevel(Level),
+    SelectExercise(Pick),
+    SetAnswer(String),
+    SetEvents(Vec<EventRow>),
+    RevealHint,
+    Exercise(ExerciseStep),
+
+    // Files, links and exports: the shell does the input and output.
+    OpenScenarioFile,
+    SaveScenarioFile,
+    OpenExerciseFile,
+    ExportCsv,
+    ExportPng,
+    CopyLink,
+    /// Open the "Open link" window.
+    ShowOpenLink,
+    OpenLink(String),
+    /// Open the "Export as exercise" window.
+    ShowExportExercise,
+    SaveExercise {
+        title: String,
+    },
+    CopyExerciseLink {
+        title: String,
+    },
+
+    // The view.
+    SetSettings(Settings),
+    DismissNotice,
+}

@@ -1,0 +1,110 @@
+//! Files a student takes away: the recorded run as CSV, the view as PNG.
+
+use omnimod_sim::Wheel;
+
+use crate::state::chain_model::wheel_label;
+use crate::state::player::Recording;
+
+/// The run, a row per recorded sample: time, pose, body twist, wheel speeds.
+pub fn csv(recording: &Recording, wheels: &[Wheel]) -> String {
+    let mut out = String::from("t_s,x_mm,y_mm,theta_rad,vx_mm_s,vy_mm_s,omega_rad_s");
+    for w in wheels {
+        out.push(',');
+        out.push_str(&wheel_label(w, true).replace(' ', "_"));
+        out.push_str("_rad_s");
+    }
+    out.push('\n');
+    for r in recording.records() {
+        let mut row = format!(
+            "{},{},{},{},{},{},{}",
+            r.t, r.pose.x, r.pose.y, r.pose.theta, r.twist.vx, r.twist.vy, r.twist.omega
+        );
+        for k in 0..wheels.len() {
+            row.push(',');
+            row.push_str(
+                &r.wheel_speeds
+                    .get(k)
+                    .map(f64::to_string)
+                    .unwrap_or_default(),
+            );
+        }
+        row.push('\n');
+        out.push_str(&row);
+    }
+    out
+}
+
+/// The part of a window screenshot inside `rect` (points), as PNG bytes.
+pub fn png(
+    image: &egui::ColorImage,
+    rect: egui::Rect,
+    pixels_per_point: f32,
+) -> Result<Vec<u8>, String> {
+    let [w, h] = image.size;
+    let px = |v: f32, max: usize| ((v * pixels_per_point).round().max(0.0) as usize).min(max);
+    let (x0, y0) = (px(rect.min.x, w), px(rect.min.y, h));
+    let (x1, y1) = (px(rect.max.x, w), px(rect.max.y, h));
+    if x1 <= x0 || y1 <= y0 {
+        return Err("the view has no size to export".to_owned());
+    }
+    let mut bytes = Vec::with_capacity((x1 - x0) * (y1 - y0) * 4);
+    for y in y0..y1 {
+        for p in &image.pixels[y * w + x0..y * w + x1] {
+            bytes.extend_from_slice(&p.to_array());
+        }
+    }
+    let (cw, ch) = (
+        u32::try_from(x1 - x0).unwrap_or(0),
+        u32::try_from(y1 - y0).unwrap_or(0),
+    );
+    let Some(cropped) = image::RgbaImage::from_raw(cw, ch, bytes) else {
+        return Err("the view could not be copied".to_owned());
+    };
+    let mut out = std::io::Cursor::new(Vec::new());
+    cropped
+        .write_to(&mut out, image::ImageFormat::Png)
+        .map_err(|e| format!("the PNG could not be written: {e}"))?;
+    Ok(out.into_inner())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::player::RunSample;
+    use omnimod_sim::{Chain, Pose, Twist};
+
+    #[test]
+    fn the_csv_has_a_header_and_a_row_per_sample() {
+        let wheels = Chain::paper(2).wheels();
+        let mut rec = Recording::default();
+        for i in 0..3 {
+            rec.push(RunSample {
+                t: f64::from(i),
+                pose: Pose::new(1.0, 2.0, 0.5),
+                twist: Twist::new(3.0, 4.0, 0.1),
+                wheel_speeds: vec![1.5; 4],
+            });
+        }
+        let text = csv(&rec, &wheels);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 4);
+        assert!(
+            lines[0].starts_with("t_s,x_mm") && lines[0].ends_with("M2_R_rad_s"),
+            "{}",
+            lines[0]
+        );
+        assert_eq!(lines[1], "0,1,2,0.5,3,4,0.1,1.5,1.5,1.5,1.5");
+    }
+
+    #[test]
+    fn the_png_is_the_cropped_view() -> Result<(), String> {
+        let image = egui::ColorImage::new([40, 30], vec![egui::Color32::RED; 1200]);
+        let rect = egui::Rect::from_min_max(egui::pos2(5.0, 5.0), egui::pos2(15.0, 10.0));
+        let bytes = png(&image, rect, 2.0)?;
+        let back = image::load_from_memory(&bytes).map_err(|e| e.to_string())?;
+        assert_eq!((back.width(), back.height()), (20, 10));
+        let empty = egui::Rect::from_min_max(egui::pos2(50.0, 50.0), egui::pos2(60.0, 60.0));
+        assert!(png(&image, empty, 1.0).is_err());
+        Ok(())
+    }
+}

@@ -1,0 +1,472 @@
+//! What survives a restart: the robots on the floor, the routine, the drive input and
+//! the settings, in one versioned record under eframe's app key.
+//!
+//! A record this build cannot use (damaged, out of range, another version) is not
+//! half-used: the app starts from the defaults, and the record is kept aside under
+//! [`UNREADABLE_KEY`] when the first new one replaces it, so nothing is lost with it.
+
+use omnimod_sim::{MAX_MODULES, ModuleType, Pose, Preset, Scenario, Segment, limits};
+use serde::{Deserialize, Serialize};
+
+use crate::state::chain_model::ChainModel;
+use crate::state::drive::{DriveInput, clamp_twist};
+use crate::state::settings::Settings;
+use crate::state::world::{Body, MAX_ROBOTS, World};
+use crate::state::{AppState, Tab};
+
+/// This build writes and reads version 2; anything else falls back to the defaults.
+pub const VERSION: u32 = 2;
+
+/// Where the last record this build could not read is kept (a later build, or a
+/// teacher, may still read it). Written only when a new record replaces it.
+pub const UNREADABLE_KEY: &str = "omnimod.unreadable";
+
+/// The longest record read (bytes). The largest the app writes, 16 robots of 64
+/// modules and 1000 segments of 128 wheel speeds, is under 4 MiB; a longer one is
+/// damage, and parsing it could take memory without bound.
+pub const MAX_RECORD_BYTES: usize = 8 << 20;
+
+/// What survives a reload: the robots on the floor, the routine, the drive input, the settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Saved {
+    pub version: u32,
+    /// Each robot's modules front to rear, and its pose.
+    pub robots: Vec<(Vec<ModuleType>, Pose)>,
+    pub selected: usize,
+    pub routine: Vec<Segment>,
+    pub input: DriveInput,
+    pub settings: Settings,
+    pub tab: Tab,
+}
+
+/// The state a fresh start or an unreadable record gives.
+#[derive(Debug)]
+pub struct Restored {
+    pub world: World,
+    pub routine: Vec<Segment>,
+    pub input: DriveInput,
+    pub settings: Settings,
+    pub tab: Tab,
+    /// Why the saved record could not be used, when there was one: the app may say
+    /// so (its text is kept under [`UNREADABLE_KEY`] at the next save).
+    pub unreadable: Option<String>,
+}
+
+impl Default for Restored {
+    fn default() -> Self {
+        Self {
+            world: World::default(),
+            routine: Preset::Paper2.routine(omnimod_sim::PAPER_SEGMENT_S),
+            input: DriveInput::default(),
+            settings: Settings::default(),
+            tab: Tab::Drive,
+            unreadable: None,
+        }
+    }
+}
+
+impl Restored {
+    /// The app's state this record gives (the progress is restored apart).
+    pub fn into_state(self) -> AppState {
+        AppState::new(
+            self.world,
+            self.routine,
+            self.input,
+            self.settings,
+            self.tab,
+        )
+    }
+}
+
+impl Saved {
+    pub fn capture(
+        world: &World,
+        routine: &[Segment],
+        input: &DriveInput,
+        settings: Settings,
+        tab: Tab,
+    ) -> Self {
+        Self {
+            version: VERSION,
+            robots: world
+                .bodies
+                .iter()
+                .map(|b| (b.robot.modules().to_vec(), b.track.pose()))
+                .collect(),
+            selected: world.selected,
+            routine: routine.to_vec(),
+            input: input.clone(),
+            settings,
+            tab,
+        }
+    }
+
+    /// The state to start with. Anything unreadable, out of range or of another version
+    /// falls back to the defaults, whole: half a restored state would confuse more than none.
+    pub fn restore(storage: Option<&dyn eframe::Storage>) -> Restored {
+        let Some(text) = storage.and_then(|s| s.get_string(eframe::APP_KEY)) else {
+            return Restored::default();
+        };
+        Self::read(&text).unwrap_or_else(|why| {
+            log::warn!("ignoring the saved state ({why}); it is kept under {UNREADABLE_KEY}");
+            Restored {
+                unreadable: Some(why),
+                ..Restored::default()
+            }
+        })
+    }
+
+    /// The state a record's text holds, or why this build cannot use it.
+    pub fn read(text: &str) -> Result<Restored, String> {
+        if text.len() > MAX_RECORD_BYTES {
+            return Err(format!(
+                "the record has {} bytes, at most {MAX_RECORD_BYTES}",
+                text.len()
+            ));
+        }
+        match eframe::get_value::<Self>(&OneRecord(text), eframe::APP_KEY) {
+            Some(saved) => saved.into_restored(),
+            // Tell an older or newer build's record from a damaged one, where it says.
+            None => Err(
+                match eframe::get_value::<VersionOnly>(&OneRecord(text), eframe::APP_KEY) {
+                    Some(v) if v.version != VERSION => {
+                        format!("version {}, this build reads {VERSION}", v.version)
+                    }
+                    _ => "the record is damaged or not in this build's format".to_owned(),
+                },
+            ),
+        }
+    }
+
+    fn into_restored(self) -> Result<Restored, String> {
+        if self.version != VERSION {
+            return Err(format!(
+                "version {}, this build reads {VERSION}",
+                self.version
+            ));
+        }
+        if self.robots.is_empty() || self.robots.len() > MAX_ROBOTS {
+            return Err(format!("{} robots", self.robots.len()));
+        }
+        let mut bodies = Vec::new();
+        for (modules, pose) in self.robots {
+            let robot = ChainModel::new(modules).map_err(|e| e.to_string())?;
+            if !pose.is_finite()
+                || pose.x.abs() > limits::POSITION
+                || pose.y.abs() > limits::POSITION
+                || pose.theta.abs() > limits::HEADING
+            {
+                return Err("a pose is out of range".to_owned());
+            }
+            bodies.push(Body::new(robot, pose));
+        }
+        // The routine passes the same checks as a scenario file's.
+        let check = Scenario {
+            routine: self.routine.clone(),
+            ..Scenario::preset(Preset::Paper2, omnimod_sim::PAPER_SEGMENT_S)
+        };
+        if !self.routine.is_empty() {
+            check.validate().map_err(|e| e.to_string())?;
+        }
+        let mut input = self.input;
+        input.twist = clamp_twist(input.twist);
+        // No chain has more wheels; the drive fits the list to the chain anyway.
+        input.wheels.truncate(2 * MAX_MODULES);
+        let selected = self.selected.min(bodies.len() - 1);
+        Ok(Restored {
+            world: World::from_bodies(bodies, selected),
+            routine: self.routine,
+            input,
+            settings: self.settings,
+            tab: self.tab,
+            unreadable: None,
+        })
+    }
+
+    /// Writes the record, first keeping aside the one it replaces if this build could
+    /// not read it. Saves come every 30 s or so: reading the old record costs little.
+    pub fn store(&self, storage: &mut dyn eframe::Storage) {
+        if let Some(old) = storage.get_string(eframe::APP_KEY)
+            && Self::read(&old).is_err()
+        {
+            storage.set_string(UNREADABLE_KEY, old);
+        }
+        eframe::set_value(storage, eframe::APP_KEY, self);
+    }
+}
+
+/// Enough of any version's record to say which version it is.
+#[derive(Deserialize)]
+struct VersionOnly {
+    version: u32,
+}
+
+/// One record's text as a storage, so eframe's own reader (RON) parses it.
+struct OneRecord<'a>(&'a str);
+
+impl eframe::Storage for OneRecord<'_> {
+    fn get_string(&self, key: &str) -> Option<String> {
+        (key == eframe::APP_KEY).then(|| self.0.to_owned())
+    }
+    fn set_string(&mut self, _key: &str, _value: String) {}
+    fn remove_string(&mut self, _key: &str) {}
+    fn flush(&mut self) {}
+}
+
+#[cfg(test)]
+mod tests {
+    use eframe::Storage as _;
+
+    use super::*;
+
+    use crate::io::memory_storage::MemoryStorage;
+    use crate::state::drive::DEFAULT_TWIST;
+    use omnimod_sim::Twist;
+
+    #[test]
+    fn a_saved_floor_comes_back() -> Result<(), omnimod_sim::ModelError> {
+        let mut storage = MemoryStorage::default();
+        let mut world = World::new(
+            ChainModel::new(vec![ModuleType::II, ModuleType::I, ModuleType::I])?,
+            Pose::new(5.0, 6.0, 0.7),
+        );
+        assert_eq!(
+            world.apply(crate::state::world::WorldEdit::AddRobot(ModuleType::I)),
+            Ok(())
+        );
+        let mut input = DriveInput::default();
+        input.twist = Twist::new(10.0, -20.0, 0.5);
+        let routine = Preset::Paper3.routine(2.0);
+        Saved::capture(&world, &routine, &input, Settings::default(), Tab::Routine)
+            .store(&mut storage);
+        let back = Saved::restore(Some(&storage));
+        assert_eq!(back.world.bodies.len(), 2);
+        assert_eq!(
+            back.world.bodies[0].robot.modules(),
+            [ModuleType::II, ModuleType::I, ModuleType::I]
+        );
+        assert_eq!(back.world.bodies[0].track.pose(), Pose::new(5.0, 6.0, 0.7));
+        assert_eq!(back.world.selected, 1);
+        assert_eq!(back.input.twist, Twist::new(10.0, -20.0, 0.5));
+        assert_eq!(back.routine, routine);
+        assert_eq!(back.tab, Tab::Routine);
+        Ok(())
+    }
+
+    #[test]
+    fn unreadable_state_falls_back_to_the_defaults() {
+        let mut storage = MemoryStorage::default();
+        storage
+            .0
+            .insert(eframe::APP_KEY.to_owned(), "not ron at all".to_owned());
+        let back = Saved::restore(Some(&storage));
+        assert_eq!(
+            back.world.selected().robot.modules(),
+            [ModuleType::I, ModuleType::II]
+        );
+        assert_eq!(back.input.twist, DEFAULT_TWIST);
+
+        let world = World::default();
+        let mut bad = Saved::capture(
+            &world,
+            &[],
+            &DriveInput::default(),
+            Settings::default(),
+            Tab::Drive,
+        );
+        bad.robots[0].0.clear();
+        bad.store(&mut storage);
+        assert_eq!(
+            Saved::restore(Some(&storage))
+                .world
+                .selected()
+                .robot
+                .modules()
+                .len(),
+            2
+        );
+        let mut old = Saved::capture(
+            &world,
+            &[],
+            &DriveInput::default(),
+            Settings::default(),
+            Tab::Drive,
+        );
+        old.version = 1;
+        old.robots[0].0 = vec![ModuleType::I];
+        old.store(&mut storage);
+        assert_eq!(
+            Saved::restore(Some(&storage))
+                .world
+                .selected()
+                .robot
+                .modules()
+                .len(),
+            2
+        );
+        assert_eq!(
+            Saved::restore(None).world.selected().robot.modules().len(),
+            2
+        );
+    }
+
+    /// A storage as eframe leaves it: our record beside egui's and the window's.
+    fn full_storage() -> MemoryStorage {
+        let mut storage = MemoryStorage::default();
+        let mut world = World::default();
+        assert_eq!(
+            world.apply(crate::state::world::WorldEdit::AddRobot(ModuleType::II)),
+            Ok(())
+        );
+        let routine = Preset::Paper4.routine(3.0);
+        Saved::capture(
+            &world,
+            &routine,
+            &DriveInput::default(),
+            Settings::default(),
+            Tab::Routine,
+        )
+        .store(&mut storage);
+        storage.set_string("egui", "(memory: \"egui's own\")".to_owned());
+        storage.set_string("window", "(inner_position: Some((10.0, 20.0)))".to_owned());
+        storage
+    }
+
+    /// Ways a record goes bad: cut short (a crash mid-write), a byte changed, another
+    /// version, values out of range, nothing, garbage, too long.
+    fn damaged(good: &str) -> Vec<String> {
+        let mut out = Vec::new();
+        for cut in [0, 1, good.len() / 3, good.len() / 2, good.len() - 1] {
+            out.push(good[..cut].to_owned());
+        }
+        for at in [0, good.len() / 4, good.len() / 2, good.len() - 1] {
+            let mut bytes = good.as_bytes().to_vec();
+            bytes[at] = b'@';
+            out.push(String::from_utf8_lossy(&bytes).into_owned());
+        }
+        let version = format!("version:{VERSION}");
+        assert!(good.contains(&version), "{good}");
+        for other in ["version:1", "version:3", "version:-1"] {
+            out.push(good.replacen(&version, other, 1));
+        }
+        for (from, to) in [
+            ("x:", "x:NaN,_x:"),
+            ("theta:", "theta:1e300,_t:"),
+            ("robots:[", "robots:[],_r:["),
+        ] {
+            assert!(good.contains(from), "{from}");
+            out.push(good.replacen(from, to, 1));
+        }
+        out.push(String::new());
+        out.push("not ron at all".to_owned());
+        out.push(" ".repeat(MAX_RECORD_BYTES + 1));
+        out
+    }
+
+    #[test]
+    fn each_damaged_record_falls_back_to_the_defaults_and_is_kept_aside() {
+        let good_storage = full_storage();
+        let good = good_storage.0[eframe::APP_KEY].clone();
+        assert!(Saved::read(&good).is_ok());
+        for bad in damaged(&good) {
+            let mut storage = good_storage.clone();
+            storage.set_string(eframe::APP_KEY, bad.clone());
+            let back = Saved::restore(Some(&storage));
+            let Some(why) = back.unreadable.as_deref() else {
+                panic!("a damaged record was used: {bad:.200}");
+            };
+            assert!(!why.is_empty() && !why.contains('\n'), "{why}");
+            assert_eq!(back.world.bodies.len(), 1, "{why}");
+            assert_eq!(back.routine, Restored::default().routine);
+            Saved::capture(
+                &back.world,
+                &back.routine,
+                &back.input,
+                back.settings,
+                back.tab,
+            )
+            .store(&mut storage);
+            assert_eq!(storage.0.get(UNREADABLE_KEY), Some(&bad), "{why}");
+            assert!(Saved::read(&storage.0[eframe::APP_KEY]).is_ok());
+            for key in ["egui", "window"] {
+                assert_eq!(storage.0[key], good_storage.0[key], "{why}: {key} changed");
+            }
+            // The next save finds its own record, and leaves the copy alone.
+            let kept = storage.0.clone();
+            Saved::capture(&back.world, &[], &back.input, back.settings, back.tab)
+                .store(&mut storage);
+            assert_eq!(storage.0.get(UNREADABLE_KEY), kept.get(UNREADABLE_KEY));
+        }
+    }
+
+    #[test]
+    fn damaged_egui_and_window_records_leave_ours_alone() {
+        let mut storage = full_storage();
+        storage.set_string("egui", "(memory: \"cut sh".to_owned());
+        storage.set_string("window", "\u{0}".to_owned());
+        let back = Saved::restore(Some(&storage));
+        assert_eq!(back.unreadable, None);
+        assert_eq!(back.world.bodies.len(), 2);
+        assert_eq!(back.routine, Preset::Paper4.routine(3.0));
+        assert_eq!(back.tab, Tab::Routine);
+        Saved::capture(
+            &back.world,
+            &back.routine,
+            &back.input,
+            back.settings,
+            back.tab,
+        )
+        .store(&mut storage);
+        assert_eq!(storage.0["egui"], "(memory: \"cut sh");
+        assert_eq!(storage.0["window"], "\u{0}");
+        assert!(!storage.0.contains_key(UNREADABLE_KEY));
+    }
+
+    #[test]
+    fn another_version_is_named() {
+        let good = full_storage().0[eframe::APP_KEY].clone();
+        let older = good.replacen(&format!("version:{VERSION}"), "version:1", 1);
+        let why = Saved::read(&older).err().unwrap_or_default();
+        assert!(why.contains("version 1"), "{why}");
+    }
+
+    /// Found writing the saved-state fuzz target: any record was parsed whole, however long.
+    #[test]
+    fn an_oversized_saved_record_is_not_parsed() {
+        let good = full_storage().0[eframe::APP_KEY].clone();
+        let huge = format!("{good}{}", " ".repeat(MAX_RECORD_BYTES));
+        let why = Saved::read(&huge).err().unwrap_or_default();
+        assert!(why.contains("bytes"), "{why}");
+    }
+
+    /// Found writing the saved-state fuzz target: a heading of 1e300 was restored,
+    /// past what a scenario file may hold.
+    #[test]
+    fn a_saved_heading_out_of_range_falls_back() {
+        let world = World::new(ChainModel::paper(), Pose::new(0.0, 0.0, 1e300));
+        let text = record_text(&world, &DriveInput::default());
+        assert!(Saved::read(&text).is_err());
+    }
+
+    /// Found writing the saved-state fuzz target: a wheel list of any length was restored.
+    #[test]
+    fn a_saved_wheel_list_is_cut_to_the_longest_chain() {
+        let mut input = DriveInput::default();
+        input.wheels = vec![1.0; 100_000];
+        let text = record_text(&World::default(), &input);
+        let back = Saved::read(&text).map(|r| r.input.wheels.len());
+        assert_eq!(back, Ok(2 * MAX_MODULES));
+    }
+
+    fn record_text(world: &World, input: &DriveInput) -> String {
+        let mut storage = MemoryStorage::default();
+        Saved::capture(world, &[], input, Settings::default(), Tab::Drive).store(&mut storage);
+        storage.0.remove(eframe::APP_KEY).unwrap_or_default()
+    }
+
+    #[test]
+    fn twists_are_clamped_to_the_sliders() {
+        let t = clamp_twist(Twist::new(1e6, f64::NAN, -9.0));
+        assert_eq!(t, Twist::new(200.0, 0.0, -1.5));
+    }
+}

@@ -1,0 +1,261 @@
+//! A teacher's set: built-in exercises named in the page's query
+//! (`?exercises=lone-drive,order-matters`, or `omnimod --exercises ...`), and
+//! exercise files carried whole in a link's fragment (`#exercise=<base64url>`).
+
+use omnimod_sim::Exercise;
+use omnimod_sim::exercise::builtin;
+
+use crate::io::share::{self, LinkError};
+
+const QUERY_KEY: &str = "exercises";
+const FRAGMENT_KEY: &str = "exercise";
+/// The most exercises a set holds, and the most unknown ids a message names.
+pub use crate::state::exercises::MAX_SET;
+const MAX_NAMED: usize = 5;
+/// The most ids of a list read; a longer list is damage (a link holds far fewer).
+pub const MAX_IDS: usize = 200;
+
+/// The built-ins a list of ids names, and the ids that name none.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Named {
+    pub exercises: Vec<Exercise>,
+    pub unknown: Vec<String>,
+    /// Ids past [`MAX_IDS`], not read.
+    pub ignored: usize,
+}
+
+impl Named {
+    /// "no built-in exercise is called 'foo'; the others were opened", when some were unknown.
+    pub fn message(&self) -> Option<String> {
+        let rest = if self.exercises.is_empty() {
+            "no exercise was opened"
+        } else {
+            "the others were opened"
+        };
+        let ignored = if self.ignored > 0 {
+            format!("; only the first {MAX_IDS} ids were read")
+        } else {
+            String::new()
+        };
+        match self.unknown_names() {
+            Some(names) => Some(format!(
+                "no built-in exercise is called {names}; {rest}{ignored}"
+            )),
+            None if self.ignored > 0 => Some(format!(
+                "the list has more than {MAX_IDS} ids; only the first {MAX_IDS} were read"
+            )),
+            None => None,
+        }
+    }
+
+    /// "'foo', 'bar' and 3 more": the unknown ids, a readable few of them.
+    pub fn unknown_names(&self) -> Option<String> {
+        if self.unknown.is_empty() {
+            return None;
+        }
+        let mut names: Vec<String> = self
+            .unknown
+            .iter()
+            .take(MAX_NAMED)
+            .map(|id| format!("'{}'", shorten(id)))
+            .collect();
+        if self.unknown.len() > MAX_NAMED {
+            names.push(format!("and {} more", self.unknown.len() - MAX_NAMED));
+        }
+        Some(names.join(", "))
+    }
+}
+
+/// The built-ins `list` names ("id1,id2", spaces allowed), in its order, each once.
+pub fn named(list: &str) -> Named {
+    let mut out = Named::default();
+    let ids = list.split(',').map(str::trim).filter(|s| !s.is_empty());
+    for (i, id) in ids.enumerate() {
+        if i >= MAX_IDS {
+            out.ignored += 1;
+            continue;
+        }
+        if out.exercises.iter().any(|e| e.id == id) || out.unknown.iter().any(|u| u == id) {
+            continue;
+        }
+        match builtin(id) {
+            Some(e) if out.exercises.len() < MAX_SET => out.exercises.push(e),
+            Some(_) => {}
+            None => out.unknown.push(id.to_owned()),
+        }
+    }
+    out
+}
+
+/// The set a page's query names (`?exercises=...&other=...`); `None` when it names none.
+pub fn from_query(query: &str) -> Option<Named> {
+    let query = query.trim().trim_start_matches('?');
+    let value = query
+        .split('&')
+        .find_map(|pair| pair.strip_prefix(QUERY_KEY)?.strip_prefix('='))?;
+    // Browsers and chat programs may escape the commas.
+    Some(named(&value.replace("%2C", ",").replace("%2c", ",")))
+}
+
+/// `#exercise=...` for `exercise`; append it to the page's address.
+pub fn fragment(exercise: &Exercise) -> String {
+    let pretty = exercise.to_json();
+    let compact =
+        serde_json::from_str::<serde_json::Value>(&pretty).map_or(pretty, |v| v.to_string());
+    format!(
+        "#{FRAGMENT_KEY}={}",
+        share::encode_base64url(compact.as_bytes())
+    )
+}
+
+/// The exercise in a link: a whole address, `#exercise=...`, or the text after `#`.
+/// `Ok(None)`: the link carries no exercise. An error is one line saying what is wrong.
+pub fn from_link(text: &str) -> Result<Option<Exercise>, String> {
+    let Some(value) = share::fragment_value(text.trim(), FRAGMENT_KEY) else {
+        return Ok(None);
+    };
+    if value.is_empty() {
+        return Err("the link is damaged: it has no exercise after \"exercise=\"".to_owned());
+    }
+    if value.len() > share::MAX_ENCODED {
+        return Err(LinkError::TooLong {
+            length: value.chars().count(),
+        }
+        .to_string());
+    }
+    let bytes = share::decode_base64url(value).map_err(|e| match e {
+        LinkError::BadCharacter { found, position } => format!(
+            "the link is damaged: {found:?} (character {position}) cannot be part of an exercise; was the link copied in full?"
+        ),
+        other => other.to_string(),
+    })?;
+    let json = String::from_utf8(bytes)
+        .map_err(|_| "the link is damaged: the exercise in it is not text".to_owned())?;
+    Exercise::from_json(&json)
+        .map(Some)
+        .map_err(|e| format!("the link's exercise cannot be used: {e}"))
+}
+
+/// An exercise file from the desktop's disk, or one line saying why not.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn read_file(path: &std::path::Path) -> Result<Exercise, String> {
+    use std::io::Read as _;
+    let shown = path.display();
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot open {shown}: {e}"))?;
+    let mut text = String::new();
+    // One byte past the limit is enough to know the file is too large.
+    let limit = omnimod_sim::limits::FILE_BYTES as u64 + 1;
+    file.take(limit)
+        .read_to_string(&mut text)
+        .map_err(|e| format!("cannot read {shown}: {e}"))?;
+    Exercise::from_json(&text).map_err(|e| format!("{shown}: {e}"))
+}
+
+fn shorten(s: &str) -> String {
+    const MAX: usize = 40;
+    match s.char_indices().nth(MAX) {
+        Some((i, _)) => format!("{}...", &s[..i]),
+        None => s.to_owned(),
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    fn ids(n: &Named) -> Vec<&str> {
+        n.exercises.iter().map(|e| e.id.as_str()).collect()
+    }
+
+    #[test]
+    fn a_query_names_built_ins_in_its_order() {
+        let n = from_query("?exercises=order-matters,lone-drive").unwrap();
+        assert_eq!(ids(&n), ["order-matters", "lone-drive"]);
+        assert_eq!(n.message(), None);
+        let n = from_query("?lang=en&exercises=lone-rank%2Cfree-point,,lone-rank&x=1").unwrap();
+        assert_eq!(ids(&n), ["lone-rank", "free-point"]);
+        assert_eq!(from_query(""), None);
+        assert_eq!(from_query("?exercise=lone-rank"), None);
+        assert_eq!(from_query("?exercises="), Some(Named::default()));
+    }
+
+    #[test]
+    fn unknown_ids_are_named_and_the_rest_still_open() {
+        let n = from_query("?exercises=lone-drive,no-such,lone-rank,nope").unwrap();
+        assert_eq!(ids(&n), ["lone-drive", "lone-rank"]);
+        assert_eq!(n.unknown, ["no-such", "nope"]);
+        let message = n.message().unwrap();
+        assert!(message.contains("'no-such', 'nope'"), "{message}");
+        assert!(message.contains("the others were opened"), "{message}");
+        let list: Vec<String> = (0..100).map(|i| format!("x{i}")).collect();
+        let n = named(&list.join(","));
+        assert!(n.exercises.is_empty());
+        let message = n.message().unwrap();
+        assert!(message.contains("and 95 more") && message.contains("no exercise was opened"));
+        // A huge list is read only so far, and says so.
+        let huge = format!("lone-drive,{}", "x,".repeat(100_000));
+        let n = named(&huge);
+        assert_eq!((n.exercises.len(), n.unknown.len()), (1, 1));
+        assert_eq!(n.ignored, 100_000 + 1 - MAX_IDS);
+        assert!(n.message().unwrap().contains("only the first 200"));
+        assert!(named(&"z".repeat(5000)).message().unwrap().len() < 200);
+    }
+
+    #[test]
+    fn an_exercise_travels_in_a_link() {
+        let e = builtin("couple-and-strafe").unwrap();
+        let f = fragment(&e);
+        assert!(f.starts_with("#exercise="));
+        assert_eq!(from_link(&f), Ok(Some(e.clone())));
+        let url = format!("https://example.org/omnimod/?exercises=x{f}");
+        assert_eq!(from_link(&url), Ok(Some(e)));
+        assert_eq!(from_link("https://example.org/#scenario=abc"), Ok(None));
+        assert_eq!(from_link(""), Ok(None));
+    }
+
+    #[test]
+    fn a_damaged_exercise_link_says_why() {
+        let why = |t: &str| from_link(t).err().unwrap_or_default();
+        assert!(why("#exercise=").contains("no exercise"));
+        assert!(
+            why("#exercise=ab*d").contains("'*' (character 3)"),
+            "{}",
+            why("#exercise=ab*d")
+        );
+        assert!(why("#exercise=Zm9vY").contains("cut short"));
+        let not_text = share::encode_base64url(&[0xff, 0xfe]);
+        assert!(why(&format!("#exercise={not_text}")).contains("not text"));
+        let bad = builtin("lone-drive")
+            .unwrap()
+            .to_json()
+            .replace("\"level\": 1", "\"level\": 0");
+        let message = why(&format!(
+            "#exercise={}",
+            share::encode_base64url(bad.as_bytes())
+        ));
+        assert!(message.contains("level"), "{message}");
+        assert!(
+            why(&format!("#exercise={}", "A".repeat(share::MAX_ENCODED + 1))).contains("too long")
+        );
+    }
+
+    #[test]
+    fn a_file_on_disk_is_read_or_refused_by_name() {
+        let dir = std::env::temp_dir().join(format!("omnimod-teacher-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let good = dir.join("good.json");
+        std::fs::write(&good, builtin("lone-rank").unwrap().to_json()).unwrap();
+        assert_eq!(read_file(&good).unwrap().id, "lone-rank");
+        let bad = dir.join("bad.json");
+        std::fs::write(&bad, "{\"version\": 1}").unwrap();
+        let why = read_file(&bad).unwrap_err();
+        assert!(why.contains("bad.json"), "{why}");
+        assert!(
+            read_file(&dir.join("missing.json"))
+                .unwrap_err()
+                .contains("cannot open")
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

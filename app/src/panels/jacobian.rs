@@ -1,0 +1,164 @@
+//! The "Jacobian" panel: J itself, its rank and singular values, and what its
+//! two null spaces mean for this chain.
+
+use egui::{RichText, Ui};
+use omnimod_sim::{Mobility, Twist};
+
+use super::view::View;
+use crate::command::Command;
+use crate::state::AppState;
+use crate::state::chain_model::{ChainModel, wheel_label};
+use crate::widgets::format::{self, num};
+use crate::widgets::palette;
+
+/// A turn whose centre lies closer to R than this (mm) counts as a turn on the spot.
+const ON_THE_SPOT: f64 = 0.5;
+
+/// J of the selected robot, live as its chain changes; it only reads.
+#[derive(Debug, Default)]
+pub struct JacobianPanel;
+
+impl View for JacobianPanel {
+    fn ui(&mut self, ui: &mut Ui, state: &AppState, _commands: &mut Vec<Command>) {
+        ui.heading("Jacobian");
+        egui::ScrollArea::vertical()
+            .id_salt("jacobian_scroll")
+            .show(ui, |ui| show(ui, state.robot()));
+    }
+}
+
+fn show(ui: &mut Ui, robot: &ChainModel) {
+    ui.label("Wheel speeds (rad/s) = J · (vx, vy, ω):");
+    matrix(ui, robot);
+    ui.add_space(6.0);
+
+    let m = robot.mobility();
+    let wheels = robot.wheels().len();
+    ui.label(format!("rank J = {}", m.rank));
+    let sv: Vec<String> = m.singular_values.iter().map(|s| num(*s, 4)).collect();
+    ui.label(format!("singular values: {}", sv.join(", ")));
+    ui.add_space(6.0);
+
+    ui.label(RichText::new(mobility_words(robot)).strong());
+    ui.add_space(6.0);
+
+    let fight = wheels - m.rank;
+    let effect = match fight {
+        0 => "no wheel-speed combination makes the wheels fight: any wheel speeds are some motion"
+            .to_owned(),
+        1 => "1 wheel-speed combination makes the wheels fight".to_owned(),
+        k => format!("{k} wheel-speed combinations make the wheels fight"),
+    };
+    ui.label(format!(
+        "dim null(J^T) = 2n − rank = {wheels} − {} = {fight}: {effect}{}.",
+        m.rank,
+        if fight > 0 {
+            " (no rigid motion matches them, so the wheels would slip)"
+        } else {
+            ""
+        }
+    ));
+}
+
+fn matrix(ui: &mut Ui, robot: &ChainModel) {
+    let rows = robot.kinematics().jacobian().rows();
+    // 64 modules give 128 rows; the panel must still show the words below them.
+    egui::ScrollArea::vertical()
+        .id_salt("jacobian_rows")
+        .max_height(320.0)
+        .auto_shrink([false, true])
+        .show(ui, |ui| {
+            egui::Grid::new("jacobian")
+                .num_columns(4)
+                .striped(true)
+                .show(ui, |ui| {
+                    ui.label("");
+                    for name in ["vx", "vy", "ω"] {
+                        ui.strong(name);
+                    }
+                    ui.end_row();
+                    let modules = robot.modules();
+                    for (wheel, row) in robot.wheels().iter().zip(rows) {
+                        let colour = modules
+                            .get(wheel.module)
+                            .map_or(ui.visuals().text_color(), |ty| palette::module(*ty));
+                        ui.label(RichText::new(wheel_label(wheel, true)).color(colour));
+                        for v in row.to_array() {
+                            ui.monospace(format::signed(v, 4));
+                        }
+                        ui.end_row();
+                    }
+                });
+        });
+}
+
+/// What the rank means for this chain, in the words a student needs.
+fn mobility_words(robot: &ChainModel) -> String {
+    let m = robot.mobility();
+    if m.holonomic() {
+        return "holonomic: this chain can move in any direction and turn at the same time"
+            .to_owned();
+    }
+    if let Some((q, _)) = robot.kinematics().free_motion() {
+        let y = if q.y.abs() > 0.05 {
+            format!(", y = {} mm", num(q.y, 1))
+        } else {
+            String::new()
+        };
+        return format!(
+            "a lone module cannot strafe: its wheels fix the velocity of point Q \
+             (x = {} mm{y}) and leave it free to turn about Q",
+            num(q.x, 1)
+        );
+    }
+    coupled_words(m)
+}
+
+/// A chain of several modules that lost a direction: name the lost twist.
+fn coupled_words(m: &Mobility) -> String {
+    let Some(null) = m.null_j.first() else {
+        return format!("rank {}: this chain is not holonomic", m.rank);
+    };
+    let twist = Twist::new(null[0], null[1], null[2]);
+    let vector = format::tuple(null, 3);
+    let free =
+        "every roller rolls freely along it, so the wheels can neither produce nor resist it";
+    match twist.rotation_centre() {
+        Some(c) if c.length() < ON_THE_SPOT => format!(
+            "this chain cannot rotate on the spot: null(J) = {vector}, a pure turn about R; {free}"
+        ),
+        Some(c) => format!(
+            "this chain is not holonomic: null(J) = {vector}, a turn about the point \
+             ({} mm, {} mm); {free}",
+            num(c.x, 1),
+            num(c.y, 1)
+        ),
+        None => format!(
+            "this chain is not holonomic: null(J) = {vector}, a sideways slide in direction \
+             ({}, {}); {free}",
+            num(twist.vx, 3),
+            num(twist.vy, 3)
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use omnimod_sim::ModuleType::{I, II};
+
+    use super::*;
+
+    #[test]
+    fn the_words_match_the_three_kinds_of_chain() -> Result<(), omnimod_sim::ModelError> {
+        assert!(mobility_words(&ChainModel::paper()).starts_with("holonomic"));
+        let lone = mobility_words(&ChainModel::new(vec![I])?);
+        assert!(lone.contains("x = 66.0 mm"), "{lone}");
+        let coupled = mobility_words(&ChainModel::new(vec![II, I])?);
+        assert!(
+            coupled.starts_with("this chain cannot rotate on the spot"),
+            "{coupled}"
+        );
+        assert!(coupled.contains("(0.000, 0.000, 1.000)"), "{coupled}");
+        Ok(())
+    }
+}

@@ -1,0 +1,365 @@
+//! The "Physics" panel: which model moves the robots, and the contact model's
+//! parameters a student varies to see why the real robot leaves the paper's path.
+
+use egui::{Slider, SliderClamping, Ui};
+use omnimod_sim::{ContactParams, DockingParams, FloorParams, Model};
+
+use super::view::View;
+use crate::command::Command;
+use crate::state::AppState;
+
+/// The model switch and the parameters, in a section the student opens.
+#[derive(Debug, Default)]
+pub struct PhysicsPanel;
+
+impl View for PhysicsPanel {
+    fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
+        let mut model = state.world().model();
+        let mut params = *state.world().params();
+        let changed = egui::CollapsingHeader::new("Physics: model and parameters")
+            .id_salt("physics")
+            .show(ui, |ui| show(ui, &mut model, &mut params))
+            .body_returned
+            .unwrap_or(false);
+        if changed {
+            commands.push(Command::SetPhysics(Box::new((model, params))));
+        }
+    }
+}
+
+/// A named set of physical parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PhysicsPreset {
+    /// The prototype: 30 rpm motors, the default couplings and docking tolerances.
+    Prototype,
+    /// The motors the paper's multibody simulation evidently had (120 rpm).
+    PaperComparison,
+    /// No slip, no free play, strong motors: the contact model tracks the kinematic one.
+    Ideal,
+}
+
+impl PhysicsPreset {
+    pub const ALL: [Self; 3] = [Self::Prototype, Self::PaperComparison, Self::Ideal];
+
+    #[must_use]
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Prototype => "Prototype",
+            Self::PaperComparison => "Paper comparison",
+            Self::Ideal => "Ideal",
+        }
+    }
+
+    fn hover(self) -> &'static str {
+        match self {
+            Self::Prototype => {
+                "The prototype as built: 30 rpm motors of 2 kg cm, 1.5 deg of backlash, \
+                 and the default docking tolerances."
+            }
+            Self::PaperComparison => {
+                "The paper's multibody comparison: the prototype with 120 rpm motors, \
+                 since its routines need wheels of up to 84 rpm."
+            }
+            Self::Ideal => {
+                "The ideal limit: rollers that never slip, stiff couplings without free \
+                 play, strong motors. The contact model then follows the kinematic one."
+            }
+        }
+    }
+}
+
+/// Applies a preset. Only the contact parameters change, and the docking
+/// tolerances for the prototype; the geometry, latch and rollers are kept.
+pub fn preset(params: &mut FloorParams, which: PhysicsPreset) {
+    match which {
+        PhysicsPreset::Prototype => {
+            params.contact = ContactParams::default();
+            params.docking = DockingParams::default();
+        }
+        PhysicsPreset::PaperComparison => params.contact = ContactParams::paper_comparison(),
+        PhysicsPreset::Ideal => params.contact = ContactParams::ideal(),
+    }
+}
+
+/// Shows the panel; true when the model or any parameter changed.
+fn show(ui: &mut Ui, model: &mut Model, params: &mut FloorParams) -> bool {
+    let model_before = *model;
+    let before = *params;
+
+    model_switch(ui, model);
+    ui.add_space(6.0);
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Presets:");
+        for which in PhysicsPreset::ALL {
+            if ui
+                .button(which.label())
+                .on_hover_text(which.hover())
+                .clicked()
+            {
+                preset(params, which);
+            }
+        }
+    });
+    if *model == Model::Kinematic {
+        ui.label(
+            "The kinematic model ignores these parameters; they act in the contact \
+             model and in the comparison with the paper.",
+        );
+    }
+    ui.add_space(6.0);
+    contact(ui, params);
+    ui.add_space(6.0);
+    docking(ui, params);
+
+    let model_changed = *model != model_before;
+    // The sliders keep to admissible ranges, but a typed value or a future slider must
+    // not leave the floor with parameters `Floor::new` would refuse.
+    if !admissible(params) {
+        *params = before;
+        return model_changed;
+    }
+    model_changed || *params != before
+}
+
+fn model_switch(ui: &mut Ui, model: &mut Model) {
+    ui.horizontal(|ui| {
+        ui.label("Model:");
+        ui.selectable_value(model, Model::Kinematic, "Kinematic")
+            .on_hover_text(
+                "The paper's ideal model: the wheels never slip and a chain is rigid, \
+                 so the robot does exactly what the Jacobian says.",
+            );
+        ui.selectable_value(model, Model::Contact, "Contact")
+            .on_hover_text(
+                "Bodies with mass and inertia on rollers with friction, motors with a \
+                 torque-speed line, and backlash between the modules: the robot as built.",
+            );
+    });
+}
+
+fn contact(ui: &mut Ui, params: &mut FloorParams) {
+    ui.strong("Wheels, motors and couplings");
+    let c = &mut params.contact;
+    egui::Grid::new("physics_contact")
+        .num_columns(2)
+        .show(ui, |ui| {
+            knob(
+                ui,
+                "Roller friction (mu)",
+                Slider::new(&mut c.friction, 0.05..=20.0).logarithmic(true),
+                "Coulomb friction of a roller against the floor along its axle. Low \
+                 friction lets the wheels slip when they fight or when the motors pull hard.",
+            );
+            knob(
+                ui,
+                "Roller resistance",
+                Slider::new(&mut c.roller_resistance, 0.0..=0.5),
+                "How much a roller resists spinning, as a fraction of its load: it drags \
+                 the robot whenever the rollers turn, as in a strafe.",
+            );
+            knob(
+                ui,
+                "Caster resistance",
+                Slider::new(&mut c.caster_resistance, 0.0..=0.5),
+                "Rolling resistance of the spherical caster, a fraction of its load: it \
+                 brakes a lone module, whose caster touches the floor.",
+            );
+            knob(
+                ui,
+                "Backlash",
+                Slider::new(&mut c.backlash, 0.0..=10.0).suffix(" deg"),
+                "Free play of a coupling in rotation: docked modules can turn against \
+                 each other by this much before the coupling pushes back.",
+            );
+            knob(
+                ui,
+                "Coupling stiffness",
+                Slider::new(&mut c.joint_stiffness, 1.0..=2000.0)
+                    .logarithmic(true)
+                    .suffix(" N/mm"),
+                "Stiffness of a coupling at its pin: a soft coupling lets the modules \
+                 of a chain move apart a little under load.",
+            );
+            knob(
+                ui,
+                "Motor no-load speed",
+                Slider::new(&mut c.motor_no_load_rpm, 5.0..=1000.0)
+                    .logarithmic(true)
+                    .suffix(" rpm"),
+                "Fastest a free motor turns. A wheel asked for more falls behind, and \
+                 the robot turns or drifts where the paper's model goes straight.",
+            );
+            knob(
+                ui,
+                "Motor stall torque",
+                Slider::new(&mut c.motor_stall_torque, 0.1..=50.0)
+                    .logarithmic(true)
+                    .suffix(" kg cm"),
+                "Torque of a motor held still. Between stall and no-load speed the torque \
+                 falls on a straight line: a weak motor slows under load.",
+            );
+            knob(
+                ui,
+                "Roller ripple",
+                Slider::new(&mut c.roller_ripple, 0.0..=2.0).suffix(" mm"),
+                "How much the rolling radius dips between two rollers: the knock of each \
+                 roller meeting the floor.",
+            );
+            knob(
+                ui,
+                "Rollers per wheel",
+                Slider::new(&mut params.rollers.count, 4..=16),
+                "Number of rollers around each wheel: fewer rollers make a bumpier ride \
+                 and spin faster.",
+            );
+            knob(
+                ui,
+                "Caster lift s",
+                Slider::new(&mut params.latch.lift, 2.0..=30.0).suffix(" mm"),
+                "How far the latch arm lifts the caster off the floor when a coupling \
+                 locks (the paper's s).",
+            );
+        });
+}
+
+fn docking(ui: &mut Ui, params: &mut FloorParams) {
+    ui.strong("Docking");
+    let d = &mut params.docking;
+    egui::Grid::new("physics_docking")
+        .num_columns(2)
+        .show(ui, |ui| {
+            knob(
+                ui,
+                "Heading tolerance",
+                Slider::new(&mut d.heading, 0.5..=30.0).suffix(" deg"),
+                "Largest heading difference between two modules that still dock.",
+            );
+            knob(
+                ui,
+                "Lateral tolerance",
+                Slider::new(&mut d.lateral, 0.5..=30.0).suffix(" mm"),
+                "Largest sideways offset of the male connector from the female one that \
+                 the lead-in cone still catches.",
+            );
+            knob(
+                ui,
+                "Gap tolerance",
+                Slider::new(&mut d.gap, 1.0..=100.0).suffix(" mm"),
+                "Largest distance between the connectors at which docking may start.",
+            );
+            knob(
+                ui,
+                "Approach speed",
+                Slider::new(&mut d.approach_speed, 10.0..=1000.0)
+                    .logarithmic(true)
+                    .suffix(" mm/s"),
+                "Fastest closing speed the connectors take without bouncing off.",
+            );
+            knob(
+                ui,
+                "Servo speed",
+                Slider::new(&mut d.servo_speed, 5.0..=720.0)
+                    .logarithmic(true)
+                    .suffix(" deg/s"),
+                "How fast the latch servo turns its arm: a slow servo takes longer to \
+                 lock and to lift the caster.",
+            );
+        });
+}
+
+/// One labelled slider. Values outside the slider's range (from a preset or a file)
+/// are kept until the student moves it: clamping them would change the run unasked.
+fn knob(ui: &mut Ui, label: &str, slider: Slider<'_>, hover: &str) {
+    ui.label(label).on_hover_text(hover);
+    ui.add(slider.clamping(SliderClamping::Edits))
+        .on_hover_text(hover);
+    ui.end_row();
+}
+
+/// What `Floor::new` accepts, and a latch and rollers that still make a wheel.
+fn admissible(params: &FloorParams) -> bool {
+    params.contact.validate().is_ok()
+        && params.docking.validate().is_ok()
+        && params.rollers.count > 0
+        && params.latch.lift.is_finite()
+        && params.latch.lift > 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use egui_kittest::kittest::Queryable;
+
+    use super::*;
+
+    #[test]
+    fn every_preset_is_admissible_and_sets_its_parameters() {
+        let docking = DockingParams {
+            gap: 40.0,
+            ..DockingParams::default()
+        };
+        let mut params = FloorParams {
+            contact: ContactParams {
+                backlash: 7.0,
+                ..ContactParams::default()
+            },
+            docking,
+            ..FloorParams::default()
+        };
+        params.rollers.count = 6;
+
+        preset(&mut params, PhysicsPreset::Ideal);
+        assert!(admissible(&params));
+        assert_eq!(params.contact, ContactParams::ideal());
+        assert_eq!(params.docking, docking, "docking kept");
+
+        preset(&mut params, PhysicsPreset::PaperComparison);
+        assert!(admissible(&params));
+        assert_eq!(params.contact, ContactParams::paper_comparison());
+        assert_eq!(params.docking, docking, "docking kept");
+
+        preset(&mut params, PhysicsPreset::Prototype);
+        assert!(admissible(&params));
+        assert_eq!(params.contact, ContactParams::default());
+        assert_eq!(params.docking, DockingParams::default());
+        assert_eq!(params.rollers.count, 6, "rollers kept");
+    }
+
+    #[test]
+    fn an_inadmissible_value_is_noticed() {
+        let mut params = FloorParams::default();
+        assert!(admissible(&params));
+        params.contact.friction = 0.0;
+        assert!(!admissible(&params));
+        params.contact.friction = 0.8;
+        params.docking.heading = f64::NAN;
+        assert!(!admissible(&params));
+    }
+
+    type State = (Model, FloorParams, bool);
+
+    #[test]
+    fn the_buttons_apply_presets_and_report_the_change() {
+        let state: State = (Model::Kinematic, FloorParams::default(), false);
+        let mut harness = egui_kittest::Harness::new_ui_state(
+            |ui, state: &mut State| {
+                state.2 |= show(ui, &mut state.0, &mut state.1);
+            },
+            state,
+        );
+        harness.run();
+        assert!(!harness.state().2, "showing the panel changes nothing");
+        assert_eq!(harness.state().1, FloorParams::default());
+
+        harness.get_by_label("Ideal").click();
+        harness.run();
+        assert!(harness.state().2);
+        // The ideal motors lie outside no slider's range, and nothing clamps them either.
+        assert_eq!(harness.state().1.contact, ContactParams::ideal());
+
+        harness.state_mut().2 = false;
+        harness.get_by_label("Contact").click();
+        harness.run();
+        assert_eq!(harness.state().0, Model::Contact);
+        assert!(harness.state().2);
+    }
+}

@@ -1,0 +1,236 @@
+//! The "Robot" section: the robots on the floor, the selected one's chain front
+//! to rear, a palette of modules to drag onto its connectors, and docking.
+
+use egui::{Button, Color32, Frame, RichText, Stroke, Ui};
+use omnimod_sim::{MAX_MODULES, ModuleType};
+
+use super::view::View;
+use crate::command::Command;
+use crate::state::AppState;
+use crate::state::chain_model::{ChainEdit, End};
+use crate::state::world::{MAX_ROBOTS, World, WorldEdit};
+use crate::widgets::palette;
+
+/// The floor's robots, the palette and the selected robot's chain.
+#[derive(Debug, Default)]
+pub struct RobotPanel {
+    /// The selected robot's module the per-module buttons act on.
+    module: usize,
+}
+
+impl View for RobotPanel {
+    fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
+        let world = state.world();
+        let mut edit = None;
+        robots(ui, world, &mut edit);
+        ui.add_space(4.0);
+        palette_row(ui, world, &mut edit);
+        ui.add_space(4.0);
+        chain(ui, world, &mut self.module, &mut edit);
+        docking(ui, world, self.module, &mut edit);
+        if let Some(edit) = edit {
+            // A module added in front moves the selected one back a place.
+            if let WorldEdit::Chain(ChainEdit::Add(End::Front, _)) = edit {
+                self.module += 1;
+            }
+            commands.push(Command::Edit(edit));
+        }
+    }
+}
+
+fn chip(ty: ModuleType) -> Button<'static> {
+    Button::new(
+        RichText::new(format!("Module {ty}"))
+            .strong()
+            .color(Color32::WHITE),
+    )
+    .fill(palette::module(ty))
+    .min_size(egui::vec2(76.0, 28.0))
+}
+
+fn robots(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
+    if world.bodies.len() > 1 {
+        ui.label("Robots on the floor (click one to drive it):");
+        ui.horizontal_wrapped(|ui| {
+            for (i, body) in world.bodies.iter().enumerate() {
+                let names: Vec<&str> = body.robot.modules().iter().map(|m| m.name()).collect();
+                let text = format!("{}: {}", i + 1, names.join(" "));
+                if ui.selectable_label(world.selected == i, text).clicked() {
+                    *edit = Some(WorldEdit::Select(i));
+                }
+            }
+        });
+        if ui.button("Take the selected robot off the floor").clicked() {
+            *edit = Some(WorldEdit::RemoveRobot(world.selected));
+        }
+    }
+}
+
+fn palette_row(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
+    ui.label("Palette: drag a module onto a connector of the chain below.");
+    ui.horizontal(|ui| {
+        for ty in [ModuleType::I, ModuleType::II] {
+            let id = egui::Id::unique(("palette", ty.name()));
+            ui.dnd_drag_source(id, ty, |ui| ui.add(chip(ty)));
+        }
+    });
+    let room = world.bodies.len() < MAX_ROBOTS;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Or put one on the floor alone:");
+        for ty in [ModuleType::I, ModuleType::II] {
+            let add = ui
+                .add_enabled(room, Button::new(format!("Lone {ty}")))
+                .on_disabled_hover_text(format!("The floor holds at most {MAX_ROBOTS} robots"));
+            if add.clicked() {
+                *edit = Some(WorldEdit::AddRobot(ty));
+            }
+        }
+    });
+}
+
+fn chain(ui: &mut Ui, world: &World, module: &mut usize, edit: &mut Option<WorldEdit>) {
+    let modules = world.selected().robot.modules();
+    let n = modules.len();
+    *module = (*module).min(n.saturating_sub(1));
+    ui.label(format!(
+        "Robot {}: {n} module{} and {} Mecanum wheels, front (M1) to rear:",
+        world.selected + 1,
+        if n == 1 { "" } else { "s" },
+        2 * n
+    ));
+    let room = n < MAX_MODULES;
+    ui.horizontal_wrapped(|ui| {
+        drop_zone(ui, "drop at front", room, End::Front, edit);
+        for (k, ty) in modules.iter().enumerate() {
+            // The type's colour fills the button (as in the scene); the selection is the outline.
+            let outline = if *module == k {
+                Stroke::new(2.5, ui.visuals().strong_text_color())
+            } else {
+                Stroke::NONE
+            };
+            let text = RichText::new(ty.name()).strong().color(Color32::WHITE);
+            let button = ui
+                .add(
+                    Button::new(text)
+                        .fill(palette::module(*ty))
+                        .stroke(outline)
+                        .min_size(egui::vec2(32.0, 28.0)),
+                )
+                .on_hover_text(format!("M{}: module {ty}", k + 1));
+            if button.clicked() {
+                *module = k;
+            }
+        }
+        drop_zone(ui, "drop at rear", room, End::Rear, edit);
+    });
+
+    let ty = modules.get(*module).copied().unwrap_or(ModuleType::I);
+    ui.horizontal_wrapped(|ui| {
+        ui.label(format!("M{} (type {ty}):", *module + 1));
+        if ui
+            .button(format!("Make it {}", ty.mirrored()))
+            .on_hover_text("Mirror its rollers: I <-> II")
+            .clicked()
+        {
+            *edit = Some(WorldEdit::Chain(ChainEdit::Swap(*module)));
+        }
+        if ui
+            .add_enabled(*module > 0, Button::new("Move forward"))
+            .clicked()
+        {
+            *edit = Some(WorldEdit::Chain(ChainEdit::MoveForward(*module)));
+            *module -= 1;
+        }
+        if ui
+            .add_enabled(*module + 1 < n, Button::new("Move back"))
+            .clicked()
+        {
+            *edit = Some(WorldEdit::Chain(ChainEdit::MoveForward(*module + 1)));
+            *module += 1;
+        }
+        let remove = ui
+            .add_enabled(n > 1, Button::new("Remove"))
+            .on_disabled_hover_text("A chain keeps at least one module");
+        if remove.clicked() {
+            *edit = Some(WorldEdit::Chain(ChainEdit::Remove(*module)));
+        }
+    });
+    egui::Grid::new("chain_add").num_columns(2).show(ui, |ui| {
+        for end in [End::Front, End::Rear] {
+            for ty in [ModuleType::I, ModuleType::II] {
+                let at = if end == End::Front { "front" } else { "rear" };
+                let add = ui
+                    .add_enabled(room, Button::new(format!("Add {ty} at {at}")))
+                    .on_disabled_hover_text(format!("A chain has at most {MAX_MODULES} modules"));
+                if add.clicked() {
+                    *edit = Some(WorldEdit::Chain(ChainEdit::Add(end, ty)));
+                }
+            }
+            ui.end_row();
+        }
+    });
+}
+
+/// A connector a palette module can be dropped on.
+fn drop_zone(ui: &mut Ui, label: &str, room: bool, end: End, edit: &mut Option<WorldEdit>) {
+    let frame = Frame::default()
+        .inner_margin(6.0)
+        .stroke(Stroke::new(1.0, ui.visuals().weak_text_color()))
+        .corner_radius(4.0);
+    let (_, dropped) = ui.dnd_drop_zone::<ModuleType, ()>(frame, |ui| {
+        ui.weak(label);
+    });
+    if let Some(ty) = dropped
+        && room
+    {
+        *edit = Some(WorldEdit::Chain(ChainEdit::Add(end, *ty)));
+    }
+}
+
+fn docking(ui: &mut Ui, world: &World, module: usize, edit: &mut Option<WorldEdit>) {
+    let me = world.selected;
+    if module > 0 {
+        let undock = ui
+            .button(format!(
+                "Undock: split between M{module} and M{}",
+                module + 1
+            ))
+            .on_hover_text("The latch arms turn back: casters down, the rear part backs away");
+        if undock.clicked() {
+            *edit = Some(WorldEdit::Undock {
+                robot: me,
+                at: module,
+            });
+        }
+    }
+    if world.bodies.len() < 2 {
+        return;
+    }
+    let d = world.params().docking;
+    ui.label(format!(
+        "Docking: the rear module must come from behind, in capture (heading within {}°, \
+         sideways within {} mm, connectors within {} mm, closing under {} mm/s). \
+         Auto-dock drives it there.",
+        d.heading, d.lateral, d.gap, d.approach_speed
+    ));
+    if let Some(phase) = world.auto_dock_phase(me) {
+        ui.weak(format!("Auto-dock: {phase:?}"));
+    }
+    for (i, _) in world.bodies.iter().enumerate().filter(|(i, _)| *i != me) {
+        ui.horizontal_wrapped(|ui| {
+            if ui.button(format!("behind robot {}", i + 1)).clicked() {
+                *edit = Some(WorldEdit::Dock { front: i, rear: me });
+            }
+            if ui.button(format!("in front of robot {}", i + 1)).clicked() {
+                *edit = Some(WorldEdit::Dock { front: me, rear: i });
+            }
+            if ui
+                .button(format!("Auto-dock behind robot {}", i + 1))
+                .on_hover_text("Drive this robot into the rear connector of that one, then dock")
+                .clicked()
+            {
+                *edit = Some(WorldEdit::AutoDock { front: i, rear: me });
+            }
+        });
+    }
+}

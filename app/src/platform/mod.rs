@@ -1,0 +1,10 @@
+//! The entry points and what differs between the desktop and the browser: the web
+//! start, the desktop command line, screenshots, and the contact model's speed test.
+
+pub mod bench;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod screenshot;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

@@ -1,0 +1,408 @@
+//! What the Exercises tab holds: the built-in and the teacher's exercises, which one
+//! is picked, the student's answer and events, the last verdict, and the progress.
+
+use omnimod_sim::exercise::{Goal, check};
+use omnimod_sim::{Exercise, Segment, Verdict};
+
+use super::events::EventRow;
+use super::progress::Progress;
+use super::{answer, attempt};
+
+/// The most exercises a teacher's set holds.
+pub const MAX_SET: usize = 50;
+
+/// A group of exercises the student picks from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Level {
+    Builtin(u32),
+    /// The exercises a teacher's link or file opened.
+    Teacher,
+}
+
+impl Level {
+    pub fn name(self) -> String {
+        match self {
+            Self::Builtin(n) => format!("Level {n}"),
+            Self::Teacher => "Teacher's set".to_owned(),
+        }
+    }
+}
+
+/// One exercise of the built-in list or of the teacher's set, by position.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Pick {
+    pub teacher: bool,
+    pub index: usize,
+}
+
+/// What the last press of "Check" said.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Feedback {
+    Checked {
+        verdict: Verdict,
+        /// The answer had been shown: a pass earns no stars.
+        answer_shown: bool,
+    },
+    /// The typed answer could not be read; it was not an attempt.
+    Unreadable(String),
+}
+
+#[derive(Debug)]
+pub struct Exercises {
+    builtins: Vec<Exercise>,
+    teacher: Vec<Exercise>,
+    pub level: Level,
+    selected: Option<Pick>,
+    /// The exercise whose start is on the floor.
+    active: Option<Pick>,
+    pub answer: String,
+    pub events: Vec<EventRow>,
+    /// How many of the picked exercise's hints are showing.
+    pub hints: usize,
+    feedback: Option<Feedback>,
+    pub progress: Progress,
+}
+
+impl Default for Exercises {
+    fn default() -> Self {
+        Self::new(Progress::default())
+    }
+}
+
+impl Exercises {
+    pub fn new(progress: Progress) -> Self {
+        Self {
+            builtins: omnimod_sim::exercise::builtins(),
+            teacher: Vec::new(),
+            level: Level::Builtin(1),
+            selected: None,
+            active: None,
+            answer: String::new(),
+            events: Vec::new(),
+            hints: 0,
+            feedback: None,
+            progress,
+        }
+    }
+
+    pub fn builtins(&self) -> &[Exercise] {
+        &self.builtins
+    }
+
+    pub fn teacher(&self) -> &[Exercise] {
+        &self.teacher
+    }
+
+    /// The levels to choose from: the built-ins', then the teacher's set if there is one.
+    pub fn levels(&self) -> Vec<Level> {
+        let mut levels: Vec<u32> = self.builtins.iter().map(|e| e.level).collect();
+        levels.sort_unstable();
+        levels.dedup();
+        let mut out: Vec<Level> = levels.into_iter().map(Level::Builtin).collect();
+        if !self.teacher.is_empty() {
+            out.push(Level::Teacher);
+        }
+        out
+    }
+
+    /// The exercises of `level`, in teaching order.
+    pub fn list(&self, level: Level) -> Vec<(Pick, &Exercise)> {
+        match level {
+            Level::Teacher => self
+                .teacher
+                .iter()
+                .enumerate()
+                .map(|(index, e)| {
+                    (
+                        Pick {
+                            teacher: true,
+                            index,
+                        },
+                        e,
+                    )
+                })
+                .collect(),
+            Level::Builtin(n) => self
+                .builtins
+                .iter()
+                .enumerate()
+                .filter(|(_, e)| e.level == n)
+                .map(|(index, e)| {
+                    (
+                        Pick {
+                            teacher: false,
+                            index,
+                        },
+                        e,
+                    )
+                })
+                .collect(),
+        }
+    }
+
+    pub fn get(&self, pick: Pick) -> Option<&Exercise> {
+        if pick.teacher {
+            self.teacher.get(pick.index)
+        } else {
+            self.builtins.get(pick.index)
+        }
+    }
+
+    pub fn selected_pick(&self) -> Option<Pick> {
+        self.selected
+    }
+
+    pub fn selected(&self) -> Option<&Exercise> {
+        self.get(self.selected?)
+    }
+
+    /// The picked exercise, if its start is on the floor.
+    pub fn active(&self) -> Option<&Exercise> {
+        self.active.filter(|a| Some(*a) == self.selected)?;
+        self.selected()
+    }
+
+    pub fn is_active(&self) -> bool {
+        self.active().is_some()
+    }
+
+    pub fn feedback(&self) -> Option<&Feedback> {
+        self.feedback.as_ref()
+    }
+
+    /// Picks an exercise: a fresh answer, no events, no hints, no verdict.
+    pub fn select(&mut self, pick: Pick) {
+        if self.get(pick).is_none() || self.selected == Some(pick) {
+            return;
+        }
+        self.selected = Some(pick);
+        self.answer.clear();
+        self.events.clear();
+        self.hints = 0;
+        self.feedback = None;
+    }
+
+    /// The picked exercise's start is now on the floor.
+    pub fn started(&mut self) {
+        self.active = self.selected;
+    }
+
+    pub fn clear_feedback(&mut self) {
+        self.feedback = None;
+    }
+
+    /// Something else replaced the floor (a scenario, a preset): no exercise is on it.
+    pub fn left(&mut self) {
+        self.active = None;
+    }
+
+    /// Adds exercises to the teacher's set (one with the same id is replaced) and
+    /// picks the first; says how many the set could not take.
+    pub fn add_teacher(&mut self, exercises: Vec<Exercise>) -> Option<String> {
+        let mut first = None;
+        let mut refused = 0;
+        for e in exercises {
+            let index = if let Some(i) = self.teacher.iter().position(|t| t.id == e.id) {
+                self.teacher[i] = e;
+                i
+            } else if self.teacher.len() < MAX_SET {
+                self.teacher.push(e);
+                self.teacher.len() - 1
+            } else {
+                refused += 1;
+                continue;
+            };
+            first.get_or_insert(index);
+        }
+        if let Some(index) = first {
+            let pick = Pick {
+                teacher: true,
+                index,
+            };
+            if self.active == Some(pick) {
+                self.active = None;
+            }
+            // A replaced exercise is picked afresh.
+            self.selected = None;
+            self.level = Level::Teacher;
+            self.select(pick);
+        }
+        (refused > 0).then(|| {
+            format!("the teacher's set holds {MAX_SET} exercises; {refused} were left out")
+        })
+    }
+
+    /// Checks the picked exercise against `routine` (a driving goal) or the typed
+    /// answer (a question), and counts the attempt. Returns the verdict, if it was one.
+    pub fn check(&mut self, routine: &[Segment]) -> Option<&Verdict> {
+        let exercise = self.selected()?.clone();
+        let attempt = match &exercise.goal {
+            Goal::Reach(_) => attempt::attempt(routine, &self.events, None),
+            Goal::Question(_) => match answer::parse(&self.answer) {
+                Ok(a) => attempt::attempt(&[], &[], Some(a)),
+                Err(why) => {
+                    self.feedback = Some(Feedback::Unreadable(why));
+                    return None;
+                }
+            },
+        };
+        let verdict = check(&exercise, &attempt);
+        let id = exercise.id.clone();
+        let shown = self.progress.record(&id).answer_shown;
+        self.progress.checked(&id, &verdict);
+        self.feedback = Some(Feedback::Checked {
+            verdict,
+            answer_shown: shown,
+        });
+        match &self.feedback {
+            Some(Feedback::Checked { verdict, .. }) => Some(verdict),
+            _ => None,
+        }
+    }
+
+    /// "Show answer": the reference answer goes in the answer field, or its routine is
+    /// returned for the table and its events go in the editor. The exercise earns no stars after.
+    pub fn show_answer(&mut self) -> Result<Option<Vec<Segment>>, String> {
+        let Some(exercise) = self.selected().cloned() else {
+            return Ok(None);
+        };
+        let id = exercise.id.clone();
+        let routine = match &exercise.goal {
+            Goal::Question(_) => {
+                let text = exercise.solution.answer.as_ref().map(answer::format);
+                self.answer = text.unwrap_or_default();
+                None
+            }
+            Goal::Reach(_) => {
+                let (routine, events) = attempt::solution(&exercise)
+                    .map_err(|e| format!("the exercise's solution cannot be used: {e}"))?;
+                self.events = events;
+                Some(routine)
+            }
+        };
+        self.progress.answer_shown(&id);
+        self.feedback = None;
+        Ok(routine)
+    }
+
+    /// A hint more, up to the exercise's count.
+    pub fn reveal_hint(&mut self) {
+        let n = self.selected().map_or(0, |e| e.hints.len());
+        self.hints = (self.hints + 1).min(n);
+    }
+
+    /// Best stars and the most there are, over `list`.
+    pub fn stars_of(&self, list: &[(Pick, &Exercise)]) -> (u32, u32) {
+        let got = self.progress.stars(list.iter().map(|(_, e)| e.id.as_str()));
+        (got, 3 * list.len() as u32)
+    }
+
+    /// Every built-in: (stars, most stars, solved, how many).
+    pub fn builtin_totals(&self) -> (u32, u32, usize, usize) {
+        let ids = || self.builtins.iter().map(|e| e.id.as_str());
+        (
+            self.progress.stars(ids()),
+            3 * self.builtins.len() as u32,
+            self.progress.solved(ids()),
+            self.builtins.len(),
+        )
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// The built-ins of these ids, in this order.
+    fn named(ids: &[&str]) -> Vec<Exercise> {
+        let all = omnimod_sim::exercise::builtins();
+        ids.iter()
+            .filter_map(|id| all.iter().find(|e| e.id == *id).cloned())
+            .collect()
+    }
+
+    fn pick_of(x: &Exercises, id: &str) -> Pick {
+        x.builtins
+            .iter()
+            .position(|e| e.id == id)
+            .map(|index| Pick {
+                teacher: false,
+                index,
+            })
+            .unwrap()
+    }
+
+    #[test]
+    fn three_levels_of_built_ins_then_the_teachers_set() {
+        let mut x = Exercises::default();
+        assert_eq!(
+            x.levels(),
+            [Level::Builtin(1), Level::Builtin(2), Level::Builtin(3)]
+        );
+        let total: usize = x.levels().iter().map(|l| x.list(*l).len()).sum();
+        assert_eq!(total, x.builtins().len());
+        assert_eq!(x.builtin_totals(), (0, 3 * total as u32, 0, total));
+        x.add_teacher(named(&["order-matters", "lone-drive"]));
+        assert_eq!(x.levels().last(), Some(&Level::Teacher));
+        assert_eq!(x.level, Level::Teacher);
+        assert_eq!(x.selected().map(|e| e.id.as_str()), Some("order-matters"));
+        // The same id again replaces, rather than adds.
+        x.add_teacher(named(&["lone-drive"]));
+        assert_eq!(x.teacher().len(), 2);
+    }
+
+    #[test]
+    fn a_question_is_checked_from_the_typed_answer() {
+        let mut x = Exercises::default();
+        x.select(pick_of(&x, "lone-rank"));
+        x.answer = "3".to_owned();
+        let v = x.check(&[]).unwrap();
+        assert!(!v.passed && !v.reasons.is_empty());
+        x.answer = "two".to_owned();
+        assert!(x.check(&[]).is_none());
+        assert!(matches!(x.feedback(), Some(Feedback::Unreadable(_))));
+        x.answer = "2".to_owned();
+        assert!(x.check(&[]).is_some_and(|v| v.passed && v.stars == 3));
+        let r = x.progress.record("lone-rank");
+        assert_eq!(
+            (r.attempts, r.stars, r.solved),
+            (2, 3, true),
+            "an unreadable answer is no attempt"
+        );
+    }
+
+    #[test]
+    fn a_shown_answer_passes_without_stars() {
+        let mut x = Exercises::default();
+        x.select(pick_of(&x, "couple-and-strafe"));
+        let routine = x.show_answer().unwrap().unwrap();
+        assert_eq!(x.events.len(), 1);
+        let v = x.check(&routine).unwrap();
+        assert!(v.passed, "{v:?}");
+        assert!(matches!(
+            x.feedback(),
+            Some(Feedback::Checked {
+                answer_shown: true,
+                ..
+            })
+        ));
+        assert_eq!(x.progress.record("couple-and-strafe").stars, 0);
+        x.select(pick_of(&x, "order-matters"));
+        assert_eq!(x.show_answer(), Ok(None));
+        assert_eq!(x.answer, "II, I");
+    }
+
+    #[test]
+    fn hints_come_one_at_a_time_up_to_the_last() {
+        let mut x = Exercises::default();
+        x.select(pick_of(&x, "couple-and-strafe"));
+        let n = x.selected().unwrap().hints.len();
+        for _ in 0..n + 3 {
+            x.reveal_hint();
+        }
+        assert_eq!(x.hints, n);
+        x.select(pick_of(&x, "lone-drive"));
+        assert_eq!(x.hints, 0);
+    }
+}

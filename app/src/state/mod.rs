@@ -1,0 +1,391 @@
+//! What the app knows: the floor and its robots, the drive input, the routine and its
+//! recording, the scrubbed time, the exercises, the last comparison and the notice line.
+//!
+//! It knows no egui, no panel and no app shell (a workspace test checks it): panels
+//! read it and push [`crate::command::Command`]s, the shell applies them through the
+//! methods here, and [`AppState::frame`] steps the simulation.
+
+pub mod chain_model;
+pub mod comparison;
+pub mod drive;
+pub mod exercises;
+mod exercising;
+pub mod player;
+pub mod settings;
+mod snapshot;
+mod step;
+pub mod track;
+pub mod world;
+
+use omnimod_sim::scenario::FloorSetup;
+use omnimod_sim::{Motion, Pose, Preset, Scenario, Segment};
+use serde::{Deserialize, Serialize};
+
+use self::chain_model::ChainModel;
+use self::comparison::ComparisonView;
+use self::drive::DriveInput;
+use self::exercises::Exercises;
+use self::player::{Player, Recording};
+use self::settings::Settings;
+use self::world::{Body, World, WorldEdit};
+
+/// What moves the selected robot: the live drive input, or the routine.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Tab {
+    #[default]
+    Drive,
+    Routine,
+    /// Classroom exercises: the routine plays as in the Routine tab.
+    Exercises,
+}
+
+/// A line under the menu: what just happened, or what went wrong.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Notice {
+    pub text: String,
+    pub error: bool,
+}
+
+/// One of the playback buttons, in the Routine tab or an exercise's routine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Playback {
+    Play,
+    Pause,
+    Step,
+    /// Back to the routine's start: pose, clock and recording.
+    Reset,
+}
+
+/// What the student asks of the picked exercise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExerciseStep {
+    /// Put the picked exercise's start on the floor, with an empty routine.
+    Start,
+    /// Back to the start, keeping the routine to edit.
+    TryAgain,
+    ShowAnswer,
+    Check,
+}
+
+#[derive(Debug)]
+pub struct AppState {
+    world: World,
+    input: DriveInput,
+    tab: Tab,
+    player: Player,
+    recording: Recording,
+    /// The time the scene and plots show when the student scrubs back; `None` is now.
+    scrub: Option<f64>,
+    settings: Settings,
+    notice: Option<Notice>,
+    /// The last kinematic-versus-contact comparison of the routine, while its window is open.
+    comparison: Option<ComparisonView>,
+    exercises: Exercises,
+    /// What the selected robot's wheels were told in the last frame, for the scene's arrows.
+    motion: Option<Motion>,
+    /// The scenario last loaded, while it has docking events: a reset puts its whole
+    /// floor back, since the events may have docked or split its robots.
+    loaded: Option<Box<Scenario>>,
+}
+
+impl Default for AppState {
+    fn default() -> Self {
+        Self::new(
+            World::default(),
+            Preset::Paper2.routine(omnimod_sim::PAPER_SEGMENT_S),
+            DriveInput::default(),
+            Settings::default(),
+            Tab::Drive,
+        )
+    }
+}
+
+impl AppState {
+    pub fn new(
+        world: World,
+        routine: Vec<Segment>,
+        input: DriveInput,
+        settings: Settings,
+        tab: Tab,
+    ) -> Self {
+        Self {
+            world,
+            input,
+            tab,
+            player: Player {
+                routine,
+                ..Player::default()
+            },
+            recording: Recording::default(),
+            scrub: None,
+            settings,
+            notice: None,
+            comparison: None,
+            exercises: Exercises::default(),
+            motion: None,
+            loaded: None,
+        }
+    }
+
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// The robot bodies on the floor, the selected one among them.
+    pub fn bodies(&self) -> &[Body] {
+        &self.world.bodies
+    }
+
+    pub fn input(&self) -> &DriveInput {
+        &self.input
+    }
+
+    pub fn tab(&self) -> Tab {
+        self.tab
+    }
+
+    pub fn player(&self) -> &Player {
+        &self.player
+    }
+
+    pub fn recording(&self) -> &Recording {
+        &self.recording
+    }
+
+    /// How many samples the recording of the run holds (bounded).
+    pub fn recording_len(&self) -> usize {
+        self.recording.records().len()
+    }
+
+    pub fn scrub(&self) -> Option<f64> {
+        self.scrub
+    }
+
+    pub fn settings(&self) -> Settings {
+        self.settings
+    }
+
+    pub fn notice(&self) -> Option<&Notice> {
+        self.notice.as_ref()
+    }
+
+    pub fn comparison(&self) -> Option<&ComparisonView> {
+        self.comparison.as_ref()
+    }
+
+    pub fn exercises(&self) -> &Exercises {
+        &self.exercises
+    }
+
+    pub fn exercises_mut(&mut self) -> &mut Exercises {
+        &mut self.exercises
+    }
+
+    /// The selected robot's chain and its kinematic model.
+    pub fn robot(&self) -> &ChainModel {
+        &self.world.selected().robot
+    }
+
+    /// The motion the selected robot was last told, while something drives it.
+    pub fn motion(&self) -> Option<&Motion> {
+        self.motion.as_ref()
+    }
+
+    /// Whether anything moves, so the shell keeps repainting.
+    pub fn moving(&self) -> bool {
+        self.motion
+            .as_ref()
+            .is_some_and(|m| m.twist != omnimod_sim::Twist::ZERO)
+            || self.player.playing
+            || self.world.busy()
+    }
+
+    pub fn tell(&mut self, text: impl Into<String>, error: bool) {
+        self.notice = Some(Notice {
+            text: text.into(),
+            error,
+        });
+    }
+
+    pub fn dismiss_notice(&mut self) {
+        self.notice = None;
+    }
+
+    pub fn set_tab(&mut self, tab: Tab) {
+        self.tab = tab;
+    }
+
+    pub fn set_settings(&mut self, settings: Settings) {
+        self.settings = settings;
+    }
+
+    pub fn set_input(&mut self, input: DriveInput) {
+        self.input = input;
+    }
+
+    pub fn keys(&mut self, held: drive::KeysHeld) {
+        self.input.keys(held);
+    }
+
+    pub fn set_routine(&mut self, routine: Vec<Segment>) {
+        self.player.routine = routine;
+    }
+
+    pub fn set_playback_speed(&mut self, speed: f64) {
+        if speed.is_finite() {
+            self.player.speed = speed.clamp(
+                *player::PLAYBACK_SPEEDS.start(),
+                *player::PLAYBACK_SPEEDS.end(),
+            );
+        }
+    }
+
+    /// Shows the recording at `t` (pausing the routine), or the live state for `None`.
+    pub fn scrub_to(&mut self, t: Option<f64>) {
+        self.scrub = t.filter(|t| t.is_finite());
+        if self.scrub.is_some() {
+            self.player.playing = false;
+        }
+    }
+
+    /// Applies a floor edit; one that cannot be done leaves everything unchanged and says why.
+    pub fn edit(&mut self, edit: WorldEdit) {
+        match self.world.apply(edit) {
+            Ok(()) => {
+                // The floor is the student's now, not the loaded scenario's.
+                self.loaded = None;
+                self.recording.clear();
+                self.scrub = None;
+            }
+            Err(why) => self.tell(why, true),
+        }
+    }
+
+    /// Puts the selected robot back at the origin.
+    pub fn reset_pose(&mut self) {
+        self.world.place_selected(Pose::ORIGIN);
+        self.loaded = None;
+        self.recording.clear();
+    }
+
+    /// The model switch and the parameters; refused parameters change nothing and say why.
+    pub fn set_physics(&mut self, model: omnimod_sim::Model, params: omnimod_sim::FloorParams) {
+        self.world.set_model(model);
+        self.loaded = None;
+        if let Err(e) = self.world.set_params(params) {
+            self.tell(format!("those parameters were refused: {e}"), true);
+        }
+        self.recording.clear();
+    }
+
+    /// The scenario a link or file carries: the selected robot, where its routine starts,
+    /// the routine, and the other robots, so a shared link shows the whole floor.
+    pub fn scenario(&self) -> Scenario {
+        let body = self.world.selected();
+        let start = if self.player.time > 0.0 {
+            self.player.start
+        } else {
+            body.track.pose()
+        };
+        let mut config = omnimod_sim::RunConfig::default();
+        config.motor_limit.enforce = self.input.enforce_limit;
+        let params = self.world.params();
+        let robots = self
+            .world
+            .bodies
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| *i != self.world.selected)
+            .map(|(_, b)| (b.robot.chain().clone(), b.track.pose()))
+            .collect();
+        Scenario {
+            chain: body.robot.chain().clone(),
+            start_pose: start,
+            routine: self.player.routine.clone(),
+            config,
+            floor: FloorSetup {
+                robots,
+                events: self.player.events.clone(),
+                model: self.world.model(),
+                contact: params.contact,
+                docking: params.docking,
+                rollers: params.rollers,
+                latch: params.latch,
+            },
+        }
+    }
+
+    /// Replaces the floor with `scenario`'s robots at their start, ready to play its routine.
+    pub fn load(&mut self, mut scenario: Scenario) {
+        self.loaded = (!scenario.floor.events.is_empty()).then(|| Box::new(scenario.clone()));
+        let robot = ChainModel::from_chain(scenario.chain);
+        let mut bodies = vec![Body::new(robot, scenario.start_pose)];
+        for (chain, pose) in std::mem::take(&mut scenario.floor.robots) {
+            bodies.push(Body::new(ChainModel::from_chain(chain), pose));
+        }
+        bodies.truncate(world::MAX_ROBOTS);
+        let mut world = World::from_bodies(bodies, 0);
+        let params = omnimod_sim::FloorParams {
+            contact: scenario.floor.contact,
+            docking: scenario.floor.docking,
+            rollers: scenario.floor.rollers,
+            latch: scenario.floor.latch,
+            ..*world.params()
+        };
+        // A validated scenario's parameters are admissible; if not, the defaults stay.
+        let _ = world.set_params(params);
+        world.set_model(scenario.floor.model);
+        self.world = world;
+        self.exercises.left();
+        self.comparison = None;
+        self.input.enforce_limit = scenario.config.motor_limit.enforce;
+        self.player = Player {
+            routine: scenario.routine,
+            events: scenario.floor.events,
+            start: scenario.start_pose,
+            speed: self.player.speed,
+            ..Player::default()
+        };
+        self.tab = if self.player.routine.is_empty() {
+            Tab::Drive
+        } else {
+            Tab::Routine
+        };
+        self.recording.clear();
+        self.scrub = None;
+        self.motion = None;
+    }
+
+    /// Loads one of the paper's routines and says so.
+    pub fn load_preset(&mut self, preset: Preset) {
+        self.load(Scenario::preset(preset, omnimod_sim::PAPER_SEGMENT_S));
+        self.tell(
+            format!("Loaded the paper's routine {}.", preset.name()),
+            false,
+        );
+    }
+
+    /// Starts the routine, as the Play button does.
+    pub fn play(&mut self) {
+        self.tab = Tab::Routine;
+        self.playback(Playback::Play);
+    }
+
+    /// Runs the routine in both models (the paper's section IV) and opens the result.
+    pub fn compare(&mut self) {
+        let scenario = self.scenario();
+        let preset = Preset::ALL.into_iter().find(|p| {
+            let s = Scenario::preset(*p, omnimod_sim::PAPER_SEGMENT_S);
+            s.chain.modules() == scenario.chain.modules() && s.routine == scenario.routine
+        });
+        match comparison::run(&scenario, preset) {
+            Ok(view) => self.comparison = Some(view),
+            Err(e) => self.tell(format!("cannot compare: {e}"), true),
+        }
+    }
+
+    /// Closing the comparison takes its paths out of the scene too.
+    pub fn close_comparison(&mut self) {
+        self.comparison = None;
+    }
+}

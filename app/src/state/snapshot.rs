@@ -1,0 +1,78 @@
+//! What the scene shows this frame, built from the state alone: the renderer reads it
+//! and never the state.
+
+use crate::scene::SceneSnapshot;
+use crate::scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, ZoneView};
+
+use super::AppState;
+
+impl AppState {
+    /// The scene at this moment: every robot (the selected one where the scrubber has
+    /// it), their trails, the comparison's paths and the capture zones.
+    pub fn snapshot(&self) -> SceneSnapshot {
+        let params = self.world.params();
+        let mut robots = Vec::new();
+        let mut trails = Vec::new();
+        for (i, body) in self.world.bodies.iter().enumerate() {
+            let chain = body.robot.chain();
+            let mine = i == self.world.selected;
+            let (twist, speeds) = self.world.live(i);
+            let over = match (mine, &self.motion) {
+                (true, Some(m)) => &m.saturation.over_limit[..],
+                _ => &[][..],
+            };
+            let scrubbed = mine
+                .then(|| self.scrub.and_then(|t| self.recording.at(t)))
+                .flatten();
+            let (pose, twist, speeds) = match scrubbed {
+                Some(r) => (r.pose, r.twist, &r.wheel_speeds[..]),
+                None => (body.track.pose(), twist, &speeds[..]),
+            };
+            let latch_angles = self.world.latch_angles(i);
+            robots.push(RobotView::new(
+                &RobotState {
+                    chain,
+                    pose,
+                    twist,
+                    wheel_speeds: speeds,
+                    over_limit: over,
+                    phases: body.track.phases(),
+                    latch_angles: &latch_angles,
+                },
+                &params.rollers,
+            ));
+            trails.extend(body.track.trail_views(chain));
+        }
+        if let Some(c) = &self.comparison {
+            let [kinematic, contact] = c.paths();
+            trails.push(TrailView {
+                kind: TrailKind::Kinematic,
+                points: kinematic,
+            });
+            trails.push(TrailView {
+                kind: TrailKind::Contact,
+                points: contact,
+            });
+        }
+        let zones = self
+            .world
+            .capture_zones()
+            .iter()
+            .map(|z| ZoneView {
+                socket: z.socket,
+                heading: z.heading,
+                lateral: params.docking.lateral,
+                gap: params.docking.gap,
+                inside: z.inside,
+            })
+            .collect();
+        SceneSnapshot {
+            robots,
+            trails,
+            rollers: params.rollers,
+            latch: params.latch,
+            time: self.world.selected().track.time(),
+            zones,
+        }
+    }
+}

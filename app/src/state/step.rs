@@ -1,0 +1,178 @@
+//! Moving the selected robot a frame at a time: the routine played piece by piece, or
+//! the live drive input; both recorded for the plots and the scrubber. This is the one
+//! place the app advances the simulation.
+
+use omnimod_sim::{Motion, Twist};
+
+use super::player::RunSample;
+use super::{AppState, Playback, Tab};
+
+impl AppState {
+    /// Advances the simulation by a frame of `dt` seconds: the drive input in the Drive
+    /// tab, the routine in the others; the mechanism and auto-docks run either way.
+    pub fn frame(&mut self, dt: f64) {
+        let motion = match self.tab {
+            Tab::Drive => {
+                self.player.playing = false;
+                let motion = self.drive_motion();
+                match &motion {
+                    Some(m) => self.live_step(m, dt),
+                    None => self.idle_step(dt),
+                }
+                motion
+            }
+            Tab::Routine | Tab::Exercises => {
+                let pieces = self.player.advance(dt);
+                if pieces.is_empty() {
+                    self.idle_step(dt);
+                }
+                let played = self.play_pieces(&pieces);
+                played.or_else(|| self.routine_motion_now())
+            }
+        };
+        if motion.as_ref().is_some_and(|m| m.twist != Twist::ZERO) {
+            self.scrub = None;
+        }
+        self.motion = motion;
+    }
+
+    /// What the drive input asks of the selected robot (`None` only if the model refuses it).
+    pub fn drive_motion(&self) -> Option<Motion> {
+        let robot = self.robot();
+        let command = self.input.command(robot.wheels().len());
+        robot.command(&command, &self.input.limit()).ok()
+    }
+
+    /// The routine's motion at the current time, for the arrows while paused.
+    fn routine_motion_now(&self) -> Option<Motion> {
+        let (_, command) = self.player.command_at(self.player.time)?;
+        self.robot().command(command, &self.input.limit()).ok()
+    }
+
+    /// A playback button. In an exercise each run starts from the exercise's start, as
+    /// the checker's does, even after a dock merged the robots.
+    pub fn playback(&mut self, button: Playback) {
+        if self.tab == Tab::Exercises && self.exercises.is_active() {
+            let fresh = self.player.time <= 0.0 || self.player.finished();
+            match button {
+                Playback::Reset => {
+                    self.start_exercise(true);
+                    return;
+                }
+                Playback::Play | Playback::Step if fresh => {
+                    self.start_exercise(true);
+                }
+                Playback::Play | Playback::Step | Playback::Pause => {}
+            }
+        }
+        match button {
+            Playback::Play => {
+                if self.player.finished() {
+                    self.reset_routine();
+                }
+                if self.player.time <= 0.0 {
+                    self.player.start = self.world.selected().track.pose();
+                    self.recording.clear();
+                }
+                self.player.playing = true;
+                self.scrub = None;
+            }
+            Playback::Pause => self.player.playing = false,
+            Playback::Step => {
+                if self.player.time <= 0.0 {
+                    self.player.start = self.world.selected().track.pose();
+                }
+                let pieces = self.player.step();
+                self.play_pieces(&pieces);
+            }
+            Playback::Reset => self.reset_routine(),
+        }
+    }
+
+    fn reset_routine(&mut self) {
+        if let Some(loaded) = self.loaded.clone() {
+            // The events may have docked or split robots: the whole floor goes back.
+            let routine = std::mem::take(&mut self.player.routine);
+            let speed = self.player.speed;
+            let tab = self.tab;
+            self.load(*loaded);
+            self.player.routine = routine;
+            self.player.speed = speed;
+            self.tab = tab;
+            return;
+        }
+        self.player.playing = false;
+        self.player.time = 0.0;
+        let start = self.player.start;
+        self.world.place_selected(start);
+        self.recording.clear();
+        self.scrub = None;
+    }
+
+    /// Runs routine pieces (start time, length) on the selected robot; returns the last motion.
+    fn play_pieces(&mut self, pieces: &[(f64, f64)]) -> Option<Motion> {
+        let limit = self.input.limit();
+        self.world.set_enforce_limit(limit.enforce);
+        let mut last = None;
+        for &(t0, dt) in pieces {
+            let Some((_, command)) = self.player.command_at(t0) else {
+                continue;
+            };
+            let command = command.clone();
+            let motion = match self.robot().command(&command, &limit) {
+                Ok(m) => m,
+                Err(e) => {
+                    self.player.playing = false;
+                    self.tell(format!("the routine stopped at {t0:.2} s: {e}"), true);
+                    return last;
+                }
+            };
+            // Docking events run with the routine, as a scenario run and the checker run them.
+            self.routine_events(t0, dt);
+            let said = self.world.step(Some(&command), dt);
+            self.tell_events(said);
+            self.record(t0 + dt);
+            last = Some(motion);
+        }
+        last
+    }
+
+    /// A frame of the live drive: the wheels get exactly what the drive panel shows.
+    fn live_step(&mut self, motion: &Motion, dt: f64) {
+        if dt <= 0.0 || !dt.is_finite() {
+            return;
+        }
+        let command = omnimod_sim::Command::Wheels(motion.wheel_speeds.clone());
+        let said = self.world.step(Some(&command), dt);
+        self.tell_events(said);
+        let t = self.world.selected().track.time();
+        self.record(t);
+    }
+
+    /// A frame with nothing commanded: the mechanism and auto-docks still run.
+    fn idle_step(&mut self, dt: f64) {
+        if self.world.busy() {
+            let said = self.world.step(None, dt);
+            self.tell_events(said);
+        }
+    }
+
+    fn record(&mut self, t: f64) {
+        let i = self.world.selected;
+        let (twist, wheel_speeds) = self.world.live(i);
+        let pose = self.world.selected().track.pose();
+        self.recording.push(RunSample {
+            t,
+            pose,
+            twist,
+            wheel_speeds,
+        });
+    }
+
+    /// The mechanism's news goes to the notice line; the last word wins.
+    fn tell_events(&mut self, said: Vec<(String, bool)>) {
+        if let Some((text, ok)) = said.into_iter().last() {
+            self.tell(text, !ok);
+        }
+    }
+}
