@@ -3,19 +3,19 @@
 //! mechanism; the bodies here mirror its robots, front module first, in its order,
 //! with the trails and chain editing the app adds.
 
-use omnimod_sim::floor::{AutoDockPhase, Capture, Stage};
+use omnimod_sim::floor::{AutoDockPhase, Stage};
 use omnimod_sim::glam::DVec2;
 use omnimod_sim::{Command, Floor, FloorParams, Model, ModuleType, Pose, Twist, WheelPhases};
 
-use super::chain_model::{ChainEdit, ChainModel};
-use super::track::{MAX_DT, Track};
+use crate::state::chain_model::{ChainEdit, ChainModel};
+use crate::state::track::{MAX_DT, Track};
+
+pub mod capture;
 
 /// At most this many robots on the floor (each a chain of up to 64 modules).
 pub const MAX_ROBOTS: usize = 16;
 /// A new robot is placed this far (mm) to the side of the last one.
 const SPACING: f64 = 400.0;
-/// A module this close behind another's socket (mm) shows the capture zone.
-const ZONE_RANGE: f64 = 400.0;
 
 #[derive(Debug)]
 pub struct Body {
@@ -56,17 +56,6 @@ pub enum WorldEdit {
         robot: usize,
         at: usize,
     },
-}
-
-/// The capture zone behind a robot's rear connector, while another robot approaches it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CaptureZone {
-    /// The female socket and the direction the male must come from (the front robot's heading).
-    pub socket: DVec2,
-    pub heading: f64,
-    /// Where the approaching connector stands, and whether a dock would be accepted now.
-    pub capture: Capture,
-    pub inside: bool,
 }
 
 #[derive(Debug)]
@@ -370,40 +359,6 @@ impl World {
     fn robot_of(&self, i: usize) -> Option<&omnimod_sim::floor::Robot> {
         self.floor.robot_of(*self.numbers.get(i)?.first()?)
     }
-
-    /// Capture zones behind each robot that another robot is approaching from behind.
-    pub fn capture_zones(&self) -> Vec<CaptureZone> {
-        let half = self.params.geometry.p / 2.0;
-        let mut zones = Vec::new();
-        for f in &self.numbers {
-            for r in &self.numbers {
-                if f == r {
-                    continue;
-                }
-                let (Some(&tail), Some(&head)) = (f.last(), r.first()) else {
-                    continue;
-                };
-                let Ok(capture) = self.floor.capture(tail, head) else {
-                    continue;
-                };
-                let near = capture.gap > -20.0
-                    && capture.gap < ZONE_RANGE
-                    && capture.lateral.abs() < ZONE_RANGE / 2.0
-                    && capture.heading.abs() < 60.0;
-                if !near {
-                    continue;
-                }
-                let front = self.floor.modules()[tail].pose;
-                zones.push(CaptureZone {
-                    socket: front.transform_point(DVec2::new(-half, 0.0)),
-                    heading: front.theta,
-                    capture,
-                    inside: omnimod_sim::floor::check(&capture, &self.params.docking).is_ok(),
-                });
-            }
-        }
-        zones
-    }
 }
 
 /// A floor that cannot fail to build: default parameters, nothing on it.
@@ -511,21 +466,6 @@ mod tests {
         assert_eq!(world.bodies[1].robot.modules(), [II]);
         assert!(!world.bodies[1].robot.mobility().holonomic());
         assert_eq!(world.latch_angles(1), [0.0]);
-    }
-
-    #[test]
-    fn a_module_approaching_from_behind_shows_the_capture_zone() {
-        let mut world = World::new(
-            ChainModel::new(vec![I]).unwrap_or_else(|_| ChainModel::paper()),
-            Pose::ORIGIN,
-        );
-        assert_eq!(world.apply(WorldEdit::AddRobot(II)), Ok(()));
-        assert!(world.capture_zones().is_empty(), "beside is not behind");
-        world.place_selected(Pose::new(-140.0, 2.0, 0.02));
-        let zones = world.capture_zones();
-        assert_eq!(zones.len(), 1);
-        assert!(zones[0].inside, "{:?}", zones[0].capture);
-        assert!((zones[0].socket - DVec2::new(-66.0, 0.0)).length() < 1e-9);
     }
 
     #[test]
