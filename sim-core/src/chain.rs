@@ -96,16 +96,19 @@ impl Chain {
         }
     }
 
+    /// Module types, front (index 0) to rear.
     #[must_use]
     pub fn modules(&self) -> &[ModuleType] {
         &self.modules
     }
 
+    /// The chain's lengths (mm).
     #[must_use]
     pub fn geometry(&self) -> Geometry {
         self.geometry
     }
 
+    /// Number of modules (at least 1).
     #[must_use]
     pub fn len(&self) -> usize {
         self.modules.len()

@@ -88,6 +88,7 @@ impl<'a> Runner<'a> {
         }
     }
 
+    /// The floor as it stands after the steps taken so far.
     #[must_use]
     pub fn floor(&self) -> &Floor {
         &self.floor
@@ -178,8 +179,11 @@ impl<'a> Runner<'a> {
 /// What a run of a scenario on the floor did.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FloorRun {
+    /// Where the robot of module 0 ended (mm, rad).
     pub end_pose: Pose,
+    /// The floor's events, oldest first.
     pub events: Vec<FloorEvent>,
+    /// Scenario events never applied because the routine ended first.
     pub unreached_events: usize,
 }
 
@@ -200,11 +204,17 @@ pub fn run_floor(
 /// Root-mean-square differences between two runs (mm, rad, mm/s, rad/s).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct Rmse {
+    /// Position x (mm).
     pub x: f64,
+    /// Position y (mm).
     pub y: f64,
+    /// Heading (rad).
     pub theta: f64,
+    /// Forward speed, robot frame (mm/s).
     pub vx: f64,
+    /// Sideways speed, robot frame (mm/s).
     pub vy: f64,
+    /// Turn rate (rad/s).
     pub omega: f64,
 }
 
@@ -226,9 +236,13 @@ impl Rmse {
 /// The kinematic and the contact model run side by side.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Comparison {
+    /// The RMSE of each quantity over the routine.
     pub rmse: Rmse,
+    /// The kinematic model's run.
     pub kinematic: FloorRun,
+    /// The contact model's run.
     pub contact: FloorRun,
+    /// Pairs of samples compared (t = 0 and every step).
     pub samples: usize,
 }
 

@@ -17,6 +17,7 @@ pub enum Integrator {
 }
 
 impl Integrator {
+    /// The integrator a name (`rk4`, `exact`) means.
     pub fn parse(s: &str) -> Option<Self> {
         match s {
             "rk4" => Some(Self::Rk4),

@@ -83,6 +83,7 @@ impl Jacobian {
         }
     }
 
+    /// The rows, one per wheel in the chain's order (1/mm, 1/mm, 1).
     #[must_use]
     pub fn rows(&self) -> &[DVec3] {
         &self.rows

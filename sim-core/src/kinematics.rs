@@ -22,18 +22,21 @@ pub struct Kinematics {
 pub struct WheelCommand {
     /// rad/s, in the Jacobian's wheel order, mirrored-motor convention.
     pub wheel_speeds: Vec<f64>,
+    /// What the motor limit did to the command.
     pub saturation: Saturation,
 }
 
 /// The twist the wheels produce, and the part of their speeds no rigid motion explains.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ForwardResult {
+    /// The least-squares twist (mm/s, mm/s, rad/s).
     pub twist: Twist,
     /// `phi - J xi` (rad/s): non-zero when the wheels fight and must slip.
     pub residual: Vec<f64>,
 }
 
 impl Kinematics {
+    /// The kinematics of `chain`, its Jacobian and mobility computed once.
     #[must_use]
     pub fn new(chain: Chain) -> Self {
         let jacobian = Jacobian::of(&chain);
@@ -56,16 +59,19 @@ impl Kinematics {
         }
     }
 
+    /// The chain these kinematics are of.
     #[must_use]
     pub fn chain(&self) -> &Chain {
         &self.chain
     }
 
+    /// The chain's inverse Jacobian J (wheel speeds = J twist).
     #[must_use]
     pub fn jacobian(&self) -> &Jacobian {
         &self.jacobian
     }
 
+    /// The chain's rank, singular values and null spaces.
     #[must_use]
     pub fn mobility(&self) -> Mobility {
         self.jacobian.mobility()

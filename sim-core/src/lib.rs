@@ -20,11 +20,14 @@
 //! # Ok::<(), omnimod_sim::ModelError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 mod chain;
 pub mod compare;
-pub mod contact;
 mod error;
 pub mod exercise;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod files;
 pub mod floor;
 mod integrate;
 mod jacobian;
@@ -34,25 +37,29 @@ pub mod limits;
 pub mod linalg;
 mod module;
 mod motor;
+pub mod rng;
 mod roller;
 mod routine;
 mod run;
 pub mod scenario;
+pub mod text;
 mod twist;
 
 pub use chain::{Chain, Geometry, MAX_MODULES};
 pub use compare::{Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor};
-pub use contact::ContactParams;
 pub use error::ModelError;
 pub use exercise::{Attempt, Exercise, Verdict};
-pub use floor::{DockRefusal, DockingParams, Floor, FloorParams, Model};
+pub use floor::{
+    ContactParams, DockRefusal, DockingParams, Floor, FloorEvent, FloorEventKind, FloorParams,
+    Model,
+};
 pub use integrate::Integrator;
 pub use jacobian::{Jacobian, Mobility, RANK_TOLERANCE};
 pub use kinematics::{ForwardResult, Kinematics, WheelCommand};
 pub use latch::Latch;
 pub use module::{ModuleType, Side, Wheel};
 pub use motor::{MotorLimit, Saturation};
-pub use roller::{Rollers, WheelContact, WheelPhases};
+pub use roller::{Rollers, WheelContact, WheelPhases, roller_rates};
 pub use routine::{Command, PAPER_SEGMENT_S, Preset, Segment};
 pub use run::{Motion, RunConfig, Sample, SegmentReport, step_count};
 pub use scenario::{Scenario, ScenarioError};

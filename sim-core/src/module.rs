@@ -61,7 +61,9 @@ impl std::fmt::Display for ModuleType {
 /// Which side of its module a wheel is on (paper: wheel 1 left, wheel 2 right).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Side {
+    /// The wheel at `y = +w`, at `beta = -90` deg.
     Left,
+    /// The wheel at `y = -w`, at `beta = +90` deg.
     Right,
 }
 
@@ -78,6 +80,7 @@ pub struct Wheel {
     pub radius: f64,
     /// Index of the module (0-based, front first) this wheel belongs to.
     pub module: usize,
+    /// Which side of its module the wheel is on.
     pub side: Side,
 }
 

@@ -9,6 +9,7 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+use crate::chain::Chain;
 use crate::module::{Side, Wheel};
 use crate::twist::Twist;
 
@@ -76,6 +77,24 @@ impl Wheel {
     }
 }
 
+/// The spin rate of each wheel's ground roller (rad/s, in the Jacobian's wheel order)
+/// when `chain` moves with `twist` and its wheels turn at `wheel_speeds` (rad/s).
+/// Wheels without a speed are left out.
+#[must_use]
+pub fn roller_rates(
+    chain: &Chain,
+    twist: Twist,
+    wheel_speeds: &[f64],
+    rollers: &Rollers,
+) -> Vec<f64> {
+    chain
+        .wheels()
+        .iter()
+        .zip(wheel_speeds)
+        .map(|(w, &s)| w.contact(twist, s, rollers).roller_rate)
+        .collect()
+}
+
 /// How far each wheel and its rollers have turned (rad, wrapped to one turn so
 /// the angles keep their precision however long the run).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -87,6 +106,7 @@ pub struct WheelPhases {
 }
 
 impl WheelPhases {
+    /// Phases of `wheels` wheels, all at 0.
     #[must_use]
     pub fn new(wheels: usize) -> Self {
         Self {
@@ -118,7 +138,6 @@ fn advance(phases: &mut [f64], rates: &[f64], dt: f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::Chain;
     use crate::kinematics::Kinematics;
     use crate::module::ModuleType;
     use crate::motor::MotorLimit;
@@ -168,6 +187,25 @@ mod tests {
             assert!((c.roller_rate.abs() - expected).abs() < 1e-9, "{c:?}");
             assert!(c.axle_slip.abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn roller_rates_are_each_wheels_contact() {
+        let Ok(chain) = Chain::with_types(&[ModuleType::I, ModuleType::II]) else {
+            panic!("chain");
+        };
+        let twist = Twist::new(0.0, 100.0, 0.0);
+        let speeds = [1.0, -2.0, 0.5, 3.0];
+        let rates = roller_rates(&chain, twist, &speeds, &Rollers::default());
+        assert_eq!(rates.len(), 4);
+        for ((w, s), r) in chain.wheels().iter().zip(speeds).zip(&rates) {
+            let want = w.contact(twist, s, &Rollers::default()).roller_rate;
+            assert!((r - want).abs() < 1e-12);
+        }
+        assert_eq!(
+            roller_rates(&chain, twist, &speeds[..1], &Rollers::default()).len(),
+            1
+        );
     }
 
     #[test]

@@ -18,7 +18,9 @@ pub enum Command {
 /// A command held for a duration (s).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Segment {
+    /// What the robot is told for the segment.
     pub command: Command,
+    /// How long the segment lasts (s).
     pub duration: f64,
 }
 
@@ -28,19 +30,25 @@ pub const PAPER_SEGMENT_S: f64 = 5.0;
 /// The four simulation scenarios of the paper's section IV.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Preset {
+    /// The paper's routine 1.
     #[serde(rename = "paper-1")]
     Paper1,
+    /// The paper's routine 2.
     #[serde(rename = "paper-2")]
     Paper2,
+    /// The paper's routine 3.
     #[serde(rename = "paper-3")]
     Paper3,
+    /// The paper's routine 4.
     #[serde(rename = "paper-4")]
     Paper4,
 }
 
 impl Preset {
+    /// The four presets, in order.
     pub const ALL: [Self; 4] = [Self::Paper1, Self::Paper2, Self::Paper3, Self::Paper4];
 
+    /// The preset's name (`paper-1` to `paper-4`).
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -51,6 +59,7 @@ impl Preset {
         }
     }
 
+    /// The preset a name (`paper-1` to `paper-4`) means.
     pub fn parse(s: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|p| p.name() == s)
     }

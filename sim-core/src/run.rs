@@ -12,7 +12,9 @@ use crate::twist::{Pose, Twist};
 pub struct RunConfig {
     /// Fixed step (s); a segment's last step is shortened to end exactly on time.
     pub dt: f64,
+    /// How poses advance over a step.
     pub integrator: Integrator,
+    /// The wheels' speed limit and whether it is enforced.
     pub motor_limit: MotorLimit,
 }
 
@@ -32,17 +34,22 @@ impl Default for RunConfig {
 /// The state after one step, for plots and CSV.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
+    /// Time since the start (s).
     pub t: f64,
+    /// Pose of R (mm, rad).
     pub pose: Pose,
     /// The body twist performed during the step that ended here (robot frame).
     pub twist: Twist,
+    /// Wheel speeds during the step that ended here (rad/s, the Jacobian's order).
     pub wheel_speeds: Vec<f64>,
 }
 
 /// What one segment did: where it ended, and the motion it held.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SegmentReport {
+    /// Where the segment ended (mm, rad).
     pub end_pose: Pose,
+    /// The motion the segment held.
     pub motion: Motion,
 }
 
@@ -51,9 +58,11 @@ pub struct SegmentReport {
 pub struct Motion {
     /// The twist the wheels produce (the commanded one, unless saturated or unrealisable).
     pub twist: Twist,
+    /// Wheel speeds after the motor limit (rad/s, the Jacobian's order).
     pub wheel_speeds: Vec<f64>,
     /// Wheel speeds no rigid motion produces (zero unless a wheel command makes the wheels fight).
     pub residual: Vec<f64>,
+    /// What the motor limit did to the command.
     pub saturation: Saturation,
 }
 

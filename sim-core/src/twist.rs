@@ -7,34 +7,43 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Twist {
+    /// Forward speed (mm/s).
     pub vx: f64,
+    /// Sideways speed, left positive (mm/s).
     pub vy: f64,
+    /// Turn rate, counter-clockwise positive (rad/s).
     pub omega: f64,
 }
 
 impl Twist {
+    /// Standing still.
     pub const ZERO: Self = Self::new(0.0, 0.0, 0.0);
 
+    /// A twist of `vx`, `vy` (mm/s) and `omega` (rad/s).
     #[must_use]
     pub const fn new(vx: f64, vy: f64, omega: f64) -> Self {
         Self { vx, vy, omega }
     }
 
+    /// The twist as (vx, vy, omega).
     #[must_use]
     pub fn to_vec(self) -> DVec3 {
         DVec3::new(self.vx, self.vy, self.omega)
     }
 
+    /// The twist of a vector (vx, vy, omega).
     #[must_use]
     pub fn from_vec(v: DVec3) -> Self {
         Self::new(v.x, v.y, v.z)
     }
 
+    /// The twist as [vx, vy, omega].
     #[must_use]
     pub fn to_array(self) -> [f64; 3] {
         [self.vx, self.vy, self.omega]
     }
 
+    /// Whether every component is finite.
     #[must_use]
     pub fn is_finite(self) -> bool {
         self.to_vec().is_finite()
@@ -55,24 +64,31 @@ impl Twist {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Pose {
+    /// Position x (mm).
     pub x: f64,
+    /// Position y (mm).
     pub y: f64,
+    /// Heading, counter-clockwise from the x axis (rad).
     pub theta: f64,
 }
 
 impl Pose {
+    /// At the origin, facing +x.
     pub const ORIGIN: Self = Self::new(0.0, 0.0, 0.0);
 
+    /// A pose at (`x`, `y`) mm facing `theta` rad.
     #[must_use]
     pub const fn new(x: f64, y: f64, theta: f64) -> Self {
         Self { x, y, theta }
     }
 
+    /// The pose as [x, y, theta].
     #[must_use]
     pub fn to_array(self) -> [f64; 3] {
         [self.x, self.y, self.theta]
     }
 
+    /// The position (mm).
     #[must_use]
     pub fn position(self) -> DVec2 {
         DVec2::new(self.x, self.y)
@@ -91,6 +107,7 @@ impl Pose {
         v.extend(xi.z)
     }
 
+    /// Whether every component is finite.
     #[must_use]
     pub fn is_finite(self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.theta.is_finite()

@@ -2,6 +2,7 @@
 //! that name the measure, the chain's new Jacobian, and auto-dock.
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::needless_range_loop)]
 
+use omnimod_sim::FloorEventKind as Kind;
 use omnimod_sim::floor::{Stage, measure};
 use omnimod_sim::{
     Command, DockRefusal, Floor, FloorParams, Latch, Model, ModuleType, Pose, Scenario, Twist,
@@ -224,7 +225,7 @@ fn undocking_unlatches_lowers_the_casters_and_separates_with_poses_continuous() 
         );
         let kinds: Vec<_> = f.events().iter().map(|e| e.kind).collect();
         assert!(
-            kinds.ends_with(&["undock", "unlocked", "separated"]),
+            kinds.ends_with(&[Kind::Undock, Kind::Unlocked, Kind::Separated]),
             "{kinds:?}"
         );
     }
@@ -262,7 +263,7 @@ fn auto_dock_drives_a_lone_module_from_aside_into_the_rear_connector() {
         assert!(
             f.events()
                 .iter()
-                .any(|e| e.kind == "auto_dock" && e.ok && e.message == "docked")
+                .any(|e| e.kind == Kind::AutoDock && e.ok && e.message == "docked")
         );
         assert!(t < 40.0, "{model:?}: took {t} s");
     }
@@ -273,7 +274,9 @@ fn auto_dock_reports_why_it_cannot() {
     let mut f = pair(Model::Kinematic, 5.0, 0.0, 0.0);
     assert_eq!(f.auto_dock(1, 1), Err(DockRefusal::SameRobot));
     let ev = f.events().last().expect("event");
-    assert!(!ev.ok && ev.kind == "auto_dock" && ev.message == "both modules are in the same robot");
+    assert!(
+        !ev.ok && ev.kind == Kind::AutoDock && ev.message == "both modules are in the same robot"
+    );
 }
 
 #[test]
@@ -295,12 +298,12 @@ fn a_scenario_file_docks_refuses_and_undocks_in_both_models() {
         assert_eq!(
             ev,
             [
-                ("dock", false),
-                ("dock", true),
-                ("locked", true),
-                ("undock", true),
-                ("unlocked", true),
-                ("separated", true)
+                (Kind::Dock, false),
+                (Kind::Dock, true),
+                (Kind::Locked, true),
+                (Kind::Undock, true),
+                (Kind::Unlocked, true),
+                (Kind::Separated, true)
             ],
             "{model:?}"
         );

@@ -15,6 +15,7 @@ use crate::twist::Pose;
 /// The checker's judgement of one attempt.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Verdict {
+    /// Whether the attempt meets the goal.
     pub passed: bool,
     /// 0 when failed; 3 for a solution as short as the reference, 2 up to twice as long, else 1.
     pub stars: u8,

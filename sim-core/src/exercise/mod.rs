@@ -25,30 +25,38 @@ use crate::twist::{Pose, Twist};
 pub const EXERCISE_VERSION: u32 = 1;
 /// Most hints, wrong attempts and characters of a text field an exercise may hold.
 pub const MAX_HINTS: usize = 20;
+/// Most characters of one text field of an exercise.
 pub const MAX_TEXT: usize = 4000;
 
 /// A validated exercise.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Exercise {
+    /// The file format's version (`EXERCISE_VERSION`).
     pub version: u32,
     /// Short and stable: used in links (`?exercises=id,id`) and in saved progress.
     pub id: String,
     /// Exercises are grouped in levels, 1 first.
     pub level: u32,
+    /// The title the list shows.
     pub title: String,
     /// The idea it teaches, one sentence.
     pub concept: String,
     /// The task as the student reads it.
     pub task: String,
+    /// The scene the student starts from.
     pub start: Start,
+    /// What the student may use.
     #[serde(default)]
     pub allowed: Allowed,
+    /// What counts as success.
     pub goal: Goal,
+    /// Hints, shown one at a time (at most `MAX_HINTS`).
     #[serde(default)]
     pub hints: Vec<String>,
     /// Shown after success: why it worked.
     pub explanation: String,
+    /// A reference attempt that passes (tested).
     pub solution: Attempt,
     /// Plausible wrong attempts: each must fail (tested), and they show teachers what the checker says.
     #[serde(default)]
@@ -59,7 +67,9 @@ pub struct Exercise {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Start {
+    /// The main chain's module types, front to rear.
     pub chain: Vec<ModuleType>,
+    /// Where R of the main chain starts (mm, rad).
     #[serde(default)]
     pub pose: Pose,
     /// Everything else a scenario file may set (other robots, model, motor limit, physics).
@@ -71,8 +81,11 @@ pub struct Start {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Allowed {
+    /// Whether routine segments may command a twist.
     pub twist: bool,
+    /// Whether routine segments may command wheel speeds.
     pub wheels: bool,
+    /// Whether the attempt may hold docking events.
     pub docking: bool,
     /// Most routine segments.
     pub max_segments: usize,
@@ -99,12 +112,15 @@ pub enum Goal {
     Question(Question),
 }
 
+/// A pose to drive to, with its tolerances.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Reach {
+    /// The target pose of R (mm, rad).
     pub pose: Pose,
     /// Tolerances on the end position (mm) and heading (deg).
     pub position: f64,
+    /// Tolerance on the end heading (deg).
     pub heading_deg: f64,
     /// The heading may never stray from the start's by more than this (deg).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -122,36 +138,59 @@ pub struct Reach {
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Question {
     /// The rank of this chain's Jacobian (a number).
-    Rank { chain: Vec<ModuleType> },
+    Rank {
+        /// The chain asked about, front to rear.
+        chain: Vec<ModuleType>,
+    },
     /// Where a lone module of this type turns freely: Q's x (mm, a number).
-    FreePoint { module: ModuleType },
+    FreePoint {
+        /// The lone module's type.
+        module: ModuleType,
+    },
     /// The wheel speeds (rad/s, in the Jacobian's order) that make `chain` perform `twist`.
     WheelSpeeds {
+        /// The chain asked about, front to rear.
         chain: Vec<ModuleType>,
+        /// The twist to perform (mm/s, mm/s, rad/s).
         twist: Twist,
+        /// Tolerance on each wheel speed (rad/s).
         tolerance: f64,
     },
     /// Wheel speeds, not all zero (at least 1 rad/s in all), that move `chain` not at all.
-    FightingWheels { chain: Vec<ModuleType> },
+    FightingWheels {
+        /// The chain asked about, front to rear.
+        chain: Vec<ModuleType>,
+    },
     /// An order of `modules` modules whose chain is not holonomic (a chain).
-    NotHolonomic { modules: usize },
+    NotHolonomic {
+        /// How many modules the chain has.
+        modules: usize,
+    },
     /// A twist (vx, vy, omega) of `chain` turning about `point` (robot frame, mm).
     Icr {
+        /// The chain asked about, front to rear.
         chain: Vec<ModuleType>,
+        /// The centre of rotation (robot frame, mm).
         point: [f64; 2],
+        /// Tolerance on the centre the answer turns about (mm).
         tolerance: f64,
     },
     /// Which of two chains of the paper's routine 4 has the larger heading error
     /// in the contact model with this backlash (a number of modules).
     BacklashWorse {
+        /// The couplings' free play (deg).
         backlash_deg: f64,
+        /// The two chains' module counts.
         modules: [usize; 2],
     },
     /// The RMSE of `quantity` between the two models on one of the paper's routines
     /// (a number, within `tolerance` as a fraction).
     Rmse {
+        /// The paper's routine.
         preset: crate::routine::Preset,
+        /// One of `Rmse::NAMES`.
         quantity: String,
+        /// Relative tolerance (a fraction of the right answer).
         tolerance: f64,
     },
 }
@@ -166,6 +205,7 @@ pub struct Attempt {
     /// Docking events, as in a scenario file.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub events: Vec<Value>,
+    /// The answer to a question goal.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub answer: Option<Answer>,
 }
@@ -174,8 +214,11 @@ pub struct Attempt {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum Answer {
+    /// One number.
     Number(f64),
+    /// Several numbers (wheel speeds, a twist).
     Numbers(Vec<f64>),
+    /// A chain of module types, front to rear.
     Chain(Vec<ModuleType>),
 }
 
@@ -200,7 +243,7 @@ fn parse<T: serde::de::DeserializeOwned>(text: &str, what: &str) -> Result<T, Sc
             } else {
                 path
             },
-            message: crate::scenario::one_line(&e.into_inner().to_string()),
+            message: crate::text::one_line(&e.into_inner().to_string()),
         }
     })
 }
@@ -228,6 +271,7 @@ impl Exercise {
         Ok(e)
     }
 
+    /// The exercise as a pretty-printed file that `Exercise::from_json` reads back.
     #[must_use]
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_default()
@@ -335,6 +379,7 @@ impl Attempt {
         parse(text, "attempt")
     }
 
+    /// The attempt as a pretty-printed file that `Attempt::from_json` reads back.
     #[must_use]
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_default()

@@ -19,6 +19,7 @@ const STAGING: f64 = 200.0;
 const APPROACH: f64 = 50.0;
 const CREEP: f64 = 20.0;
 
+/// What an auto-dock is doing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum AutoDockPhase {

@@ -2,75 +2,10 @@
 //! stages a coupling goes through (centring, latching, locked, unlatching, separating).
 
 use glam::DVec2;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use crate::contact::{ParamError, check_fields};
+use super::params::DockingParams;
 use crate::twist::Pose;
-
-/// Capture tolerances of the pin-hole connector and the mechanism's timing.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct DockingParams {
-    /// Most heading difference between the two modules (deg).
-    pub heading: f64,
-    /// Most sideways offset of the male tip from the female axis (mm): the lead-in cone's reach.
-    pub lateral: f64,
-    /// Most distance between the connectors (mm): the male must be in the cone's mouth.
-    pub gap: f64,
-    /// Fastest closing speed the connectors take without bouncing off (mm/s).
-    pub approach_speed: f64,
-    /// Servo speed of the latch arm (deg/s).
-    pub servo_speed: f64,
-    /// Arm angle past which the pin is in the locking holes (deg).
-    pub engage: f64,
-    /// Time the lead-in cone takes to centre the modules (s).
-    pub centring_time: f64,
-    /// How far and how fast the rear part backs away after unlatching (mm, mm/s).
-    pub separation: f64,
-    pub separation_speed: f64,
-}
-
-impl Default for DockingParams {
-    /// The paper gives the 53 deg travel and the pin-hole principle; the tolerances
-    /// are those of a 7.5 mm lead-in cone on a 15.5 mm male connector, the servo a hobby servo's.
-    fn default() -> Self {
-        Self {
-            heading: 5.0,
-            lateral: 6.0,
-            gap: 12.0,
-            approach_speed: 100.0,
-            servo_speed: 60.0,
-            engage: 35.0,
-            centring_time: 0.25,
-            separation: 60.0,
-            separation_speed: 50.0,
-        }
-    }
-}
-
-impl DockingParams {
-    /// Checks every field, naming the first outside its range.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        let fields = [
-            ("heading", self.heading, 0.1, 45.0, "deg"),
-            ("lateral", self.lateral, 0.1, 50.0, "mm"),
-            ("gap", self.gap, 0.5, 200.0, "mm"),
-            ("approach_speed", self.approach_speed, 1.0, 2000.0, "mm/s"),
-            ("servo_speed", self.servo_speed, 1.0, 2000.0, "deg/s"),
-            ("engage", self.engage, 1.0, 52.0, "deg"),
-            ("centring_time", self.centring_time, 0.0, 5.0, "s"),
-            ("separation", self.separation, 0.0, 500.0, "mm"),
-            (
-                "separation_speed",
-                self.separation_speed,
-                1.0,
-                500.0,
-                "mm/s",
-            ),
-        ];
-        check_fields(&fields)
-    }
-}
 
 /// Where the rear module's male tip stands relative to the front module's female socket.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -89,27 +24,70 @@ pub struct Capture {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum DockRefusal {
     #[error("heading differs by {got:.1} deg; at most {max} deg")]
-    Heading { got: f64, max: f64 },
+    /// The headings differ too much.
+    Heading {
+        /// The difference (deg).
+        got: f64,
+        /// The tolerance (deg).
+        max: f64,
+    },
     #[error("the connectors are {got:.1} mm apart sideways; at most {max} mm")]
-    Lateral { got: f64, max: f64 },
+    /// The connectors are too far apart sideways.
+    Lateral {
+        /// The offset (mm).
+        got: f64,
+        /// The tolerance (mm).
+        max: f64,
+    },
     #[error("the connectors are {got:.1} mm apart; at most {max} mm")]
-    Gap { got: f64, max: f64 },
+    /// The connectors are too far apart along the axis.
+    Gap {
+        /// The gap (mm).
+        got: f64,
+        /// The tolerance (mm).
+        max: f64,
+    },
     #[error(
         "the rear module is behind the socket's seat by {got:.1} mm: back off and approach again"
     )]
-    Overlap { got: f64 },
+    /// The rear module is pushed past the socket's seat.
+    Overlap {
+        /// How far past (mm).
+        got: f64,
+    },
     #[error("closing at {got:.0} mm/s; at most {max} mm/s")]
-    Speed { got: f64, max: f64 },
+    /// The connectors close too fast.
+    Speed {
+        /// The closing speed (mm/s).
+        got: f64,
+        /// The tolerance (mm/s).
+        max: f64,
+    },
+    /// No module has this number.
     #[error("there is no module {0}")]
     NoModule(usize),
+    /// A robot cannot dock to itself.
     #[error("both modules are in the same robot")]
     SameRobot,
+    /// A connector of this module is being coupled or uncoupled.
     #[error("module {0} is busy docking or undocking")]
     Busy(usize),
     #[error("the joined chain would have {got} modules; at most {max}")]
-    TooLong { got: usize, max: usize },
+    /// The joined chain would be too long.
+    TooLong {
+        /// Its module count.
+        got: usize,
+        /// `MAX_MODULES`.
+        max: usize,
+    },
     #[error("modules {front} and {rear} are not docked to each other")]
-    NotDocked { front: usize, rear: usize },
+    /// An undock between modules that are not locked together.
+    NotDocked {
+        /// The module undocked after.
+        front: usize,
+        /// The module behind it.
+        rear: usize,
+    },
 }
 
 /// Checks a capture against the tolerances; the first measure outside them is named.
@@ -202,8 +180,11 @@ impl Stage {
 /// A coupling between a front module's female and a rear module's male connector.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Link {
+    /// The module whose female (rear) connector takes part.
     pub front: usize,
+    /// The module whose male (front) connector takes part.
     pub rear: usize,
+    /// How far the coupling has got.
     pub stage: Stage,
     /// Time in the current stage (s).
     pub time: f64,

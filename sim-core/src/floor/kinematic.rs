@@ -3,6 +3,7 @@
 
 use glam::DVec2;
 
+use super::events::FloorEventKind;
 use super::{Floor, Stage};
 use crate::roller::WheelPhases;
 use crate::twist::{Pose, Twist};
@@ -18,7 +19,7 @@ impl Floor {
                     let head = self.robots[i].head();
                     // Reported once, then the robot is told to stop.
                     self.commands[head] = None;
-                    self.log("command", head, head, false, e.to_string());
+                    self.log(FloorEventKind::Command, head, head, false, e.to_string());
                     (Twist::ZERO, vec![0.0; self.robots[i].chain().wheel_count()])
                 }
             };

@@ -6,12 +6,17 @@
 //! couplings' springs and dampers all go into one banded system per group of
 //! joined modules, `(M + dt D + dt^2 K) u' = M u + dt f`. Positions then follow
 //! with the new velocities (semi-implicit Euler), so a 1 ms step is stable for any
-//! admissible stiffness.
+//! admissible stiffness. The parameters are in `floor/params.rs`.
+
+mod band;
+
+pub(super) use band::BandCholesky;
 
 use glam::DVec2;
 
+use super::events::FloorEventKind;
+use super::params::{ContactParams, GRAVITY};
 use super::{Floor, Model, Stage};
-use crate::contact::GRAVITY;
 use crate::module::Side;
 use crate::routine::Command;
 use crate::twist::Twist;
@@ -59,7 +64,7 @@ impl Floor {
                 Err(e) => {
                     let head = self.robots[i].head();
                     self.commands[head] = None;
-                    self.log("command", head, head, false, e.to_string());
+                    self.log(FloorEventKind::Command, head, head, false, e.to_string());
                     vec![0.0; self.robots[i].chain().wheel_count()]
                 }
             };
@@ -127,8 +132,7 @@ impl Floor {
         let rollers = self.params.rollers;
         let n = group.len() * DOF;
         let bw = if group.len() > 1 { DOF + 2 } else { DOF - 1 };
-        let mut solver =
-            std::mem::replace(&mut self.solver, crate::contact::BandCholesky::zeros(0, 0));
+        let mut solver = std::mem::replace(&mut self.solver, BandCholesky::zeros(0, 0));
         solver.reset(n, bw);
         let mut u = vec![0.0; n];
         let mut rhs = vec![0.0; n];
@@ -202,7 +206,7 @@ impl Floor {
             // if it does, the group stops rather than carrying a NaN.
             rhs.iter_mut().for_each(|v| *v = 0.0);
             self.log(
-                "command",
+                FloorEventKind::Command,
                 group[0],
                 group[0],
                 false,
@@ -213,13 +217,7 @@ impl Floor {
         self.integrate_group(group, &rhs, dt);
     }
 
-    fn add_joints(
-        &self,
-        group: &[usize],
-        solver: &mut crate::contact::BandCholesky,
-        rhs: &mut [f64],
-        dt: f64,
-    ) {
+    fn add_joints(&self, group: &[usize], solver: &mut BandCholesky, rhs: &mut [f64], dt: f64) {
         let c = self.params.contact;
         let half = self.params.geometry.p / 2.0;
         let meff = c.module_mass / 2.0;
@@ -320,12 +318,7 @@ impl Floor {
 
 /// The wheel's rolling radius at wheel angle `angle`: it dips by the ripple between
 /// two rollers, once per roller as the wheel turns.
-fn rolling_radius(
-    r: f64,
-    c: &crate::contact::ContactParams,
-    rollers: &crate::roller::Rollers,
-    angle: f64,
-) -> f64 {
+fn rolling_radius(r: f64, c: &ContactParams, rollers: &crate::roller::Rollers, angle: f64) -> f64 {
     let phase = f64::from(rollers.count) * angle;
     r - c.roller_ripple * 0.5 * (1.0 - phase.cos())
 }

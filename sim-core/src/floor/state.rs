@@ -1,0 +1,329 @@
+//! The floor's state: each module's pose, velocity, wheels and latch; the robots the
+//! locked couplings make of them; and the bookkeeping that regroups them.
+
+use glam::{DVec2, DVec3};
+use serde::Serialize;
+
+use super::contact::BandCholesky;
+use super::docking::{Link, Stage};
+use super::{Floor, FloorError, FloorParams, Model};
+use crate::chain::{Chain, MAX_MODULES};
+use crate::kinematics::Kinematics;
+use crate::module::ModuleType;
+use crate::routine::Command;
+use crate::twist::{Pose, Twist};
+
+/// One module's state.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModuleState {
+    /// The module's type (its rollers' handedness).
+    pub ty: ModuleType,
+    /// Pose of the axle midpoint.
+    pub pose: Pose,
+    /// World velocity of the axle midpoint (mm/s) and turn rate (rad/s).
+    pub velocity: DVec3,
+    /// Wheel speeds (rad/s, left then right, mirrored-motor convention).
+    pub wheel_speed: [f64; 2],
+    /// The speeds the wheels are told (rad/s, left then right).
+    pub wheel_command: [f64; 2],
+    /// Wheel angles (rad, wrapped to one turn, left then right).
+    pub wheel_angle: [f64; 2],
+    /// Angles of the ground rollers about their axles (rad, wrapped).
+    pub roller_angle: [f64; 2],
+    /// The ground rollers' spin rates (rad/s).
+    pub roller_rate: [f64; 2],
+    /// Slip of each wheel's contact along its roller's axle (mm/s): zero when rolling cleanly.
+    pub axle_slip: [f64; 2],
+    /// Latch servo angle (rad): 0 unlocked with the caster down, `Latch::travel` locked.
+    pub latch: f64,
+}
+
+impl ModuleState {
+    fn new(ty: ModuleType, pose: Pose) -> Self {
+        Self {
+            ty,
+            pose,
+            velocity: DVec3::ZERO,
+            wheel_speed: [0.0; 2],
+            wheel_command: [0.0; 2],
+            wheel_angle: [0.0; 2],
+            roller_angle: [0.0; 2],
+            roller_rate: [0.0; 2],
+            axle_slip: [0.0; 2],
+            latch: 0.0,
+        }
+    }
+
+    /// World velocity of the module's point `local` (mm/s).
+    #[must_use]
+    pub fn point_velocity(&self, local: DVec2) -> DVec2 {
+        let r = DVec2::from_angle(self.pose.theta).rotate(local);
+        self.velocity.truncate() + self.velocity.z * r.perp()
+    }
+}
+
+/// A robot: modules front to rear whose couplings are locked.
+#[derive(Clone, Debug)]
+pub struct Robot {
+    pub(super) modules: Vec<usize>,
+    pub(super) kinematics: Kinematics,
+    /// The reference point R in the kinematic model, where it is integrated.
+    pub(super) pose: Pose,
+    /// The body twist it performed in the last step (robot frame).
+    pub(super) twist: Twist,
+    pub(super) wheel_speeds: Vec<f64>,
+}
+
+impl Robot {
+    /// Module numbers, front to rear.
+    #[must_use]
+    pub fn modules(&self) -> &[usize] {
+        &self.modules
+    }
+
+    /// The robot's chain: its modules' types and the floor's geometry.
+    #[must_use]
+    pub fn chain(&self) -> &Chain {
+        self.kinematics.chain()
+    }
+
+    /// The robot's kinematics (its Jacobian and mobility).
+    #[must_use]
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.kinematics
+    }
+
+    /// Pose of R, the centroid of the wheel contacts.
+    #[must_use]
+    pub fn pose(&self) -> Pose {
+        self.pose
+    }
+
+    /// The body twist it performed in the last step (robot frame: mm/s, rad/s).
+    #[must_use]
+    pub fn twist(&self) -> Twist {
+        self.twist
+    }
+
+    /// Wheel speeds in the Jacobian's order (rad/s).
+    #[must_use]
+    pub fn wheel_speeds(&self) -> &[f64] {
+        &self.wheel_speeds
+    }
+
+    /// The number of its front module, which names it.
+    #[must_use]
+    pub fn head(&self) -> usize {
+        self.modules.first().copied().unwrap_or(0)
+    }
+
+    /// The number of its rear module.
+    #[must_use]
+    pub fn tail(&self) -> usize {
+        self.modules.last().copied().unwrap_or(0)
+    }
+}
+
+/// A coupling and, in the kinematic model, the path the cone centres it along.
+#[derive(Clone, Debug)]
+pub(super) struct LinkEntry {
+    pub(super) link: Link,
+    /// Kinematic model: the rear robot's R pose from and to while the cone centres it.
+    pub(super) path: Option<(Pose, Pose)>,
+}
+
+impl Floor {
+    /// An empty floor.
+    pub fn new(params: FloorParams, model: Model) -> Result<Self, FloorError> {
+        params.validate()?;
+        Ok(Self {
+            params,
+            model,
+            modules: Vec::new(),
+            links: Vec::new(),
+            commands: Vec::new(),
+            robots: Vec::new(),
+            autodocks: Vec::new(),
+            events: Vec::new(),
+            dropped_events: 0,
+            time: 0.0,
+            solver: BandCholesky::zeros(0, 0),
+        })
+    }
+
+    /// Places a robot of `types` (front first) with R at `pose`, its couplings locked.
+    /// Returns its front module's number.
+    pub fn add_robot(&mut self, types: &[ModuleType], pose: Pose) -> Result<usize, FloorError> {
+        if !pose.is_finite() {
+            return Err(FloorError::Pose);
+        }
+        let chain = Chain::new(types.to_vec(), self.params.geometry)?;
+        if self.modules.len() + types.len() > MAX_MODULES {
+            return Err(FloorError::Full);
+        }
+        let first = self.modules.len();
+        for (k, ty) in types.iter().enumerate() {
+            let at = pose.transform_point(DVec2::new(chain.axle_x(k), 0.0));
+            let mut m = ModuleState::new(*ty, Pose::new(at.x, at.y, pose.theta));
+            if types.len() > 1 {
+                m.latch = self.params.latch.travel;
+            }
+            self.modules.push(m);
+            self.commands.push(None);
+        }
+        for k in 1..types.len() {
+            self.links.push(LinkEntry {
+                link: Link {
+                    front: first + k - 1,
+                    rear: first + k,
+                    stage: Stage::Locked,
+                    time: 0.0,
+                },
+                path: None,
+            });
+        }
+        self.rebuild_robots();
+        Ok(first)
+    }
+
+    /// The parameters the floor was made with.
+    #[must_use]
+    pub fn params(&self) -> &FloorParams {
+        &self.params
+    }
+
+    /// The model that moves the modules.
+    #[must_use]
+    pub fn model(&self) -> Model {
+        self.model
+    }
+
+    /// Time since the floor was made (s).
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Every module, by number.
+    #[must_use]
+    pub fn modules(&self) -> &[ModuleState] {
+        &self.modules
+    }
+
+    /// Every robot, in the order of their front modules' numbers.
+    #[must_use]
+    pub fn robots(&self) -> &[Robot] {
+        &self.robots
+    }
+
+    /// Couplings being made, held or undone.
+    pub fn links(&self) -> impl Iterator<Item = &Link> {
+        self.links.iter().map(|l| &l.link)
+    }
+
+    /// The robot module `m` belongs to.
+    #[must_use]
+    pub fn robot_of(&self, m: usize) -> Option<&Robot> {
+        self.robots.iter().find(|r| r.modules.contains(&m))
+    }
+
+    /// Tells the robot of module `m` what to do from now on.
+    pub fn set_command(&mut self, m: usize, command: Command) -> Result<(), FloorError> {
+        let head = self.robot_of(m).ok_or(FloorError::NoModule(m))?.head();
+        self.commands[head] = Some(command);
+        Ok(())
+    }
+
+    /// The pose and robot-frame twist of the robot of module `m` as the comparison sees it.
+    #[must_use]
+    pub fn robot_state(&self, m: usize) -> Option<(Pose, Twist)> {
+        let r = self.robot_of(m)?;
+        Some(match self.model {
+            Model::Kinematic => (r.pose, r.twist),
+            Model::Contact => {
+                let pose = self.mean_pose(&r.modules);
+                let n = r.modules.len() as f64;
+                let v: DVec3 = r
+                    .modules
+                    .iter()
+                    .map(|&k| self.modules[k].velocity)
+                    .sum::<DVec3>()
+                    / n;
+                let local = DVec2::from_angle(-pose.theta).rotate(v.truncate());
+                (pose, Twist::new(local.x, local.y, v.z))
+            }
+        })
+    }
+
+    /// The caster's height above the floor of module `m` (mm), from its latch arm.
+    #[must_use]
+    pub fn caster_lift(&self, m: usize) -> f64 {
+        self.modules
+            .get(m)
+            .map_or(0.0, |s| self.params.latch.caster_lift(s.latch))
+    }
+
+    /// Regroups modules into robots after a coupling locked or unlocked.
+    pub(super) fn rebuild_robots(&mut self) {
+        let n = self.modules.len();
+        let mut behind = vec![None; n];
+        let mut has_front = vec![false; n];
+        for e in &self.links {
+            if e.link.stage.locked() {
+                behind[e.link.front] = Some(e.link.rear);
+                has_front[e.link.rear] = true;
+            }
+        }
+        let old = std::mem::take(&mut self.robots);
+        for head in (0..n).filter(|&m| !has_front[m]) {
+            let mut modules = vec![head];
+            let mut at = head;
+            while let Some(next) = behind[at] {
+                if modules.len() >= MAX_MODULES || modules.contains(&next) {
+                    break;
+                }
+                modules.push(next);
+                at = next;
+            }
+            let types: Vec<ModuleType> = modules.iter().map(|&m| self.modules[m].ty).collect();
+            let Ok(chain) = Chain::new(types, self.params.geometry) else {
+                continue;
+            };
+            let kept = old.iter().find(|r| r.modules == modules);
+            let pose = kept.map_or_else(|| self.mean_pose(&modules), |r| r.pose);
+            let (twist, wheel_speeds) = kept.map_or_else(
+                || (Twist::ZERO, vec![0.0; 2 * modules.len()]),
+                |r| (r.twist, r.wheel_speeds.clone()),
+            );
+            if kept.is_none() {
+                // A new robot follows its front module's command.
+                for &m in &modules[1..] {
+                    self.commands[m] = None;
+                }
+            }
+            self.robots.push(Robot {
+                modules,
+                kinematics: Kinematics::new(chain),
+                pose,
+                twist,
+                wheel_speeds,
+            });
+        }
+    }
+
+    /// Mean axle position and heading of some modules: R for a chain.
+    pub(super) fn mean_pose(&self, modules: &[usize]) -> Pose {
+        let n = modules.len().max(1) as f64;
+        let (mut p, mut h) = (DVec2::ZERO, 0.0);
+        let ref_theta = modules.first().map_or(0.0, |&m| self.modules[m].pose.theta);
+        for &m in modules {
+            let pose = self.modules[m].pose;
+            p += pose.position();
+            // Headings relative to the first, so a wrap at +-pi cannot split the mean.
+            let d = pose.theta - ref_theta;
+            h += d - (d / std::f64::consts::TAU).round() * std::f64::consts::TAU;
+        }
+        let p = p / n;
+        Pose::new(p.x, p.y, ref_theta + h / n)
+    }
+}

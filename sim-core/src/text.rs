@@ -1,0 +1,39 @@
+//! Text that goes into a one-line message.
+
+/// Most characters of user text a message echoes: a pasted megabyte is not a message.
+pub const ECHO_CHARS: usize = 200;
+
+/// `s` fit for a one-line message: control characters escaped (`\n`, `\u{1b}`) and
+/// at most [`ECHO_CHARS`] characters, with `...` where it was cut. Every error that
+/// echoes user text (a file's contents, an argument, a path) goes through it.
+#[must_use]
+pub fn one_line(s: &str) -> String {
+    let mut out = String::new();
+    for c in s.chars().take(ECHO_CHARS) {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    if s.chars().nth(ECHO_CHARS).is_some() {
+        out.push_str("...");
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn control_characters_are_escaped_and_long_text_is_cut() {
+        assert_eq!(one_line("I\nX\t\u{1b}[2J"), "I\\nX\\t\\u{1b}[2J");
+        assert_eq!(one_line("héllo 'x'"), "héllo 'x'");
+        let long = "a".repeat(ECHO_CHARS + 1);
+        let cut = one_line(&long);
+        assert_eq!(cut.len(), ECHO_CHARS + 3);
+        assert!(cut.ends_with("..."));
+        assert_eq!(one_line(&long[1..]), long[1..]);
+    }
+}
