@@ -8,15 +8,22 @@ pub const ECHO_CHARS: usize = 200;
 /// echoes user text (a file's contents, an argument, a path) goes through it.
 #[must_use]
 pub fn one_line(s: &str) -> String {
+    one_line_within(s, ECHO_CHARS)
+}
+
+/// [`one_line`] with at most `max_chars` characters of `s`: for a message that
+/// quotes several texts or must stay short (a command line's error).
+#[must_use]
+pub fn one_line_within(s: &str, max_chars: usize) -> String {
     let mut out = String::new();
-    for c in s.chars().take(ECHO_CHARS) {
+    for c in s.chars().take(max_chars) {
         if c.is_control() {
             out.extend(c.escape_default());
         } else {
             out.push(c);
         }
     }
-    if s.chars().nth(ECHO_CHARS).is_some() {
+    if s.chars().nth(max_chars).is_some() {
         out.push_str("...");
     }
     out
@@ -35,5 +42,7 @@ mod tests {
         assert_eq!(cut.len(), ECHO_CHARS + 3);
         assert!(cut.ends_with("..."));
         assert_eq!(one_line(&long[1..]), long[1..]);
+        assert_eq!(one_line_within("abcdef", 3), "abc...");
+        assert_eq!(one_line_within("abc", 3), "abc");
     }
 }

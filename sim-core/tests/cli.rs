@@ -37,6 +37,29 @@ fn fails(args: &[&str]) -> String {
     err
 }
 
+/// Runs a command line clap refuses (an unknown flag, a missing value): exit code 2,
+/// one line with the reason naming `culprit`, then the usage line of the command.
+fn refused(args: &[&str], culprit: &str, usage: &str) {
+    let out = cli(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?} should exit 2");
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8(out.stderr).unwrap();
+    let lines: Vec<&str> = err.lines().collect();
+    assert!(lines.len() >= 2, "{args:?}: {err}");
+    assert!(lines[0].starts_with("omnimod-sim: error: "), "{err}");
+    assert!(
+        lines[0].contains(culprit),
+        "{args:?}: expected {culprit:?} in {:?}",
+        lines[0]
+    );
+    assert!(
+        lines[1].starts_with(&format!("Usage: {usage}")),
+        "{args:?}: usage {usage:?} in {:?}",
+        lines[1]
+    );
+    assert!(!err.contains("panicked"), "{err}");
+}
+
 fn floats(v: &Value) -> Vec<f64> {
     v.as_array()
         .unwrap()
@@ -227,9 +250,6 @@ fn run_reads_a_scenario_and_writes_csv() {
 #[test]
 fn bad_input_gets_one_line_and_exit_2() {
     let cases: &[(&[&str], &str)] = &[
-        (&[], "no command"),
-        (&["dance"], "unknown command 'dance'"),
-        (&["jacobian"], "'jacobian' needs --chain"),
         (
             &["jacobian", "--chain", "I,III"],
             "unknown module type 'III'",
@@ -252,14 +272,6 @@ fn bad_input_gets_one_line_and_exit_2() {
             "geometry w must be between",
         ),
         (
-            &["jacobian", "--chain", "I", "--twist", "1,2,3"],
-            "'jacobian' takes no flag --twist",
-        ),
-        (
-            &["jacobian", "--chain", "I", "--chain", "II"],
-            "--chain is given twice",
-        ),
-        (
             &["ik", "--chain", "I", "--twist", "1,2"],
             "--twist needs 3 numbers",
         ),
@@ -271,17 +283,11 @@ fn bad_input_gets_one_line_and_exit_2() {
             &["ik", "--chain", "I", "--twist", "1,2,3", "--max-rpm", "0"],
             "--max-rpm: the motor limit must be a positive",
         ),
-        (&["ik", "--chain", "I", "--twist"], "--twist needs a value"),
         (
             &["fk", "--chain", "I,II", "--wheels", "1,2,3"],
             "this chain has 4 wheels, got 3",
         ),
-        (&["run"], "'run' needs --scenario FILE or --preset"),
         (&["run", "--preset", "paper-5"], "unknown preset 'paper-5'"),
-        (
-            &["run", "--preset", "paper-1", "--scenario", "x.json"],
-            "not both",
-        ),
         (
             &["run", "--preset", "paper-1", "--dt", "0"],
             "dt: must be between",
@@ -309,10 +315,6 @@ fn bad_input_gets_one_line_and_exit_2() {
             "--csv /nonexistent/dir/out.csv:",
         ),
         (
-            &["run", "--preset", "paper-1", "stray"],
-            "unexpected argument 'stray'",
-        ),
-        (
             &["jacobian", "--chain", "I\nX"],
             "unknown module type 'I\\nX'",
         ),
@@ -324,6 +326,74 @@ fn bad_input_gets_one_line_and_exit_2() {
             "{args:?}: expected {expected:?} in {err:?}"
         );
     }
+}
+
+#[test]
+fn a_bad_command_line_gets_clap_s_reason_the_usage_and_exit_2() {
+    let cases: &[(&[&str], &str, &str)] = &[
+        (&[], "requires a subcommand", "omnimod-sim <COMMAND>"),
+        (&["dance"], "'dance'", "omnimod-sim <COMMAND>"),
+        (&["jacobian"], "--chain", "omnimod-sim jacobian"),
+        (
+            &["jacobian", "--chain", "I", "--twist", "1,2,3"],
+            "'--twist'",
+            "omnimod-sim jacobian",
+        ),
+        (
+            &["jacobian", "--chain", "I", "--chain", "II"],
+            "'--chain <TYPES>' cannot be used multiple times",
+            "omnimod-sim jacobian",
+        ),
+        (
+            &["ik", "--chain", "I", "--twist"],
+            "'--twist",
+            "omnimod-sim ik",
+        ),
+        (
+            &["run"],
+            "--scenario <FILE>|--preset <NAME>",
+            "omnimod-sim run",
+        ),
+        (
+            &["run", "--preset", "paper-1", "--scenario", "x.json"],
+            "cannot be used with",
+            "omnimod-sim run",
+        ),
+        (
+            &["run", "--preset", "paper-1", "stray"],
+            "unexpected argument 'stray'",
+            "omnimod-sim run",
+        ),
+        (
+            &["run", "--preset", "paper-4", "--compare=yes"],
+            "'--compare'",
+            "omnimod-sim run",
+        ),
+        (&["exercise", "grade"], "'grade'", "omnimod-sim exercise"),
+        (
+            &["exercise", "check", "motor-limit"],
+            "--attempt <FILE>",
+            "omnimod-sim exercise check",
+        ),
+        (
+            &[
+                "jacobian",
+                "--chain",
+                "I",
+                &format!("--{}", "x".repeat(100_000)),
+            ],
+            "...",
+            "omnimod-sim jacobian",
+        ),
+    ];
+    for (args, culprit, usage) in cases {
+        refused(args, culprit, usage);
+    }
+    // What clap echoes is escaped and shortened like every other error line.
+    let long = format!("--{}\n", "x".repeat(100_000));
+    let out = cli(&["jacobian", "--chain", "I", &long]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.lines().next().unwrap().len() < 300, "{}", &err[..300]);
 }
 
 #[test]
@@ -355,7 +425,64 @@ fn help_and_version() {
             .unwrap()
             .contains("omnimod-sim jacobian --chain")
     );
-    assert!(cli(&["--version"]).status.success());
+    let version = format!("omnimod-sim {}\n", env!("CARGO_PKG_VERSION"));
+    for args in [
+        &["--version"][..],
+        &["run", "--version"],
+        &["run", "--preset", "paper-1", "--version"],
+        &["exercise", "check", "-V"],
+    ] {
+        let out = cli(args);
+        assert!(out.status.success(), "{args:?}");
+        assert_eq!(String::from_utf8(out.stdout).unwrap(), version, "{args:?}");
+    }
+    for (args, usage) in [
+        (&["jacobian", "--help"][..], "Usage: omnimod-sim jacobian"),
+        (&["ik", "--help"], "Usage: omnimod-sim ik"),
+        (&["fk", "--help"], "Usage: omnimod-sim fk"),
+        (&["run", "--help"], "Usage: omnimod-sim run"),
+        (&["exercise", "--help"], "Usage: omnimod-sim exercise"),
+        (
+            &["exercise", "list", "--help"],
+            "Usage: omnimod-sim exercise list",
+        ),
+        (
+            &["help", "exercise", "check"],
+            "Usage: omnimod-sim exercise check",
+        ),
+    ] {
+        let out = cli(args);
+        assert!(out.status.success(), "{args:?}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(text.contains(usage), "{args:?}: {text}");
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn a_path_that_is_not_utf8_is_kept() {
+    use std::ffi::OsStr;
+    use std::os::unix::ffi::OsStrExt;
+    let dir = std::env::temp_dir().join(format!("omnimod-cli-os-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(OsStr::from_bytes(b"s\xff.json"));
+    std::fs::write(
+        &path,
+        omnimod_sim::Scenario::preset(omnimod_sim::Preset::Paper1, 1.0).to_json(),
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_omnimod-sim"))
+        .arg("run")
+        .arg("--scenario")
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -402,7 +529,6 @@ fn run_in_the_contact_model_reports_its_end_pose() {
         fails(&["run", "--preset", "paper-4", "--model", "dynamic"]),
         "omnimod-sim: error: --model: unknown model 'dynamic' (kinematic or contact)\n"
     );
-    assert!(fails(&["run", "--preset", "paper-4", "--compare=yes"]).contains("takes no value"));
 }
 
 #[test]
@@ -521,7 +647,84 @@ fn exercise_check_grades_a_class_of_attempts() {
         ])
         .contains("--attempt")
     );
-    assert!(fails(&["exercise", "check", "motor-limit"]).contains("needs --attempt FILE"));
-    assert!(fails(&["exercise", "grade"]).contains("usage: omnimod-sim exercise"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn run_csv_of_a_floor_run_carries_every_robot() {
+    let dir = std::env::temp_dir().join(format!("omnimod-cli-floor-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scenario = dir.join("dock.json");
+    // Module 1 (a lone II) waits 5 mm behind module 0 (a lone I); they dock at 0.5 s,
+    // then the routine drives the docked pair forward 100 mm.
+    std::fs::write(
+        &scenario,
+        r#"{"version": 2, "chain": ["I"],
+            "robots": [{"chain": ["II"], "pose": {"x": -137, "y": 0, "theta": 0}}],
+            "routine": [{"twist": {"vx": 0, "vy": 0, "omega": 0}, "duration": 2},
+                        {"twist": {"vx": 50, "vy": 0, "omega": 0}, "duration": 2}],
+            "events": [{"at": 0.5, "dock": {"front": 0, "rear": 1}}]}"#,
+    )
+    .unwrap();
+    let csv_path = dir.join("floor.csv");
+    let v = ok(&[
+        "run",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--csv",
+        csv_path.to_str().unwrap(),
+    ]);
+    assert!(
+        v["events"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|e| e["kind"] == "locked"),
+        "{v}"
+    );
+    let mut reader = csv::Reader::from_path(&csv_path).unwrap();
+    let header: Vec<String> = reader
+        .headers()
+        .unwrap()
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    assert_eq!(
+        header,
+        [
+            "t", "robot", "modules", "x", "y", "theta", "vx", "vy", "omega", "wheel_1", "wheel_2",
+            "wheel_3", "wheel_4"
+        ]
+    );
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    let locked = rows.iter().position(|r| &r[2] == "M1 M2").unwrap();
+    // Before locking, both robots at every step: M1 (module 0) then M2, two wheels each.
+    assert!(locked > 0 && locked % 2 == 0, "{locked}");
+    for pair in rows[..locked].chunks(2) {
+        assert_eq!(pair[0][0], pair[1][0], "one time per pair of rows");
+        assert_eq!((&pair[0][1], &pair[0][2]), ("M1", "M1"));
+        assert_eq!((&pair[1][1], &pair[1][2]), ("M2", "M2"));
+        for r in pair {
+            assert!(!r[10].is_empty() && r[11].is_empty() && r[12].is_empty());
+        }
+    }
+    // After locking, one robot named by its front module, with all four wheels.
+    let after = &rows[locked..];
+    assert!(after.len() > 200, "{}", after.len());
+    for r in after {
+        assert_eq!((&r[1], &r[2]), ("M1", "M1 M2"));
+        assert!((9..13).all(|i| r[i].parse::<f64>().is_ok()), "{r:?}");
+    }
+    let t: Vec<f64> = after.iter().map(|r| r[0].parse().unwrap()).collect();
+    assert!(t.windows(2).all(|w| w[1] > w[0]), "one row per step");
+    let x = |r: &csv::StringRecord| r[3].parse::<f64>().unwrap();
+    let last = after.last().unwrap();
+    assert!((t.last().unwrap() - 4.0).abs() < 1e-9);
+    assert!(
+        (x(last) - x(&after[0]) - 100.0).abs() < 1.0,
+        "the pair drove {} mm",
+        x(last) - x(&after[0])
+    );
+    assert!((x(last) - floats(&v["end_pose"])[0]).abs() < 1e-9);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -10,8 +10,12 @@ mod fuzzing;
 // The command line's parser is private to the binary; the test compiles its source.
 #[path = "../src/bin/omnimod-sim/args.rs"]
 mod args;
+#[path = "../src/bin/omnimod-sim/cli.rs"]
+mod cli;
 #[path = "../src/bin/omnimod-sim/commands.rs"]
 mod commands;
+#[path = "../src/bin/omnimod-sim/csv_out.rs"]
+mod csv_out;
 
 use fuzzing::{Target, exercise_json, one_line, scenario_json};
 use omnimod_sim::{Geometry, Scenario};
@@ -115,11 +119,12 @@ fn cli_seeds() -> Vec<Vec<u8>> {
 const CLI_MESSAGE_MAX: usize = 300;
 
 fn check_cli(data: &[u8]) -> Option<String> {
+    use clap::Parser as _;
     let text = String::from_utf8_lossy(data);
-    let argv: Vec<String> = if text.is_empty() {
+    let argv: Vec<std::ffi::OsString> = if text.is_empty() {
         Vec::new()
     } else {
-        text.split('\0').map(str::to_owned).collect()
+        text.split('\0').map(Into::into).collect()
     };
     let refused = |message: String| {
         one_line(&message);
@@ -130,23 +135,33 @@ fn check_cli(data: &[u8]) -> Option<String> {
         );
         Some(message)
     };
-    let parsed = match args::Args::parse(&argv, commands::flags) {
+    let program = std::iter::once(std::ffi::OsString::from("omnimod-sim"));
+    let parsed = match cli::Cli::try_parse_from(program.chain(argv.iter().cloned())) {
         Ok(parsed) => parsed,
-        Err(message) => return refused(message),
+        // Help and version are answers, not refusals.
+        Err(e) if !e.use_stderr() => return None,
+        Err(e) => {
+            let (usage, _) = cli::usage(&argv);
+            one_line(&usage);
+            assert!(usage.starts_with("Usage: omnimod-sim"), "{usage}");
+            return refused(cli::reason(&e));
+        }
     };
-    match parsed.command.as_str() {
+    match &parsed.command {
         // `run` reads and writes files and may integrate 10^7 steps: its parsing is
         // fuzzed below, running it is tests/cli.rs's job.
-        "run" => {
+        cli::Cmd::Run(flags) => {
             let answers = [
-                parsed.geometry(Geometry::default()).map(|_| ()),
-                parsed.number("segment-s").map(|_| ()),
-                parsed.number("dt").map(|_| ()),
-                parsed.max_rpm().map(|_| ()),
+                args::geometry(&flags.geometry, Geometry::default()).map(|_| ()),
+                args::optional_number("segment-s", flags.segment_s.as_deref()).map(|_| ()),
+                args::optional_number("dt", flags.dt.as_deref()).map(|_| ()),
+                args::max_rpm(flags.max_rpm.as_deref()).map(|_| ()),
             ];
             answers.into_iter().find_map(Result::err).and_then(refused)
         }
-        _ => match commands::run_command(&parsed) {
+        // Reads files: tests/cli.rs runs it.
+        cli::Cmd::Exercise(_) => None,
+        command => match commands::run_command(command) {
             Ok(value) => {
                 assert!(value.is_object(), "{value}");
                 assert!(!value.to_string().contains('\n'));

@@ -1,54 +1,27 @@
-//! The subcommands: each turns parsed flags into one JSON object.
+//! The model's subcommands: each turns parsed flags into one JSON object.
 
-use std::io::Write;
-
-use omnimod_sim::limits;
 use omnimod_sim::{
-    Integrator, Kinematics, Model, MotorLimit, PAPER_SEGMENT_S, Preset, Sample, Scenario,
+    Integrator, Kinematics, Model, MotorLimit, PAPER_SEGMENT_S, Preset, Scenario, limits,
 };
 use serde_json::{Value, json};
 
-use crate::args::{Args, shorten};
+use crate::args::{self, echo, shown};
+use crate::cli::{ChainArgs, Cmd, FkArgs, IkArgs, RunArgs};
+use crate::csv_out::CsvOut;
 
-const GEOMETRY: [&str; 3] = ["r", "w", "p"];
-
-/// The flags each subcommand takes (`None`: no such subcommand).
-pub fn flags(command: &str) -> Option<&'static [&'static str]> {
-    Some(match command {
-        "jacobian" => &["chain", "r", "w", "p"],
-        "ik" => &["chain", "twist", "max-rpm", "r", "w", "p"],
-        "fk" => &["chain", "wheels", "r", "w", "p"],
-        "run" => &[
-            "scenario",
-            "preset",
-            "segment-s",
-            "dt",
-            "integrator",
-            "max-rpm",
-            "csv",
-            "model",
-            "compare",
-            "r",
-            "w",
-            "p",
-        ],
-        _ => return None,
-    })
-}
-
-pub fn run_command(args: &Args) -> Result<Value, String> {
-    match args.command.as_str() {
-        "jacobian" => jacobian(args),
-        "ik" => ik(args),
-        "fk" => fk(args),
-        "run" => run(args),
-        other => Err(format!("unknown command '{}'", shorten(other))),
+/// Runs a model subcommand (`exercise` has its own module).
+pub fn run_command(command: &Cmd) -> Result<Value, String> {
+    match command {
+        Cmd::Jacobian(a) => jacobian(a),
+        Cmd::Ik(a) => ik(a),
+        Cmd::Fk(a) => fk(a),
+        Cmd::Run(a) => run(a),
+        Cmd::Exercise(_) => Err("'exercise' is not a model command".to_owned()),
     }
 }
 
-fn jacobian(args: &Args) -> Result<Value, String> {
-    let chain = args.chain()?;
-    let kin = Kinematics::new(chain);
+fn jacobian(flags: &ChainArgs) -> Result<Value, String> {
+    let kin = Kinematics::new(args::chain(flags)?);
     let m = kin.mobility();
     // A lone module also says where Q is and the free twist (turning about Q at 1 rad/s).
     let free = kin.free_motion();
@@ -65,11 +38,11 @@ fn jacobian(args: &Args) -> Result<Value, String> {
     }))
 }
 
-fn ik(args: &Args) -> Result<Value, String> {
-    let kin = Kinematics::new(args.chain()?);
-    let limit = args.max_rpm()?.unwrap_or_default();
+fn ik(flags: &IkArgs) -> Result<Value, String> {
+    let kin = Kinematics::new(args::chain(&flags.chain)?);
+    let limit = args::max_rpm(flags.max_rpm.as_deref())?.unwrap_or_default();
     let cmd = kin
-        .inverse(args.twist()?, &limit)
+        .inverse(args::twist(&flags.twist)?, &limit)
         .map_err(|e| e.to_string())?;
     Ok(json!({
         "wheel_speeds": cmd.wheel_speeds,
@@ -77,9 +50,9 @@ fn ik(args: &Args) -> Result<Value, String> {
     }))
 }
 
-fn fk(args: &Args) -> Result<Value, String> {
-    let kin = Kinematics::new(args.chain()?);
-    let wheels = args.numbers("wheels")?;
+fn fk(flags: &FkArgs) -> Result<Value, String> {
+    let kin = Kinematics::new(args::chain(&flags.chain)?);
+    let wheels = args::numbers("wheels", &flags.wheels)?;
     let fk = kin.forward(&wheels).map_err(|e| format!("--wheels: {e}"))?;
     Ok(json!({
         "twist": fk.twist.to_array(),
@@ -87,10 +60,11 @@ fn fk(args: &Args) -> Result<Value, String> {
     }))
 }
 
-fn load_scenario(args: &Args) -> Result<Scenario, String> {
-    let mut scenario = match (args.get("scenario"), args.get("preset")) {
-        (Some(path), None) => {
-            if args.get("segment-s").is_some() {
+/// The scenario `run` simulates: the file or the preset, with the flags applied.
+pub fn load_scenario(flags: &RunArgs) -> Result<Scenario, String> {
+    let mut scenario = match (&flags.scenario, &flags.preset) {
+        (Some(path), _) => {
+            if flags.segment_s.is_some() {
                 return Err("--segment-s sets the length of a preset's segments; a scenario file gives its own".to_owned());
             }
             read_scenario(path)?
@@ -99,10 +73,11 @@ fn load_scenario(args: &Args) -> Result<Scenario, String> {
             let preset = Preset::parse(name).ok_or_else(|| {
                 format!(
                     "--preset: unknown preset '{}' (paper-1, paper-2, paper-3 or paper-4)",
-                    shorten(name)
+                    echo(name)
                 )
             })?;
-            let segment_s = args.number("segment-s")?.unwrap_or(PAPER_SEGMENT_S);
+            let segment_s = args::optional_number("segment-s", flags.segment_s.as_deref())?
+                .unwrap_or(PAPER_SEGMENT_S);
             if !(segment_s > 0.0 && segment_s <= limits::SEGMENT_S) {
                 return Err(format!(
                     "--segment-s must be more than 0 and at most {} s, got {segment_s}",
@@ -111,7 +86,7 @@ fn load_scenario(args: &Args) -> Result<Scenario, String> {
             }
             Scenario::preset(preset, segment_s)
         }
-        (Some(_), Some(_)) => return Err("give --scenario or --preset, not both".to_owned()),
+        // clap requires one of the two.
         (None, None) => {
             return Err(
                 "'run' needs --scenario FILE or --preset paper-1|paper-2|paper-3|paper-4"
@@ -119,30 +94,30 @@ fn load_scenario(args: &Args) -> Result<Scenario, String> {
             );
         }
     };
-    if GEOMETRY.iter().any(|g| args.get(g).is_some()) {
-        let geometry = args.geometry(scenario.chain.geometry())?;
+    if args::geometry_given(&flags.geometry) {
+        let geometry = args::geometry(&flags.geometry, scenario.chain.geometry())?;
         scenario.chain = omnimod_sim::Chain::new(scenario.chain.modules().to_vec(), geometry)
             .map_err(|e| e.to_string())?;
     }
-    if let Some(dt) = args.number("dt")? {
+    if let Some(dt) = args::optional_number("dt", flags.dt.as_deref())? {
         scenario.config.dt = dt;
     }
-    if let Some(name) = args.get("integrator") {
+    if let Some(name) = &flags.integrator {
         scenario.config.integrator = Integrator::parse(name).ok_or_else(|| {
             format!(
                 "--integrator: unknown integrator '{}' (rk4 or exact)",
-                shorten(name)
+                echo(name)
             )
         })?;
     }
-    if let Some(limit) = args.max_rpm()? {
+    if let Some(limit) = args::max_rpm(flags.max_rpm.as_deref())? {
         scenario.config.motor_limit = limit;
     }
-    if let Some(name) = args.get("model") {
+    if let Some(name) = &flags.model {
         scenario.floor.model = Model::parse(name).ok_or_else(|| {
             format!(
                 "--model: unknown model '{}' (kinematic or contact)",
-                shorten(name)
+                echo(name)
             )
         })?;
     }
@@ -151,37 +126,25 @@ fn load_scenario(args: &Args) -> Result<Scenario, String> {
     Ok(scenario)
 }
 
-fn read_scenario(path: &str) -> Result<Scenario, String> {
-    let text = read_capped(path, "--scenario")?;
-    Scenario::from_json(&text).map_err(|e| format!("--scenario {}: {e}", shorten(path)))
+fn read_scenario(path: &std::path::Path) -> Result<Scenario, String> {
+    let text = omnimod_sim::files::read_capped(path)
+        .map_err(|e| format!("--scenario {}: {e}", shown(path)))?;
+    Scenario::from_json(&text).map_err(|e| format!("--scenario {}: {e}", shown(path)))
 }
 
-/// A file's text, at most one byte past the cap, so an oversized file is reported by
-/// its parser rather than truncated; errors name `what` and the path.
-pub fn read_capped(path: &str, what: &str) -> Result<String, String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("{what} {}: {e}", shorten(path)))?;
-    let mut text = String::new();
-    std::io::Read::read_to_string(
-        &mut std::io::Read::take(file, limits::FILE_BYTES as u64 + 1),
-        &mut text,
-    )
-    .map_err(|e| format!("{what} {}: {e}", shorten(path)))?;
-    Ok(text)
-}
-
-fn run(args: &Args) -> Result<Value, String> {
-    let scenario = load_scenario(args)?;
+fn run(flags: &RunArgs) -> Result<Value, String> {
+    let scenario = load_scenario(flags)?;
     let model = scenario.floor.model;
     let plain = model == Model::Kinematic
         && scenario.floor.robots.is_empty()
         && scenario.floor.events.is_empty();
     let mut out = if plain {
-        run_kinematic(args, &scenario)?
+        run_kinematic(flags, &scenario)?
     } else {
-        run_on_floor(args, &scenario)?
+        run_on_floor(flags, &scenario)?
     };
     out["model"] = json!(model.name());
-    if args.switch("compare") {
+    if flags.compare {
         let c = omnimod_sim::compare(&scenario, |_, _| {}).map_err(|e| e.to_string())?;
         out["compare"] = json!({
             "rmse": c.rmse,
@@ -195,11 +158,12 @@ fn run(args: &Args) -> Result<Value, String> {
 }
 
 /// The paper's kinematic run of one chain: one report per segment.
-fn run_kinematic(args: &Args, scenario: &Scenario) -> Result<Value, String> {
+fn run_kinematic(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> {
     let kin = Kinematics::new(scenario.chain.clone());
-    let mut csv = args
-        .get("csv")
-        .map(|path| CsvWriter::create(path, kin.chain().wheel_count()))
+    let mut csv = flags
+        .csv
+        .as_deref()
+        .map(|path| CsvOut::plain(path, kin.chain().wheel_count()))
         .transpose()?;
     let reports = kin
         .run(
@@ -208,7 +172,7 @@ fn run_kinematic(args: &Args, scenario: &Scenario) -> Result<Value, String> {
             &scenario.config,
             |s| {
                 if let Some(w) = csv.as_mut() {
-                    w.row(s);
+                    w.sample(s);
                 }
             },
         )
@@ -230,34 +194,19 @@ fn run_kinematic(args: &Args, scenario: &Scenario) -> Result<Value, String> {
 }
 
 /// A run on the floor: other robots, docking events, either model. Refused docks are
-/// events in the output, not errors.
-fn run_on_floor(args: &Args, scenario: &Scenario) -> Result<Value, String> {
-    let mut csv = None;
-    let mut csv_wheels = 0;
-    let mut rows_error = None;
-    let run = omnimod_sim::run_floor(scenario, scenario.floor.model, |s, _| {
-        // The robot of module 0 may change its number of wheels when it docks: the
-        // CSV keeps the columns it started with, padding or cutting the rest.
-        if csv.is_none()
-            && rows_error.is_none()
-            && let Some(path) = args.get("csv")
-        {
-            csv_wheels = s.wheel_speeds.len();
-            match CsvWriter::create(path, csv_wheels) {
-                Ok(w) => csv = Some(w),
-                Err(e) => rows_error = Some(e),
-            }
-        }
+/// events in the output, not errors. The CSV carries every robot at every step.
+fn run_on_floor(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> {
+    let mut csv = flags
+        .csv
+        .as_deref()
+        .map(|path| CsvOut::floor(path, scenario.module_count()))
+        .transpose()?;
+    let run = omnimod_sim::run_floor(scenario, scenario.floor.model, |_, floor| {
         if let Some(w) = csv.as_mut() {
-            let mut s = s.clone();
-            s.wheel_speeds.resize(csv_wheels, 0.0);
-            w.row(&s);
+            w.robots(floor);
         }
     })
     .map_err(|e| e.to_string())?;
-    if let Some(e) = rows_error {
-        return Err(e);
-    }
     if let Some(w) = csv {
         w.finish()?;
     }
@@ -266,59 +215,4 @@ fn run_on_floor(args: &Args, scenario: &Scenario) -> Result<Value, String> {
         "events": run.events,
         "unreached_events": run.unreached_events,
     }))
-}
-
-/// Streams samples to a CSV file; the first write error is kept and reported at the end.
-struct CsvWriter {
-    path: String,
-    out: std::io::BufWriter<std::fs::File>,
-    error: Option<std::io::Error>,
-}
-
-impl CsvWriter {
-    fn create(path: &str, wheels: usize) -> Result<Self, String> {
-        let file =
-            std::fs::File::create(path).map_err(|e| format!("--csv {}: {e}", shorten(path)))?;
-        let mut w = Self {
-            path: path.to_owned(),
-            out: std::io::BufWriter::new(file),
-            error: None,
-        };
-        let wheel_cols: String = (1..=wheels).map(|i| format!(",wheel_{i}")).collect();
-        w.write(&format!("t,x,y,theta,vx,vy,omega{wheel_cols}\n"));
-        Ok(w)
-    }
-
-    fn row(&mut self, s: &Sample) {
-        let mut line = format!(
-            "{},{},{},{},{},{},{}",
-            s.t, s.pose.x, s.pose.y, s.pose.theta, s.twist.vx, s.twist.vy, s.twist.omega
-        );
-        for w in &s.wheel_speeds {
-            line.push(',');
-            line.push_str(&w.to_string());
-        }
-        line.push('\n');
-        self.write(&line);
-    }
-
-    fn write(&mut self, text: &str) {
-        if self.error.is_none()
-            && let Err(e) = self.out.write_all(text.as_bytes())
-        {
-            self.error = Some(e);
-        }
-    }
-
-    fn finish(mut self) -> Result<(), String> {
-        if self.error.is_none()
-            && let Err(e) = self.out.flush()
-        {
-            self.error = Some(e);
-        }
-        match self.error {
-            Some(e) => Err(format!("--csv {}: {e}", shorten(&self.path))),
-            None => Ok(()),
-        }
-    }
 }

@@ -1,0 +1,205 @@
+//! The command line's shape, parsed by clap: every command and flag with its help.
+//! Flags take their values as text; what the text means (a chain, a list of numbers,
+//! a preset) is read in `args`, whose messages name the flag.
+
+use std::path::PathBuf;
+
+use clap::error::{ContextKind, ContextValue};
+use clap::{ArgGroup, Args, CommandFactory, Parser, Subcommand};
+
+/// The examples and conventions `--help` ends with.
+const AFTER_HELP: &str = "\
+Examples:
+  omnimod-sim jacobian --chain I,II,II
+  omnimod-sim ik  --chain I,II --twist VX,VY,OMEGA [--max-rpm R]
+  omnimod-sim fk  --chain I,II --wheels W1,W2,W3,W4
+  omnimod-sim run --preset paper-2 --compare
+  omnimod-sim run --scenario dock.json --model contact --csv run.csv
+  omnimod-sim exercise list
+  omnimod-sim exercise check FILE_OR_ID --attempt ATTEMPT.json
+
+Every command prints one JSON object on stdout; bad input prints one line on stderr
+and exits 2. Wheel speeds are rad/s in the order (left, module 1), (right, module 1),
+(left, module 2), ...; a positive speed drives a left wheel forward and a right wheel
+backward (mirrored motors). Scenario files may hold other robots and dock, undock and
+auto_dock events (see README).";
+
+/// omnimod-sim: kinematics of chains of coupled Mecanum-wheel modules (units mm, s, rad).
+#[derive(Debug, Parser)]
+#[command(
+    name = "omnimod-sim",
+    version,
+    propagate_version = true,
+    subcommand_required = true,
+    arg_required_else_help = false,
+    after_help = AFTER_HELP
+)]
+pub struct Cli {
+    /// What to compute.
+    #[command(subcommand)]
+    pub command: Cmd,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Cmd {
+    /// The chain's inverse Jacobian J, its rank, singular values, null(J) and null(J^T).
+    Jacobian(ChainArgs),
+    /// Wheel speeds for a twist; a command beyond the motor limit is scaled down uniformly.
+    Ik(IkArgs),
+    /// The least-squares twist for wheel speeds, and the residual no rigid motion produces.
+    Fk(FkArgs),
+    /// Integrates a routine (a scenario file or one of the paper's presets).
+    Run(RunArgs),
+    /// The built-in exercises, and grading a student's attempt.
+    #[command(subcommand)]
+    Exercise(ExerciseCmd),
+}
+
+/// `--r`, `--w`, `--p`: the geometry, overriding the defaults or the scenario's.
+#[derive(Debug, Args)]
+pub struct GeometryArgs {
+    /// Wheel radius (mm, default 27.3).
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    pub r: Option<String>,
+    /// Half-track: the wheels' distance from the module's centre line (mm, default 66).
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    pub w: Option<String>,
+    /// Pitch: the distance between two docked modules' axles (mm, default 132).
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    pub p: Option<String>,
+}
+
+/// A chain and its geometry.
+#[derive(Debug, Args)]
+pub struct ChainArgs {
+    /// Module types front to rear, comma-separated (I or II), e.g. I,II,II.
+    #[arg(long, value_name = "TYPES", allow_hyphen_values = true)]
+    pub chain: String,
+    /// The chain's geometry.
+    #[command(flatten)]
+    pub geometry: GeometryArgs,
+}
+
+/// `ik`'s flags.
+#[derive(Debug, Args)]
+pub struct IkArgs {
+    /// The chain.
+    #[command(flatten)]
+    pub chain: ChainArgs,
+    /// The body twist: forward and sideways speed (mm/s) and turn rate (rad/s).
+    #[arg(long, value_name = "VX,VY,OMEGA", allow_hyphen_values = true)]
+    pub twist: String,
+    /// The motor limit (rpm, default 30).
+    #[arg(long, value_name = "RPM", allow_hyphen_values = true)]
+    pub max_rpm: Option<String>,
+}
+
+/// `fk`'s flags.
+#[derive(Debug, Args)]
+pub struct FkArgs {
+    /// The chain.
+    #[command(flatten)]
+    pub chain: ChainArgs,
+    /// Wheel speeds (rad/s), one per wheel in the Jacobian's order.
+    #[arg(long, value_name = "W1,W2,...", allow_hyphen_values = true)]
+    pub wheels: String,
+}
+
+/// `run`'s flags.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("source").required(true).args(["scenario", "preset"])))]
+pub struct RunArgs {
+    /// A scenario file (JSON).
+    #[arg(long, value_name = "FILE")]
+    pub scenario: Option<PathBuf>,
+    /// One of the paper's routines: paper-1, paper-2, paper-3 or paper-4.
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
+    /// Length of each of a preset's segments (s, default 5).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub segment_s: Option<String>,
+    /// The kinematic model's fixed step (s).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub dt: Option<String>,
+    /// How poses advance: rk4 or exact.
+    #[arg(long, value_name = "NAME")]
+    pub integrator: Option<String>,
+    /// Enforces a motor limit (rpm): over-limit commands are scaled down.
+    #[arg(long, value_name = "RPM", allow_hyphen_values = true)]
+    pub max_rpm: Option<String>,
+    /// Writes every step to a CSV file (see README for its columns).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// The model: kinematic or contact.
+    #[arg(long, value_name = "NAME")]
+    pub model: Option<String>,
+    /// Adds the RMSE of x, y, theta, vx, vy, omega between the contact and the kinematic model.
+    #[arg(long)]
+    pub compare: bool,
+    /// The geometry, overriding the scenario's.
+    #[command(flatten)]
+    pub geometry: GeometryArgs,
+}
+
+/// `exercise`'s subcommands.
+#[derive(Debug, Subcommand)]
+pub enum ExerciseCmd {
+    /// Lists the built-in exercises with their levels.
+    List,
+    /// Grades an attempt and prints the verdict with its reasons.
+    Check {
+        /// A built-in exercise's id, or an exercise file.
+        #[arg(value_name = "FILE_OR_ID")]
+        exercise: PathBuf,
+        /// The attempt: a JSON file with "routine", "events" and "answer".
+        #[arg(long, value_name = "FILE")]
+        attempt: PathBuf,
+    },
+}
+
+/// A refusal of the command line's shape (an unknown flag, a missing value) as one
+/// line, in clap's words; the user's text in it is quoted as `args::echo` quotes it.
+#[must_use]
+pub fn reason(e: &clap::Error) -> String {
+    let mut text = e.render().to_string();
+    for (kind, value) in e.context() {
+        let quoted = matches!(
+            kind,
+            ContextKind::InvalidArg | ContextKind::InvalidValue | ContextKind::InvalidSubcommand
+        );
+        if let (true, ContextValue::String(s)) = (quoted, value) {
+            let short = crate::args::echo(s);
+            if short != *s {
+                text = text.replace(s.as_str(), &short);
+            }
+        }
+    }
+    let first: Vec<&str> = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    let joined = first.join(" ");
+    let joined = joined.strip_prefix("error: ").unwrap_or(&joined);
+    omnimod_sim::text::one_line(joined)
+}
+
+/// The usage line of the deepest subcommand `argv` (without the program's name)
+/// names, and the command that shows its help (`omnimod-sim run`).
+#[must_use]
+pub fn usage(argv: &[std::ffi::OsString]) -> (String, String) {
+    let mut cmd = Cli::command();
+    // Building gives each subcommand its full name ("omnimod-sim run") for its usage.
+    cmd.build();
+    let mut shown = vec![cmd.get_name().to_owned()];
+    let mut at = &cmd;
+    for name in argv.iter().filter_map(|a| a.to_str()) {
+        if let Some(sub) = at.find_subcommand(name).filter(|_| !name.starts_with('-')) {
+            shown.push(sub.get_name().to_owned());
+            at = sub;
+        }
+    }
+    let line = at.clone().render_usage().to_string();
+    (omnimod_sim::text::one_line(line.trim()), shown.join(" "))
+}

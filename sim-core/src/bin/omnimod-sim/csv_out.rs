@@ -1,0 +1,129 @@
+//! `run --csv`: every step as CSV rows, through the `csv` crate (quoting, headers).
+//!
+//! A plain kinematic run of the main chain writes one row per step:
+//! `t,x,y,theta,vx,vy,omega,wheel_1..wheel_2n`. A floor run (other robots, docking
+//! events or the contact model) writes one row per step and robot:
+//! `t,robot,modules,x,y,theta,vx,vy,omega,wheel_1..wheel_N`, where `robot` is its
+//! front module's name (M1 is module 0), `modules` its modules front to rear
+//! ("M1 M2"), and N twice the modules on the floor, the most wheels one robot can
+//! have; a robot with fewer wheels leaves the rest empty.
+
+use std::fs::File;
+use std::path::{Path, PathBuf};
+
+use omnimod_sim::{Floor, Pose, Sample, Twist};
+
+use crate::args::shown;
+
+/// Streams rows to a CSV file; the first write error is kept and reported at the end.
+pub struct CsvOut {
+    path: PathBuf,
+    out: csv::Writer<File>,
+    wheels: usize,
+    error: Option<csv::Error>,
+}
+
+/// A module's name as the app shows it: M1 is module 0.
+fn module_name(m: usize) -> String {
+    format!("M{}", m + 1)
+}
+
+impl CsvOut {
+    fn create(path: &Path, header: &[String], wheels: usize) -> Result<Self, String> {
+        let file = File::create(path).map_err(|e| format!("--csv {}: {e}", shown(path)))?;
+        let mut w = Self {
+            path: path.to_owned(),
+            out: csv::Writer::from_writer(file),
+            wheels,
+            error: None,
+        };
+        w.write(header);
+        Ok(w)
+    }
+
+    /// The main chain's run, with `wheels` wheels.
+    pub fn plain(path: &Path, wheels: usize) -> Result<Self, String> {
+        let mut header: Vec<String> = ["t", "x", "y", "theta", "vx", "vy", "omega"]
+            .map(str::to_owned)
+            .to_vec();
+        header.extend((1..=wheels).map(|i| format!("wheel_{i}")));
+        Self::create(path, &header, wheels)
+    }
+
+    /// A floor run with `modules` modules on the floor.
+    pub fn floor(path: &Path, modules: usize) -> Result<Self, String> {
+        let wheels = 2 * modules;
+        let mut header: Vec<String> = [
+            "t", "robot", "modules", "x", "y", "theta", "vx", "vy", "omega",
+        ]
+        .map(str::to_owned)
+        .to_vec();
+        header.extend((1..=wheels).map(|i| format!("wheel_{i}")));
+        Self::create(path, &header, wheels)
+    }
+
+    /// One row of the main chain's run.
+    pub fn sample(&mut self, s: &Sample) {
+        let mut row = motion(s.t, s.pose, s.twist);
+        row.extend(s.wheel_speeds.iter().map(f64::to_string));
+        self.write(&row);
+    }
+
+    /// One row per robot on the floor, as it stands now.
+    pub fn robots(&mut self, floor: &Floor) {
+        for robot in floor.robots() {
+            let Some((pose, twist)) = floor.robot_state(robot.head()) else {
+                continue;
+            };
+            let names: Vec<String> = robot.modules().iter().map(|&m| module_name(m)).collect();
+            let mut row = vec![
+                floor.time().to_string(),
+                module_name(robot.head()),
+                names.join(" "),
+            ];
+            row.extend(motion(floor.time(), pose, twist).into_iter().skip(1));
+            let speeds = robot.wheel_speeds();
+            row.extend(
+                (0..self.wheels).map(|j| speeds.get(j).map_or_else(String::new, f64::to_string)),
+            );
+            self.write(&row);
+        }
+    }
+
+    fn write(&mut self, row: &[String]) {
+        if self.error.is_none()
+            && let Err(e) = self.out.write_record(row)
+        {
+            self.error = Some(e);
+        }
+    }
+
+    /// Flushes the file; the first error of the whole run, if any, naming the file.
+    pub fn finish(mut self) -> Result<(), String> {
+        if self.error.is_none()
+            && let Err(e) = self.out.flush()
+        {
+            self.error = Some(e.into());
+        }
+        match self.error {
+            Some(e) => Err(format!("--csv {}: {e}", shown(&self.path))),
+            None => Ok(()),
+        }
+    }
+}
+
+/// `t, x, y, theta, vx, vy, omega` as the CSV writes them.
+fn motion(t: f64, pose: Pose, twist: Twist) -> Vec<String> {
+    [
+        t,
+        pose.x,
+        pose.y,
+        pose.theta,
+        twist.vx,
+        twist.vy,
+        twist.omega,
+    ]
+    .iter()
+    .map(f64::to_string)
+    .collect()
+}
