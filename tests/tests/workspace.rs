@@ -1,6 +1,7 @@
 //! The workspace as CI sees it.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use omnimod_sim::FloorEventKind as Kind;
 use omnimod_tests::{locked_versions, workspace_root};
 
 fn read(path: &str) -> String {
@@ -35,31 +36,63 @@ fn ci_runs_the_readme_test_command() {
     );
 }
 
+/// The packages in `cargo tree`'s normal-dependency tree for `args` (names only).
+fn dependency_tree(args: &[&str]) -> Vec<String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let out = std::process::Command::new(cargo)
+        .current_dir(workspace_root())
+        .args([
+            "tree",
+            "--offline",
+            "--locked",
+            "-e",
+            "normal",
+            "--prefix",
+            "none",
+        ])
+        .args(args)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "cargo tree {args:?}: {stderr}");
+    let mut names: Vec<String> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .filter_map(|l| l.split_whitespace().next().map(str::to_owned))
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
+/// Dependencies only the command lines need (argument parsing, CSV output).
+const CLI_ONLY: [&str; 4] = ["clap", "clap_builder", "csv", "csv-core"];
+
 #[test]
 fn the_web_build_does_not_pull_cli_only_dependencies() {
-    // The library's dependencies are maths and serde only; the CLI parses with std.
-    let manifest = read("sim-core/Cargo.toml");
-    let deps = manifest
-        .split("[dependencies]")
-        .nth(1)
-        .unwrap()
-        .split("\n[")
-        .next()
-        .unwrap();
-    let names: Vec<&str> = deps
-        .lines()
-        .filter_map(|l| l.split(['.', '=']).next().map(str::trim))
-        .filter(|n| !n.is_empty() && !n.starts_with('#'))
+    // The app's wasm32 build: what the web page links.
+    let web = dependency_tree(&["-p", "omnimod", "--target", "wasm32-unknown-unknown"]);
+    assert!(web.iter().any(|n| n == "omnimod-sim"), "{web:?}");
+    let found: Vec<_> = web
+        .iter()
+        .filter(|n| CLI_ONLY.contains(&n.as_str()))
         .collect();
-    assert_eq!(
-        names,
-        [
-            "glam",
-            "serde",
-            "serde_json",
-            "thiserror",
-            "serde_path_to_error"
-        ]
+    assert!(found.is_empty(), "the web build pulls {found:?}");
+    // The model library as the workspace depends on it (no default features).
+    let lib = dependency_tree(&["-p", "omnimod-sim", "--no-default-features"]);
+    let found: Vec<_> = lib
+        .iter()
+        .filter(|n| CLI_ONLY.contains(&n.as_str()))
+        .collect();
+    assert!(
+        found.is_empty(),
+        "omnimod-sim without its CLI pulls {found:?}"
+    );
+    // The CLI itself has them, so the check above looks for the right names.
+    let cli = dependency_tree(&["-p", "omnimod-sim"]);
+    assert!(
+        CLI_ONLY.iter().all(|n| cli.iter().any(|c| c == n)),
+        "{cli:?}"
     );
 }
 
@@ -72,6 +105,6 @@ fn the_readmes_scenario_file_reads_and_its_events_all_happen() {
     let run = omnimod_sim::run_floor(&scenario, scenario.floor.model, |_, _| {}).unwrap();
     assert_eq!(run.unreached_events, 0);
     let kinds: Vec<_> = run.events.iter().map(|e| (e.kind, e.ok)).collect();
-    assert!(kinds.contains(&("locked", true)), "{:?}", run.events);
-    assert!(kinds.contains(&("separated", true)), "{:?}", run.events);
+    assert!(kinds.contains(&(Kind::Locked, true)), "{:?}", run.events);
+    assert!(kinds.contains(&(Kind::Separated, true)), "{:?}", run.events);
 }
