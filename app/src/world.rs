@@ -311,7 +311,12 @@ impl World {
         let new = (self.floor.event_count() - before).min(events.len());
         let said = events[events.len() - new..]
             .iter()
-            .map(|e| (format!("{}: {}", e.kind.replace('_', "-"), e.message), e.ok))
+            .map(|e| {
+                (
+                    format!("{}: {}", e.kind.name().replace('_', "-"), e.message),
+                    e.ok,
+                )
+            })
             .collect();
         self.sync(dt);
         said
