@@ -6,24 +6,24 @@ pub enum ModelError {
     /// A chain's module count outside 1 to `MAX_MODULES`.
     #[error("a chain has 1 to {max} modules, got {0}", max = crate::MAX_MODULES)]
     ChainLength(usize),
-    #[error("geometry {field} must be between {lo} and {hi} mm, got {value}", lo = crate::Geometry::RANGE.start(), hi = crate::Geometry::RANGE.end())]
     /// A length of the geometry outside `Geometry::RANGE`.
+    #[error("geometry {field} must be between {lo} and {hi} mm, got {value}", lo = crate::Geometry::RANGE.start(), hi = crate::Geometry::RANGE.end())]
     Geometry {
         /// Which length (`r`, `w` or `p`).
         field: &'static str,
         /// The length given (mm).
         value: f64,
     },
-    #[error("this chain has {expected} wheels, got {got} wheel speeds")]
     /// Wheel speeds that do not match the chain's wheels.
+    #[error("this chain has {expected} wheels, got {got} wheel speeds")]
     WheelCount {
         /// The chain's wheel count.
         expected: usize,
         /// The number of speeds given.
         got: usize,
     },
-    #[error("{what} must be a finite number, got {value}")]
     /// A quantity that must be finite is not.
+    #[error("{what} must be a finite number, got {value}")]
     NotFinite {
         /// What it is.
         what: &'static str,
@@ -39,8 +39,8 @@ pub enum ModelError {
     /// A segment duration that is not positive and finite (s).
     #[error("a segment lasts a positive, finite time, got {0} s")]
     Duration(f64),
-    #[error("the run would take {steps:.0} steps; at most {max:.0}", max = crate::limits::STEPS)]
     /// A run that would take more than `limits::STEPS` steps.
+    #[error("the run would take {steps:.0} steps; at most {max:.0}", max = crate::limits::STEPS)]
     TooManySteps {
         /// The steps it would take.
         steps: f64,

@@ -23,24 +23,24 @@ pub struct Capture {
 /// Why a docking or undocking request was refused. Each message names the measure and its limit.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum DockRefusal {
-    #[error("heading differs by {got:.1} deg; at most {max} deg")]
     /// The headings differ too much.
+    #[error("heading differs by {got:.1} deg; at most {max} deg")]
     Heading {
         /// The difference (deg).
         got: f64,
         /// The tolerance (deg).
         max: f64,
     },
-    #[error("the connectors are {got:.1} mm apart sideways; at most {max} mm")]
     /// The connectors are too far apart sideways.
+    #[error("the connectors are {got:.1} mm apart sideways; at most {max} mm")]
     Lateral {
         /// The offset (mm).
         got: f64,
         /// The tolerance (mm).
         max: f64,
     },
-    #[error("the connectors are {got:.1} mm apart; at most {max} mm")]
     /// The connectors are too far apart along the axis.
+    #[error("the connectors are {got:.1} mm apart; at most {max} mm")]
     Gap {
         /// The gap (mm).
         got: f64,
@@ -55,8 +55,8 @@ pub enum DockRefusal {
         /// How far past (mm).
         got: f64,
     },
-    #[error("closing at {got:.0} mm/s; at most {max} mm/s")]
     /// The connectors close too fast.
+    #[error("closing at {got:.0} mm/s; at most {max} mm/s")]
     Speed {
         /// The closing speed (mm/s).
         got: f64,
@@ -72,16 +72,16 @@ pub enum DockRefusal {
     /// A connector of this module is being coupled or uncoupled.
     #[error("module {0} is busy docking or undocking")]
     Busy(usize),
-    #[error("the joined chain would have {got} modules; at most {max}")]
     /// The joined chain would be too long.
+    #[error("the joined chain would have {got} modules; at most {max}")]
     TooLong {
         /// Its module count.
         got: usize,
         /// `MAX_MODULES`.
         max: usize,
     },
-    #[error("modules {front} and {rear} are not docked to each other")]
     /// An undock between modules that are not locked together.
+    #[error("modules {front} and {rear} are not docked to each other")]
     NotDocked {
         /// The module undocked after.
         front: usize,

@@ -121,16 +121,16 @@ pub enum ScenarioError {
     /// The file has more than `limits::FILE_BYTES` bytes (its size).
     #[error("the file has more than {max} bytes, the most a scenario may have", max = limits::FILE_BYTES)]
     TooLarge(usize),
-    #[error("{path}: {message}")]
     /// The JSON does not parse or has the wrong shape.
+    #[error("{path}: {message}")]
     Syntax {
         /// Where in the file (`routine[0].twist`, or `file`).
         path: String,
         /// What is wrong there, one line.
         message: String,
     },
-    #[error("{field}: {problem}")]
     /// A value outside its range, or a count over its cap.
+    #[error("{field}: {problem}")]
     Invalid {
         /// The field's path in the file.
         field: String,
