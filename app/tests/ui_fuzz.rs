@@ -21,25 +21,8 @@ use omnimod::io::saved::Restored;
 use omnimod::state::chain_model::ChainModel;
 use omnimod::state::world::{MAX_ROBOTS, World, WorldEdit};
 use omnimod::state::{Playback, Tab};
+use omnimod_sim::rng::Rng;
 use omnimod_sim::{MAX_MODULES, ModuleType, Pose, Preset, Scenario};
-
-/// A small deterministic generator: the same run every time, so a failure reproduces.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n.max(1)
-    }
-    fn unit(&mut self) -> f32 {
-        (self.below(10_000) as f32) / 10_000.0
-    }
-}
 
 const KEYS: [Key; 18] = [
     Key::W,
@@ -143,7 +126,7 @@ fn fuzz(seed: u64, tenths: usize, render: bool, restored: Restored, start: fn(&m
         app
     });
     h.run_steps(2);
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut size = Vec2::new(900.0, 640.0);
     let mut pointer = Pos2::new(100.0, 100.0);
     let started = std::time::Instant::now();
@@ -169,7 +152,7 @@ fn event(
 ) -> &'static str {
     match rng.below(12) {
         0..=2 => {
-            *pointer = Pos2::new(rng.unit() * size.x, rng.unit() * size.y);
+            *pointer = Pos2::new((rng.unit() as f32) * size.x, (rng.unit() as f32) * size.y);
             h.hover_at(*pointer);
             h.drag_at(*pointer);
             h.drop_at(*pointer);
@@ -178,7 +161,10 @@ fn event(
         3 => {
             h.drag_at(*pointer);
             for _ in 0..3 {
-                *pointer += Vec2::new(rng.unit() * 80.0 - 40.0, rng.unit() * 80.0 - 40.0);
+                *pointer += Vec2::new(
+                    (rng.unit() as f32) * 80.0 - 40.0,
+                    (rng.unit() as f32) * 80.0 - 40.0,
+                );
                 h.hover_at(*pointer);
                 h.run_steps(1);
             }
@@ -186,7 +172,7 @@ fn event(
             "drag"
         }
         4 => {
-            let key = KEYS[rng.below(KEYS.len() as u64) as usize];
+            let key = KEYS[rng.below(KEYS.len())];
             if rng.below(4) == 0 {
                 h.key_press_modifiers(Modifiers::COMMAND, key);
             } else {
@@ -195,14 +181,14 @@ fn event(
             "key"
         }
         5 => {
-            let key = KEYS[rng.below(6) as usize];
+            let key = KEYS[rng.below(6)];
             h.key_down(key);
             h.run_steps(2);
             h.key_up(key);
             "held key"
         }
         6 => {
-            let text = TEXT[rng.below(TEXT.len() as u64) as usize];
+            let text = TEXT[rng.below(TEXT.len())];
             h.event(Event::Text(text.to_owned()));
             "text"
         }
@@ -211,7 +197,7 @@ fn event(
             let text = if rng.below(4) == 0 {
                 "9".repeat(20_000)
             } else {
-                TEXT[rng.below(TEXT.len() as u64) as usize].to_owned()
+                TEXT[rng.below(TEXT.len())].to_owned()
             };
             h.event(Event::Paste(text));
             "paste"
@@ -219,7 +205,7 @@ fn event(
         8 => {
             h.event(Event::MouseWheel {
                 unit: egui::MouseWheelUnit::Point,
-                delta: Vec2::new(0.0, rng.unit() * 400.0 - 200.0),
+                delta: Vec2::new(0.0, (rng.unit() as f32) * 400.0 - 200.0),
                 modifiers: Modifiers::NONE,
                 phase: egui::TouchPhase::Move,
                 source: egui::MouseWheelSource::Wheel,
@@ -227,7 +213,7 @@ fn event(
             "scroll"
         }
         9 => {
-            h.event(Event::Zoom(0.25 + rng.unit() * 3.0));
+            h.event(Event::Zoom(0.25 + (rng.unit() as f32) * 3.0));
             "pinch"
         }
         10 => {
@@ -235,7 +221,10 @@ fn event(
             *size = if rng.below(8) == 0 {
                 Vec2::ZERO
             } else {
-                Vec2::new(200.0 + rng.unit() * 1200.0, 150.0 + rng.unit() * 800.0)
+                Vec2::new(
+                    200.0 + (rng.unit() as f32) * 1200.0,
+                    150.0 + (rng.unit() as f32) * 800.0,
+                )
             };
             h.set_size(*size);
             if *size == Vec2::ZERO {

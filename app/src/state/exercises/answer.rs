@@ -94,11 +94,7 @@ fn number_text(v: f64) -> String {
 
 /// Keeps a message readable when a whole paragraph was typed as one value.
 fn shorten(s: &str) -> String {
-    const MAX: usize = 20;
-    match s.char_indices().nth(MAX) {
-        Some((i, _)) => format!("{}...", &s[..i]),
-        None => s.to_owned(),
-    }
+    omnimod_sim::text::one_line_within(s, 20)
 }
 
 #[cfg(test)]
