@@ -331,3 +331,17 @@ fn the_contact_model_drives_the_robot_physically() {
         "{stopped:?} then {later:?}"
     );
 }
+
+#[test]
+fn a_chain_change_in_the_drive_tab_showed_a_false_wheel_count_error() {
+    let mut h = harness(vec![ModuleType::I, ModuleType::II]);
+    for button in ["Add II at rear", "Lone II", "Remove", "Add I at front"] {
+        h.get_by_label(button).click();
+        h.run_steps(3);
+        assert_eq!(
+            h.state().state().notice(),
+            None,
+            "after {button}: the drive's wheel speeds follow the chain"
+        );
+    }
+}
