@@ -176,6 +176,12 @@ impl OmnimodApp {
         }
     }
 
+    /// Uses `dialog` instead of the platform's file dialog (tests answer it themselves).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn use_file_dialog(&mut self, dialog: Box<dyn crate::files::Dialog>) {
+        self.files = Files::with_dialog(dialog);
+    }
+
     pub fn world(&self) -> &World {
         &self.world
     }

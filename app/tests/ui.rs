@@ -217,20 +217,6 @@ fn a_shared_link_opens_the_same_robot_and_routine() {
 }
 
 #[test]
-fn the_file_menu_offers_to_save_the_run_and_the_scenario() {
-    let mut h = harness(vec![ModuleType::I, ModuleType::II]);
-    h.get_by_label("File").click();
-    h.run_steps(2);
-    h.get_by_label("Export run as CSV…").click();
-    h.run_steps(3);
-    // The save dialog, with the suggested name, waiting for the student.
-    assert!(h.query_by_label("Cancel").is_some(), "a save dialog opened");
-    h.get_by_label("Cancel").click();
-    h.run_steps(2);
-    assert!(h.query_by_label("Cancel").is_none(), "cancelling closes it");
-}
-
-#[test]
 fn dragging_a_palette_module_onto_the_rear_connector_docks_it() {
     let mut h = harness(vec![ModuleType::I]);
     let from = h.get_by_label("Module II").rect().center();

@@ -1,77 +1,18 @@
-//! The desktop dialog's work on the disk, apart from its UI so that it can be
-//! tested on a temporary folder.
+//! The desktop's reads and writes of the files a dialog picked: capped and named
+//! on the way in, atomic on the way out.
 
-use std::fs::{self, File, OpenOptions};
+use std::fs::File;
 use std::io::{self, Read as _, Write as _};
-use std::path::{Component, Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::path::{Path, PathBuf};
 
 use omnimod_sim::limits;
 
-/// Most entries a folder shows: a downloads folder of 50 000 files stays quick to draw.
-pub const MAX_ENTRIES: usize = 2000;
-/// Entries looked at in one folder, matching or not, so that a folder of millions
-/// of other files cannot stall a frame.
-const MAX_SCANNED: usize = 20 * MAX_ENTRIES;
-
-/// A folder or file in a listing. `name` is for showing (lossy if the name is
-/// not UTF-8); `path` is what opening it uses.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Entry {
-    pub name: String,
-    pub path: PathBuf,
-}
-
-/// A folder's sub-folders and matching files, each sorted by name.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub struct Listing {
-    pub folders: Vec<Entry>,
-    pub files: Vec<Entry>,
-    /// Entries were left out to respect the caps.
-    pub truncated: bool,
-}
-
-impl Listing {
-    pub fn count(&self) -> usize {
-        self.folders.len() + self.files.len()
-    }
-}
-
-/// The visible sub-folders of `folder` and its files ending in `.extension`
-/// (every file when `extension` is empty). Hidden entries (".git", our own
-/// temporary files) are left out; an entry that cannot be inspected is skipped.
-pub fn list_folder(folder: &Path, extension: &str) -> io::Result<Listing> {
-    let mut listing = Listing::default();
-    for (scanned, entry) in fs::read_dir(folder)?.enumerate() {
-        if scanned == MAX_SCANNED || listing.count() == MAX_ENTRIES {
-            listing.truncated = true;
-            break;
-        }
-        let Ok(entry) = entry else { continue };
-        let name = entry.file_name().to_string_lossy().into_owned();
-        if name.starts_with('.') {
-            continue;
-        }
-        let Ok(kind) = entry.file_type() else {
-            continue;
-        };
-        let path = entry.path();
-        // A link counts as what it points to; a broken one as neither.
-        let (is_folder, is_file) = if kind.is_symlink() {
-            (path.is_dir(), path.is_file())
-        } else {
-            (kind.is_dir(), kind.is_file())
-        };
-        if is_folder {
-            listing.folders.push(Entry { name, path });
-        } else if is_file && has_extension(&path, extension) {
-            listing.files.push(Entry { name, path });
-        }
-    }
-    for entries in [&mut listing.folders, &mut listing.files] {
-        entries.sort_by_cached_key(|e| (e.name.to_lowercase(), e.name.clone()));
-    }
-    Ok(listing)
+/// The name to show for `path` in messages.
+pub fn display_name(path: &Path) -> String {
+    path.file_name()
+        .unwrap_or(path.as_os_str())
+        .to_string_lossy()
+        .into_owned()
 }
 
 /// Whether `path` ends in `.extension`, ignoring case ("Run.JSON" is a scenario
@@ -84,65 +25,17 @@ pub fn has_extension(path: &Path, extension: &str) -> bool {
             .is_some_and(|e| e.eq_ignore_ascii_case(extension))
 }
 
-/// The file `name` (as typed) in `folder`, refusing what is not a plain file name.
-pub fn file_in(folder: &Path, name: &str) -> Result<PathBuf, String> {
-    let name = name.trim();
-    if name.is_empty() {
-        return Err("type a file name".to_owned());
-    }
-    if name.contains(['/', '\\', '\0']) {
-        return Err(format!(
-            "\"{name}\" is not a file name: it may not contain / or \\ (pick the folder above)"
-        ));
-    }
-    if name == "." || name == ".." {
-        return Err(format!("\"{name}\" is not a file name"));
-    }
-    Ok(folder.join(name))
-}
-
-/// Where a save of `name` in `folder` goes: `.extension` is added when missing,
-/// so that the file shows up in the open dialog later.
-pub fn save_path(folder: &Path, name: &str, extension: &str) -> Result<PathBuf, String> {
-    let path = file_in(folder, name)?;
+/// `path` with `.extension` added when it does not end in it, so that a typed
+/// "run" is saved where the open dialog's filter shows it later.
+pub fn with_extension(path: PathBuf, extension: &str) -> PathBuf {
     let extension = extension.trim_start_matches('.');
     if has_extension(&path, extension) {
-        return Ok(path);
+        return path;
     }
-    let mut with_extension = path.into_os_string();
-    with_extension.push(".");
-    with_extension.push(extension);
-    Ok(PathBuf::from(with_extension))
-}
-
-/// `folder` as an absolute path without `.` and `..`, for showing and for
-/// walking up. Lexical, like a shell's `cd`: `link/..` is the folder holding `link`.
-pub fn clean_folder(folder: &Path) -> PathBuf {
-    let absolute = std::path::absolute(folder).unwrap_or_else(|_| folder.to_path_buf());
-    let mut clean = PathBuf::new();
-    for part in absolute.components() {
-        match part {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                clean.pop();
-            }
-            other => clean.push(other),
-        }
-    }
-    clean
-}
-
-/// The folder the dialog starts in when it has none remembered.
-pub fn start_folder() -> PathBuf {
-    std::env::current_dir().unwrap_or_else(|_| PathBuf::from(std::path::MAIN_SEPARATOR_STR))
-}
-
-/// The name to show for `path` in messages.
-pub fn display_name(path: &Path) -> String {
-    path.file_name()
-        .unwrap_or(path.as_os_str())
-        .to_string_lossy()
-        .into_owned()
+    let mut with = path.into_os_string();
+    with.push(".");
+    with.push(extension);
+    PathBuf::from(with)
 }
 
 /// The text of the file at `path`, refusing a file over `limits::FILE_BYTES` or
@@ -177,183 +70,104 @@ pub fn read_text(path: &Path) -> Result<String, String> {
 }
 
 /// Writes `bytes` to `path` so that it holds either the old contents or the new,
-/// never half of them (a crash, a full disk): a temporary file in the same folder
-/// (so that the rename stays on one file system), flushed to disk, then renamed over.
+/// never half of them (a crash, a full disk, a power cut): a temporary file in the
+/// same folder (a rename stays on one file system), synced, renamed over the
+/// target, and then the folder synced so that the rename itself is on the disk.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
-    let name = path
-        .file_name()
-        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "the path has no file name"))?;
+    if path.file_name().is_none() {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidInput,
+            "the path has no file name",
+        ));
+    }
     let folder = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
-    let (temp, mut file) = create_temp(folder, &name.to_string_lossy())?;
-    let written = (|| {
-        file.write_all(bytes)?;
-        file.sync_all()?;
-        // Replacing a file keeps its permissions (a read-only-to-others file stays so).
-        if let Ok(old) = fs::metadata(path) {
-            fs::set_permissions(&temp, old.permissions())?;
-        }
-        drop(file);
-        fs::rename(&temp, path)
-    })();
-    if written.is_err() {
-        // Best effort: the error that matters is the one returned.
-        fs::remove_file(&temp).ok();
+    // Hidden, so that a listing of the folder does not show it while it exists.
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".omnimod-").suffix(".tmp");
+    // tempfile makes its files private (0600); a saved file gets the usual mode,
+    // as any other program's would (the umask still applies).
+    #[cfg(unix)]
+    let usual = <std::fs::Permissions as std::os::unix::fs::PermissionsExt>::from_mode(0o666);
+    #[cfg(unix)]
+    builder.permissions(usual);
+    // Dropping the temporary file on an error removes it.
+    let mut temp = builder.tempfile_in(folder)?;
+    temp.write_all(bytes)?;
+    // Replacing a file keeps its permissions (a read-only-to-others file stays so).
+    if let Ok(old) = std::fs::metadata(path) {
+        temp.as_file().set_permissions(old.permissions())?;
     }
-    written
+    temp.as_file().sync_all()?;
+    temp.persist(path).map_err(|e| e.error)?;
+    sync_folder(folder)
 }
 
-/// A new hidden file next to the target. Unique across threads and processes
-/// (the process id and a counter), and `create_new` never reuses a leftover.
-fn create_temp(folder: &Path, name: &str) -> io::Result<(PathBuf, File)> {
-    static COUNTER: AtomicU64 = AtomicU64::new(0);
-    let mut tries = 0;
-    loop {
-        let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-        let temp = folder.join(format!(".{name}.{}-{n}.tmp", std::process::id()));
-        match OpenOptions::new().write(true).create_new(true).open(&temp) {
-            Ok(file) => return Ok((temp, file)),
-            Err(e) if e.kind() == io::ErrorKind::AlreadyExists && tries < 100 => tries += 1,
-            Err(e) => return Err(e),
-        }
-    }
+/// The rename lives in the folder's entries: on unix those reach the disk only
+/// when the folder itself is synced.
+#[cfg(unix)]
+fn sync_folder(folder: &Path) -> io::Result<()> {
+    File::open(folder)?.sync_all()
+}
+
+/// Windows has no handle to sync a folder by; its rename is journalled.
+#[cfg(not(unix))]
+fn sync_folder(_folder: &Path) -> io::Result<()> {
+    Ok(())
 }
 
 /// A fresh folder under the system's temporary folder, removed when dropped.
 #[cfg(test)]
-pub struct TempFolder(pub PathBuf);
+pub struct TempFolder(
+    pub PathBuf,
+    #[expect(dead_code, reason = "kept to remove the folder when dropped")] tempfile::TempDir,
+);
 
 #[cfg(test)]
 impl TempFolder {
     pub fn new(test: &str) -> Self {
-        static COUNTER: AtomicU64 = AtomicU64::new(0);
-        let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-        let path =
-            std::env::temp_dir().join(format!("omnimod-files-{test}-{}-{n}", std::process::id()));
-        fs::remove_dir_all(&path).ok();
-        fs::create_dir_all(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        Self(path)
+        let dir = tempfile::Builder::new()
+            .prefix(&format!("omnimod-files-{test}-"))
+            .tempdir()
+            .unwrap_or_else(|e| panic!("a temporary folder for {test}: {e}"));
+        Self(dir.path().to_path_buf(), dir)
     }
 
     pub fn file(&self, name: &str, contents: &[u8]) -> PathBuf {
         let path = self.0.join(name);
-        fs::write(&path, contents).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        std::fs::write(&path, contents).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         path
-    }
-}
-
-#[cfg(test)]
-impl Drop for TempFolder {
-    fn drop(&mut self) {
-        fs::remove_dir_all(&self.0).ok();
     }
 }
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
+    use std::fs;
+
     use super::*;
 
-    fn names(entries: &[Entry]) -> Vec<&str> {
-        entries.iter().map(|e| e.name.as_str()).collect()
-    }
-
     #[test]
-    fn listing_puts_folders_first_sorted_and_filters_files() {
-        let dir = TempFolder::new("listing");
-        for folder in ["zeta", "Alpha", "beta", ".git"] {
-            fs::create_dir(dir.0.join(folder)).unwrap();
-        }
-        for file in [
-            "b.json",
-            "A.JSON",
-            "c.txt",
-            "noext",
-            ".hidden.json",
-            "d.json.bak",
-        ] {
-            dir.file(file, b"{}");
-        }
-        let listing = list_folder(&dir.0, "json").unwrap();
-        assert_eq!(names(&listing.folders), ["Alpha", "beta", "zeta"]);
-        assert_eq!(names(&listing.files), ["A.JSON", "b.json"]);
-        assert!(!listing.truncated);
-        assert_eq!(listing.files[1].path, dir.0.join("b.json"));
-
-        let every_file = list_folder(&dir.0, "").unwrap();
-        assert_eq!(
-            names(&every_file.files),
-            ["A.JSON", "b.json", "c.txt", "d.json.bak", "noext"]
-        );
-        assert_eq!(list_folder(&dir.0, ".json").unwrap(), listing);
-    }
-
-    #[test]
-    fn a_huge_folder_is_capped() {
-        let dir = TempFolder::new("huge");
-        for i in 0..MAX_ENTRIES + 10 {
-            dir.file(&format!("{i:05}.json"), b"");
-        }
-        let listing = list_folder(&dir.0, "json").unwrap();
-        assert_eq!(listing.count(), MAX_ENTRIES);
-        assert!(listing.truncated);
-    }
-
-    #[test]
-    fn a_missing_folder_is_an_error_not_a_panic() {
-        let dir = TempFolder::new("missing");
-        let err = list_folder(&dir.0.join("nowhere"), "json").unwrap_err();
-        assert_eq!(err.kind(), io::ErrorKind::NotFound);
-        let file = dir.file("plain.json", b"{}");
-        assert!(list_folder(&file, "json").is_err());
-    }
-
-    #[cfg(unix)]
-    #[test]
-    fn links_count_as_what_they_point_to() {
-        let dir = TempFolder::new("links");
-        fs::create_dir(dir.0.join("real")).unwrap();
-        dir.file("real.json", b"{}");
-        std::os::unix::fs::symlink(dir.0.join("real"), dir.0.join("to-folder")).unwrap();
-        std::os::unix::fs::symlink(dir.0.join("real.json"), dir.0.join("to-file.json")).unwrap();
-        std::os::unix::fs::symlink(dir.0.join("gone"), dir.0.join("broken.json")).unwrap();
-        let listing = list_folder(&dir.0, "json").unwrap();
-        assert_eq!(names(&listing.folders), ["real", "to-folder"]);
-        assert_eq!(names(&listing.files), ["real.json", "to-file.json"]);
-    }
-
-    #[test]
-    fn save_paths_get_the_extension_and_refuse_bad_names() {
+    fn extensions_are_matched_and_added() {
         let folder = Path::new("/data");
+        assert!(has_extension(&folder.join("Run.JSON"), ".json"));
+        assert!(!has_extension(&folder.join("run.json.bak"), "json"));
+        assert!(has_extension(&folder.join("noext"), ""));
         assert_eq!(
-            save_path(folder, " run ", "json").unwrap(),
+            with_extension(folder.join("run"), "json"),
             folder.join("run.json")
         );
         assert_eq!(
-            save_path(folder, "run.JSON", "json").unwrap(),
+            with_extension(folder.join("run.JSON"), "json"),
             folder.join("run.JSON")
         );
         assert_eq!(
-            save_path(folder, "run.v2", ".json").unwrap(),
+            with_extension(folder.join("run.v2"), ".json"),
             folder.join("run.v2.json")
         );
-        assert_eq!(save_path(folder, "run", "").unwrap(), folder.join("run"));
-        for bad in ["", "  ", "a/b", "..\\x", ".", "..", "a\0b"] {
-            let err = save_path(folder, bad, "json").unwrap_err();
-            assert!(!err.contains('\n'), "{err}");
-        }
-        assert_eq!(file_in(folder, "x.json").unwrap(), folder.join("x.json"));
-    }
-
-    #[test]
-    fn folders_are_cleaned_for_walking_up() {
-        let dir = TempFolder::new("clean");
-        let messy = dir.0.join("a").join("..").join(".").join("b");
-        assert_eq!(clean_folder(&messy), dir.0.join("b"));
-        assert!(clean_folder(Path::new(".")).is_absolute());
-        assert!(start_folder().is_absolute());
+        assert_eq!(with_extension(folder.join("run"), ""), folder.join("run"));
     }
 
     #[test]
@@ -379,7 +193,7 @@ mod tests {
         let err = read_text(&dir.0.join("missing.json")).unwrap_err();
         assert!(err.starts_with("cannot open missing.json"), "{err}");
 
-        assert!(read_text(&dir.0).is_err());
+        assert!(read_text(&dir.0).unwrap_err().contains("is a folder"));
     }
 
     #[test]
@@ -405,6 +219,7 @@ mod tests {
 
         // Renaming a file over a folder fails: the folder stays, no temporary is left.
         fs::create_dir(dir.0.join("taken.json")).unwrap();
+        fs::write(dir.0.join("taken.json").join("inside"), b"kept").unwrap();
         assert!(write_atomic(&dir.0.join("taken.json"), b"x").is_err());
         assert!(dir.0.join("taken.json").is_dir());
         assert_eq!(fs::read_dir(&dir.0).unwrap().count(), 1);
@@ -412,13 +227,19 @@ mod tests {
 
     #[cfg(unix)]
     #[test]
-    fn replacing_keeps_the_permissions() {
+    fn new_files_get_the_usual_mode_and_replacing_keeps_the_old_one() {
         use std::os::unix::fs::PermissionsExt as _;
         let dir = TempFolder::new("perm");
+        let fresh = dir.0.join("fresh.json");
+        write_atomic(&fresh, b"new").unwrap();
+        // The mode any program's new file gets under this umask, not tempfile's 0600.
+        let usual = dir.file("usual", b"");
+        let mode = |p: &Path| fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode(&fresh), mode(&usual));
+
         let path = dir.file("p.json", b"old");
         fs::set_permissions(&path, fs::Permissions::from_mode(0o640)).unwrap();
         write_atomic(&path, b"new").unwrap();
-        let mode = fs::metadata(&path).unwrap().permissions().mode() & 0o777;
-        assert_eq!(mode, 0o640);
+        assert_eq!(mode(&path), 0o640);
     }
 }

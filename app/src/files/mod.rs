@@ -1,18 +1,27 @@
 //! Opening and saving files from the UI, on the desktop and in the browser.
 //!
 //! One API for both, ask then poll: `open` or `save` starts, and `show` (once a
-//! frame) hands back what came of it, because in the browser every answer
-//! arrives later, from the browser's own event loop.
+//! frame) hands back what came of it, because both the platform's dialog and the
+//! browser answer later, while the app keeps drawing.
 
 #[cfg(not(target_arch = "wasm32"))]
-mod dialog;
+mod desktop;
 #[cfg(not(target_arch = "wasm32"))]
 pub(crate) mod disk;
+#[cfg(not(target_arch = "wasm32"))]
+mod native;
+#[cfg(not(target_arch = "wasm32"))]
+mod typed;
 #[cfg(target_arch = "wasm32")]
 mod web;
 
 #[cfg(not(target_arch = "wasm32"))]
-type Backend = dialog::Desktop;
+pub use desktop::{Answer, Ask, AskKind, Dialog, NO_DIALOG};
+#[cfg(not(target_arch = "wasm32"))]
+pub use native::{NativeDialog, dialog_service};
+
+#[cfg(not(target_arch = "wasm32"))]
+type Backend = desktop::Desktop;
 #[cfg(target_arch = "wasm32")]
 type Backend = web::Web;
 
@@ -35,26 +44,35 @@ pub struct Files {
 }
 
 impl Files {
+    /// Files whose dialog is `dialog` instead of the platform's (a test's fake).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn with_dialog(dialog: Box<dyn Dialog>) -> Self {
+        Self {
+            backend: desktop::Desktop::new(dialog),
+        }
+    }
+
     /// Asks the user for a file to open, showing only files ending in `.extension`
-    /// (every file when it is empty). Desktop: an egui window; web: the browser's picker.
+    /// (every file when it is empty). Desktop: the platform's dialog (or a path
+    /// field where there is none); web: the browser's picker.
     pub fn open(&mut self, title: &str, extension: &str) {
         self.backend.open(title, extension);
     }
 
     /// Offers `bytes` to be saved, suggesting `suggested_name` (its extension
-    /// filters the desktop dialog's listing). Desktop: pick a folder and name, then
-    /// an atomic write; web: a download of type `mime`.
+    /// filters the desktop dialog). Desktop: the platform's save dialog, then an
+    /// atomic write; web: a download of type `mime`.
     pub fn save(&mut self, suggested_name: &str, bytes: Vec<u8>, mime: &str) {
         self.backend.save(suggested_name, bytes, mime);
     }
 
-    /// Call once per frame: draws the desktop dialog while one is open and returns
-    /// what finished since the last call.
+    /// Call once per frame: looks for the dialog's answer (drawing the path field
+    /// where the desktop has no dialog) and returns what finished since the last call.
     pub fn show(&mut self, ctx: &egui::Context) -> Option<FileEvent> {
         self.backend.show(ctx)
     }
 
-    /// Whether a dialog is showing (desktop; the browser's picker is not ours to see).
+    /// Whether a dialog is waiting for the user (the browser's picker is not ours to see).
     pub fn is_open(&self) -> bool {
         self.backend.is_open()
     }
