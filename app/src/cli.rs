@@ -1,7 +1,11 @@
-//! The desktop command line. Plain std, so the app gains no parser dependency.
+//! The desktop command line, parsed by clap's derive: `--help` for every command,
+//! `--version` anywhere, exit code 2 with a usage line on a bad flag, and paths
+//! kept as the system gave them (not necessarily UTF-8).
 
+use std::ffi::OsString;
 use std::path::PathBuf;
 
+use clap::{Args, CommandFactory as _, Parser, Subcommand};
 use omnimod_sim::Preset;
 
 use crate::scene::Projection;
@@ -25,7 +29,6 @@ pub enum Cli {
     },
     /// Render the scene at a moment to a PNG, with no window.
     Screenshot(ScreenshotArgs),
-    Help,
 }
 
 /// What the window opens with.
@@ -54,222 +57,201 @@ pub struct ScreenshotArgs {
     pub camera: Projection,
 }
 
-pub const USAGE: &str = "\
-omnimod: a sandbox for the kinematics of modular omnidirectional robots
-
-usage: omnimod [--preset NAME | --scenario FILE | --link LINK] [--play] [--compare] [--frames N]
-               [--exercises ID,ID,...] [--exercise FILE]
-       omnimod screenshot --out FILE.png [--preset NAME | --scenario FILE]
-                          [--t SECONDS] [--size WxH] [--camera orbit|top]
-
-  --preset NAME    open one of the paper's routines (paper-1 ... paper-4)
-  --scenario FILE  open a scenario file instead of the last session
-  --link LINK      open a shared link (or its #scenario=... or #exercise=... part)
-  --play           start playing the routine at once
-  --compare        run the routine in the kinematic and the contact model and show both
-  --frames N       render N frames, then close the window (a smoke test for CI)
-  --exercises IDS  open these built-in exercises as the teacher's set (comma-separated;
-                   `omnimod-sim exercise list` names them)
-  --exercise FILE  open an exercise file in the Exercises tab
-  -h, --help       print this help
-
-screenshot renders the 3D scene at simulated time t to a PNG, with no window:
-  --out FILE       the PNG to write
-  --preset NAME    one of the paper's routines: paper-1, paper-2, paper-3, paper-4
-                   (the default is paper-2)
-  --scenario FILE  a scenario file (JSON, as omnimod-sim reads)
-  --t SECONDS      the moment to show (default: the end of the routine)
-  --size WxH       image size in pixels (default 1280x720)
-  --camera VIEW    orbit (default) or top, a top-down orthographic view
-";
-
 /// The largest screenshot side (pixels); the GPU may allow less.
 pub const MAX_SIZE: u32 = 8192;
 
+/// Where parsing stopped short of a command: the help or the version (exit 0, on
+/// stdout), or a refusal with the usage line (exit 2, on stderr).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Stop {
+    pub text: String,
+    pub code: u8,
+    pub to_stderr: bool,
+}
+
 /// Parses the arguments after the program name.
-pub fn parse(args: &[String]) -> Result<Cli, String> {
-    if args.first().map(String::as_str) == Some("screenshot") {
-        return parse_screenshot(&args[1..]);
+pub fn parse<I, T>(args: I) -> Result<Cli, Stop>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString>,
+{
+    let args: Vec<OsString> = args.into_iter().map(Into::into).collect();
+    let argv = std::iter::once(OsString::from("omnimod")).chain(args.iter().cloned());
+    match Line::try_parse_from(argv) {
+        Ok(line) => Ok(line.into_cli()),
+        Err(e) => Err(stop(&e, &args)),
     }
-    let mut frames = None;
-    let mut open = None;
-    let mut play = false;
-    let mut compare = false;
-    let mut exercises = None;
-    let mut exercise = None;
-    let mut it = args.iter();
-    while let Some(arg) = it.next() {
-        let (flag, inline) = match arg.split_once('=') {
-            Some((f, v)) => (f, Some(v)),
-            None => (arg.as_str(), None),
+}
+
+fn stop(error: &clap::Error, args: &[OsString]) -> Stop {
+    // clap quotes a bad argument as given: one holding a line break, or a whole
+    // pasted file, would break the error line. The refusal shown is that of the
+    // arguments shortened and escaped, which clap refuses for the same reason.
+    let shown = args.iter().map(|a| shorten(&a.to_string_lossy()));
+    let again = Line::try_parse_from(std::iter::once("omnimod".to_owned()).chain(shown));
+    let rendered = error.render().to_string();
+    let mut text = match again {
+        Err(e) if error.use_stderr() => e.render().to_string(),
+        // Arguments that escaping made acceptable: the first refusal, blanked.
+        Ok(_) if error.use_stderr() => rendered
+            .chars()
+            .map(|c| if c.is_control() && c != '\n' { ' ' } else { c })
+            .collect(),
+        // The help or the version.
+        _ => rendered,
+    };
+    // Some refusals (a bad value, a missing one) come without the usage: add it.
+    if error.use_stderr() && !text.contains("\nUsage: ") {
+        let usage = usage(args.first().is_some_and(|a| a == "screenshot"));
+        text = match text.split_once("\nFor more information") {
+            Some((error, more)) => format!("{error}\n{usage}\n\nFor more information{more}"),
+            None => format!("{text}\n{usage}\n"),
         };
-        match flag {
-            "-h" | "--help" if inline.is_none() => return Ok(Cli::Help),
-            "--exercises" | "--exercise" => {
-                let value = inline
-                    .or_else(|| it.next().map(String::as_str))
-                    .ok_or_else(|| format!("{flag} needs a value"))?;
-                let twice = format!("{flag} is given twice");
-                if flag == "--exercises" {
-                    if exercises.replace(value.to_owned()).is_some() {
-                        return Err(twice);
-                    }
-                } else if exercise.replace(PathBuf::from(value)).is_some() {
-                    return Err(twice);
+    }
+    Stop {
+        text,
+        code: u8::try_from(error.exit_code()).unwrap_or(2),
+        to_stderr: error.use_stderr(),
+    }
+}
+
+/// "Usage: omnimod ...", of the screenshot command or of the window.
+fn usage(screenshot: bool) -> String {
+    let mut command = Line::command();
+    command.build();
+    let sub = screenshot
+        .then(|| command.find_subcommand_mut("screenshot"))
+        .flatten();
+    match sub {
+        Some(sub) => sub.render_usage().to_string(),
+        None => command.render_usage().to_string(),
+    }
+}
+
+/// omnimod: a sandbox for the kinematics of modular omnidirectional robots.
+///
+/// With no command it opens the window, on the last session unless told otherwise.
+#[derive(Debug, Parser)]
+#[command(
+    name = "omnimod",
+    version,
+    propagate_version = true,
+    args_conflicts_with_subcommands = true
+)]
+struct Line {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    window: Window,
+}
+
+#[derive(Debug, Args)]
+struct Window {
+    /// Open one of the paper's routines (paper-1 ... paper-4)
+    #[arg(long, value_name = "NAME", value_parser = preset, conflicts_with_all = ["scenario", "link"])]
+    preset: Option<Preset>,
+    /// Open a scenario file instead of the last session
+    #[arg(long, value_name = "FILE", conflicts_with = "link")]
+    scenario: Option<PathBuf>,
+    /// Open a shared link (or its #scenario=... or #exercise=... part)
+    #[arg(long, value_name = "LINK")]
+    link: Option<String>,
+    /// Start playing the routine at once
+    #[arg(long)]
+    play: bool,
+    /// Run the routine in the kinematic and the contact model and show both
+    #[arg(long)]
+    compare: bool,
+    /// Render N frames, then close the window (a smoke test for CI)
+    #[arg(long, value_name = "N", value_parser = frames, allow_negative_numbers = true)]
+    frames: Option<u64>,
+    /// Open these built-in exercises as the teacher's set (comma-separated;
+    /// `omnimod-sim exercise list` names them)
+    #[arg(long, value_name = "IDS")]
+    exercises: Option<String>,
+    /// Open an exercise file in the Exercises tab
+    #[arg(long, value_name = "FILE")]
+    exercise: Option<PathBuf>,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Render the 3D scene at simulated time t to a PNG, with no window
+    Screenshot(Shot),
+}
+
+#[derive(Debug, Args)]
+struct Shot {
+    /// The PNG to write
+    #[arg(long, value_name = "FILE.png")]
+    out: PathBuf,
+    /// One of the paper's routines: paper-1, paper-2, paper-3, paper-4 (the default is paper-2)
+    #[arg(long, value_name = "NAME", value_parser = preset, conflicts_with = "scenario")]
+    preset: Option<Preset>,
+    /// A scenario file (JSON, as omnimod-sim reads)
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// The moment to show (default: the end of the routine)
+    #[arg(long, value_name = "SECONDS", value_parser = time, allow_negative_numbers = true)]
+    t: Option<f64>,
+    /// Image size in pixels
+    #[arg(long, value_name = "WxH", value_parser = size, default_value = "1280x720")]
+    size: (u32, u32),
+    /// orbit, or top: a top-down orthographic view
+    #[arg(long, value_name = "VIEW", value_parser = camera, default_value = "orbit")]
+    camera: Projection,
+}
+
+impl Line {
+    fn into_cli(self) -> Cli {
+        match self.command {
+            Some(Command::Screenshot(shot)) => Cli::Screenshot(ScreenshotArgs {
+                source: match (shot.preset, shot.scenario) {
+                    (_, Some(file)) => Source::File(file),
+                    (preset, None) => Source::Preset(preset.unwrap_or(Preset::Paper2)),
+                },
+                t: shot.t,
+                width: shot.size.0,
+                height: shot.size.1,
+                out: shot.out,
+                camera: shot.camera,
+            }),
+            None => {
+                let w = self.window;
+                let open = match (w.preset, w.scenario, w.link) {
+                    (Some(p), _, _) => Some(Opening::Source(Source::Preset(p))),
+                    (None, Some(file), _) => Some(Opening::Source(Source::File(file))),
+                    (None, None, Some(link)) => Some(Opening::Link(link)),
+                    (None, None, None) => None,
+                };
+                Cli::Run {
+                    frames: w.frames,
+                    open,
+                    play: w.play,
+                    compare: w.compare,
+                    exercises: w.exercises,
+                    exercise: w.exercise,
                 }
-            }
-            "--play" if inline.is_none() => play = true,
-            "--compare" if inline.is_none() => compare = true,
-            "--frames" => {
-                if frames.is_some() {
-                    return Err("--frames is given twice".to_owned());
-                }
-                let value = inline
-                    .or_else(|| it.next().map(String::as_str))
-                    .ok_or("--frames needs a number of frames")?;
-                frames = Some(parse_frames(value)?);
-            }
-            "--preset" | "--scenario" | "--link" => {
-                if open.is_some() {
-                    return Err("give one of --preset, --scenario and --link, once".to_owned());
-                }
-                let value = inline
-                    .or_else(|| it.next().map(String::as_str))
-                    .ok_or_else(|| format!("{flag} needs a value"))?;
-                open = Some(match flag {
-                    "--preset" => Opening::Source(Source::Preset(parse_preset(value)?)),
-                    "--scenario" => Opening::Source(Source::File(PathBuf::from(value))),
-                    _ => Opening::Link(value.to_owned()),
-                });
-            }
-            _ => {
-                return Err(format!(
-                    "unknown argument '{}'; try `omnimod --help`",
-                    shorten(arg)
-                ));
             }
         }
     }
-    Ok(Cli::Run {
-        frames,
-        open,
-        play,
-        compare,
-        exercises,
-        exercise,
-    })
 }
 
-fn parse_preset(value: &str) -> Result<Preset, String> {
-    Preset::parse(value).ok_or_else(|| {
-        format!(
-            "--preset must be paper-1, paper-2, paper-3 or paper-4, got '{}'",
-            shorten(value)
-        )
-    })
+// The value checks: clap prefixes each message with the value and the flag.
+
+fn preset(value: &str) -> Result<Preset, String> {
+    Preset::parse(value).ok_or_else(|| "must be paper-1, paper-2, paper-3 or paper-4".to_owned())
 }
 
-fn parse_screenshot(args: &[String]) -> Result<Cli, String> {
-    let mut source = None;
-    let mut t = None;
-    let mut size = None;
-    let mut out = None;
-    let mut camera = None;
-    let mut it = args.iter();
-    while let Some(arg) = it.next() {
-        let (flag, inline) = match arg.split_once('=') {
-            Some((f, v)) => (f, Some(v)),
-            None => (arg.as_str(), None),
-        };
-        if matches!(flag, "-h" | "--help") && inline.is_none() {
-            return Ok(Cli::Help);
-        }
-        let known = [
-            "--preset",
-            "--scenario",
-            "--t",
-            "--size",
-            "--out",
-            "--camera",
-        ];
-        if !known.contains(&flag) {
-            return Err(format!(
-                "unknown screenshot argument '{}'; try `omnimod --help`",
-                shorten(arg)
-            ));
-        }
-        let value = inline
-            .or_else(|| it.next().map(String::as_str))
-            .ok_or_else(|| format!("{flag} needs a value"))?;
-        let twice = || format!("{flag} is given twice");
-        match flag {
-            "--preset" | "--scenario" => {
-                if source.is_some() {
-                    return Err("give one of --preset and --scenario, once".to_owned());
-                }
-                source = Some(if flag == "--preset" {
-                    Source::Preset(parse_preset(value)?)
-                } else {
-                    Source::File(PathBuf::from(value))
-                });
-            }
-            "--t" => {
-                if t.is_some() {
-                    return Err(twice());
-                }
-                t = Some(parse_time(value)?);
-            }
-            "--size" => {
-                if size.is_some() {
-                    return Err(twice());
-                }
-                size = Some(parse_size(value)?);
-            }
-            "--out" => {
-                if out.is_some() {
-                    return Err(twice());
-                }
-                out = Some(PathBuf::from(value));
-            }
-            _ => {
-                if camera.is_some() {
-                    return Err(twice());
-                }
-                camera = Some(Projection::parse(value).ok_or_else(|| {
-                    format!("--camera must be orbit or top, got '{}'", shorten(value))
-                })?);
-            }
-        }
-    }
-    let out = out.ok_or("screenshot needs --out FILE.png")?;
-    let (width, height) = size.unwrap_or((1280, 720));
-    Ok(Cli::Screenshot(ScreenshotArgs {
-        source: source.unwrap_or(Source::Preset(Preset::Paper2)),
-        t,
-        width,
-        height,
-        out,
-        camera: camera.unwrap_or_default(),
-    }))
-}
-
-fn parse_time(value: &str) -> Result<f64, String> {
+fn time(value: &str) -> Result<f64, String> {
     match value.parse::<f64>() {
         Ok(t) if t.is_finite() && t >= 0.0 => Ok(t),
-        _ => Err(format!(
-            "--t needs a time in seconds, 0 or more, got '{}'",
-            shorten(value)
-        )),
+        _ => Err("needs a time in seconds, 0 or more".to_owned()),
     }
 }
 
-fn parse_size(value: &str) -> Result<(u32, u32), String> {
-    let bad = || {
-        format!(
-            "--size needs WIDTHxHEIGHT in pixels, each 1 to {MAX_SIZE}, got '{}'",
-            shorten(value)
-        )
-    };
+fn size(value: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("needs WIDTHxHEIGHT in pixels, each 1 to {MAX_SIZE}");
     let (w, h) = value.split_once(['x', 'X']).ok_or_else(bad)?;
     let side = |s: &str| match s.trim().parse::<u32>() {
         Ok(n) if (1..=MAX_SIZE).contains(&n) => Ok(n),
@@ -278,22 +260,33 @@ fn parse_size(value: &str) -> Result<(u32, u32), String> {
     Ok((side(w)?, side(h)?))
 }
 
-fn parse_frames(value: &str) -> Result<u64, String> {
+fn camera(value: &str) -> Result<Projection, String> {
+    Projection::parse(value).ok_or_else(|| "must be orbit or top".to_owned())
+}
+
+fn frames(value: &str) -> Result<u64, String> {
     match value.parse::<u64>() {
         Ok(n) if n > 0 => Ok(n),
-        _ => Err(format!(
-            "--frames needs a whole number above 0, got '{}'",
-            shorten(value)
-        )),
+        _ => Err("needs a whole number above 0".to_owned()),
     }
 }
 
-/// Keeps an error line readable when someone pastes a whole file as an argument.
 /// An argument as an error quotes it: at most 40 characters, control characters
 /// escaped, so the error stays one line.
 fn shorten(s: &str) -> String {
     const MAX: usize = 40;
-    let escaped: String = s.chars().take(MAX).flat_map(char::escape_debug).collect();
+    let escaped: String = s
+        .chars()
+        .take(MAX)
+        .flat_map(|c| {
+            // Quotes and backslashes stay as typed; only what breaks a line is escaped.
+            if c.is_control() {
+                c.escape_default().collect::<Vec<_>>()
+            } else {
+                vec![c]
+            }
+        })
+        .collect();
     if s.chars().nth(MAX).is_some() {
         format!("{escaped}...")
     } else {
@@ -302,187 +295,5 @@ fn shorten(s: &str) -> String {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn args(list: &[&str]) -> Vec<String> {
-        list.iter().map(|s| (*s).to_owned()).collect()
-    }
-
-    #[test]
-    fn no_arguments_opens_the_window() {
-        assert_eq!(
-            parse(&[]),
-            Ok(Cli::Run {
-                frames: None,
-                open: None,
-                play: false,
-                compare: false,
-                exercises: None,
-                exercise: None,
-            })
-        );
-    }
-
-    #[test]
-    fn frames_in_both_spellings() {
-        let want = Ok(Cli::Run {
-            frames: Some(200),
-            open: None,
-            play: false,
-            compare: false,
-            exercises: None,
-            exercise: None,
-        });
-        assert_eq!(parse(&args(&["--frames", "200"])), want);
-        assert_eq!(parse(&args(&["--frames=200"])), want);
-    }
-
-    #[test]
-    fn the_window_can_open_a_preset_a_file_or_a_link_and_play() {
-        let Ok(Cli::Run { open, play, .. }) = parse(&args(&["--preset", "paper-3", "--play"]))
-        else {
-            unreachable!("a preset was refused");
-        };
-        assert_eq!(open, Some(Opening::Source(Source::Preset(Preset::Paper3))));
-        assert!(play);
-        let Ok(Cli::Run { compare, .. }) = parse(&args(&["--preset", "paper-2", "--compare"]))
-        else {
-            panic!("--compare opens the comparison");
-        };
-        assert!(compare);
-        assert!(parse(&args(&["--compare=1"])).is_err());
-        let Ok(Cli::Run { open, .. }) = parse(&args(&["--link=#scenario=abc"])) else {
-            unreachable!("a link was refused");
-        };
-        assert_eq!(open, Some(Opening::Link("#scenario=abc".to_owned())));
-        assert!(parse(&args(&["--preset", "paper-1", "--scenario", "x.json"])).is_err());
-        assert!(parse(&args(&["--play=yes"])).is_err());
-    }
-
-    #[test]
-    fn the_window_can_open_exercises() {
-        let Ok(Cli::Run {
-            exercises,
-            exercise,
-            open,
-            ..
-        }) = parse(&args(&[
-            "--exercises",
-            "lone-drive,order-matters",
-            "--exercise=mine.json",
-            "--preset",
-            "paper-1",
-        ]))
-        else {
-            unreachable!("exercises were refused");
-        };
-        assert_eq!(exercises.as_deref(), Some("lone-drive,order-matters"));
-        assert_eq!(exercise, Some(PathBuf::from("mine.json")));
-        assert_eq!(open, Some(Opening::Source(Source::Preset(Preset::Paper1))));
-        for bad in [
-            &["--exercises"][..],
-            &["--exercise"],
-            &["--exercises", "a", "--exercises=b"],
-            &["--exercise", "a.json", "--exercise", "b.json"],
-        ] {
-            assert!(parse(&args(bad)).is_err(), "{bad:?} was accepted");
-        }
-    }
-
-    #[test]
-    fn help_wins_wherever_it_is() {
-        assert_eq!(parse(&args(&["--frames", "3", "--help"])), Ok(Cli::Help));
-        assert_eq!(parse(&args(&["-h"])), Ok(Cli::Help));
-    }
-
-    #[test]
-    fn bad_arguments_are_refused() {
-        for bad in [
-            &["--frames"][..],
-            &["--frames", "0"],
-            &["--frames", "-3"],
-            &["--frames", "many"],
-            &["--frames", "1", "--frames", "2"],
-            &["--fast"],
-            &["extra"],
-            &["--help=yes"],
-        ] {
-            assert!(parse(&args(bad)).is_err(), "{bad:?} was accepted");
-        }
-    }
-
-    #[test]
-    fn a_screenshot_with_every_option() {
-        let parsed = parse(&args(&[
-            "screenshot",
-            "--preset",
-            "paper-3",
-            "--t",
-            "3.0",
-            "--size",
-            "640x360",
-            "--out",
-            "a.png",
-            "--camera",
-            "top",
-        ]));
-        assert_eq!(
-            parsed,
-            Ok(Cli::Screenshot(ScreenshotArgs {
-                source: Source::Preset(Preset::Paper3),
-                t: Some(3.0),
-                width: 640,
-                height: 360,
-                out: PathBuf::from("a.png"),
-                camera: Projection::Top,
-            }))
-        );
-    }
-
-    #[test]
-    fn a_screenshot_has_defaults_but_needs_an_output() {
-        let Ok(Cli::Screenshot(s)) = parse(&args(&["screenshot", "--out=x.png"])) else {
-            unreachable!("a plain screenshot was refused");
-        };
-        assert_eq!((s.width, s.height, s.t), (1280, 720, None));
-        assert_eq!(s.source, Source::Preset(Preset::Paper2));
-        assert!(parse(&args(&["screenshot"])).is_err());
-    }
-
-    #[test]
-    fn bad_screenshot_arguments_are_refused() {
-        for bad in [
-            &["screenshot", "--out", "a.png", "--t", "-1"][..],
-            &["screenshot", "--out", "a.png", "--t", "NaN"],
-            &["screenshot", "--out", "a.png", "--size", "0x10"],
-            &["screenshot", "--out", "a.png", "--size", "100000x10"],
-            &["screenshot", "--out", "a.png", "--size", "big"],
-            &["screenshot", "--out", "a.png", "--camera", "side"],
-            &["screenshot", "--out", "a.png", "--preset", "paper-9"],
-            &[
-                "screenshot",
-                "--out",
-                "a.png",
-                "--preset",
-                "paper-1",
-                "--scenario",
-                "f.json",
-            ],
-            &["screenshot", "--out", "a.png", "--out", "b.png"],
-            &["screenshot", "--out", "a.png", "--frames", "2"],
-            &["screenshot", "--out"],
-        ] {
-            assert!(parse(&args(bad)).is_err(), "{bad:?} was accepted");
-        }
-    }
-
-    #[test]
-    fn long_arguments_are_shortened_in_errors() {
-        let long = "x".repeat(10_000);
-        let Err(message) = parse(&[long]) else {
-            unreachable!("a 10 000-character argument was accepted");
-        };
-        assert!(message.len() < 120, "{message}");
-    }
-}
+#[path = "cli_tests.rs"]
+mod tests;

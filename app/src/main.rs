@@ -10,28 +10,30 @@ fn main() -> std::process::ExitCode {
     use std::io::Write as _;
     use std::process::ExitCode;
 
-    // args() would panic on an argument that is not UTF-8; refuse it instead.
-    let args: Result<Vec<String>, _> = std::env::args_os()
-        .skip(1)
-        .map(std::ffi::OsString::into_string)
-        .collect();
-    let parsed = match args {
-        Ok(args) => cli::parse(&args),
-        Err(_) => Err("an argument is not valid UTF-8".to_owned()),
+    let parsed = match cli::parse(std::env::args_os().skip(1)) {
+        Ok(parsed) => parsed,
+        Err(stop) => {
+            // The help, the version, or a refusal with the usage line.
+            let written = if stop.to_stderr {
+                std::io::stderr().write_all(stop.text.as_bytes())
+            } else {
+                std::io::stdout().write_all(stop.text.as_bytes())
+            };
+            return match written {
+                Ok(()) => ExitCode::from(stop.code),
+                Err(_) => ExitCode::FAILURE,
+            };
+        }
     };
     match parsed {
-        Ok(cli::Cli::Help) => match std::io::stdout().write_all(cli::USAGE.as_bytes()) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(_) => ExitCode::FAILURE,
-        },
-        Ok(cli::Cli::Run {
+        cli::Cli::Run {
             frames,
             open,
             play,
             compare,
             exercises,
             exercise,
-        }) => {
+        } => {
             // A file or link that cannot be read is refused here, before a window opens.
             let mut linked = None;
             let scenario = match open {
@@ -87,7 +89,7 @@ fn main() -> std::process::ExitCode {
                 },
             )
         }
-        Ok(cli::Cli::Screenshot(args)) => match screenshot::run(&args) {
+        cli::Cli::Screenshot(args) => match screenshot::run(&args) {
             Ok(report) => {
                 eprintln!("omnimod: {report}");
                 ExitCode::SUCCESS
@@ -97,10 +99,6 @@ fn main() -> std::process::ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Err(message) => {
-            eprintln!("omnimod: {message}");
-            ExitCode::from(2)
-        }
     }
 }
 

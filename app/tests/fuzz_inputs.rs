@@ -17,10 +17,12 @@ fuzzing::fuzz_tests! {
     saved_record_raw_bytes: inputs::SAVED_RECORD, Raw, 20_000;
 }
 
-/// Regression for a finding of this fuzzer: the app's command line quotes an unknown
-/// argument as it is, so one holding a line break prints a two-line error.
+/// Regression for a finding of this fuzzer: the app's command line quoted an unknown
+/// argument as it is, so one holding a line break printed a broken error line.
 #[test]
-fn app_cli_error_echoes_a_line_break() {
-    let message = omnimod::cli::parse(&["--fast\nest".to_owned()]).expect_err("unknown");
-    assert!(!message.contains('\n'), "{message}");
+fn app_cli_error_escapes_a_line_break() {
+    let stop = omnimod::cli::parse(["--fast\nest"]).expect_err("unknown");
+    let first = stop.text.lines().next().unwrap_or_default();
+    assert!(first.contains("'--fast\\nest'"), "{}", stop.text);
+    assert_eq!(stop.code, 2);
 }

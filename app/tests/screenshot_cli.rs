@@ -3,6 +3,8 @@
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
 use std::path::PathBuf;
+
+use image::GenericImageView as _;
 use std::process::{Command, Output};
 
 fn omnimod(args: &[&str]) -> Output {
@@ -89,4 +91,78 @@ fn bad_requests_get_a_message_and_write_nothing() {
         assert!(!message.contains("panicked"), "{args:?}: {message}");
         assert!(!png.exists(), "{args:?} wrote a file");
     }
+}
+
+#[test]
+fn a_bad_flag_exits_2_with_the_usage_line() {
+    for (args, named) in [
+        (&["--fast"][..], "'--fast'"),
+        (
+            &["screenshot", "--out", "x.png", "--frames", "2"],
+            "'--frames'",
+        ),
+        (&["screenshot", "--size", "big", "--out", "x.png"], "'big'"),
+        (&["screenshot"], "--out"),
+    ] {
+        let out = omnimod(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        let message = stderr(&out);
+        let first = message.lines().next().unwrap_or_default();
+        assert!(first.starts_with("error: "), "{args:?}: {message}");
+        assert!(message.contains(named), "{args:?}: {message}");
+        assert!(
+            message.lines().any(|l| l.starts_with("Usage: omnimod")),
+            "{args:?}: {message}"
+        );
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+}
+
+#[test]
+fn help_and_version_for_every_command() {
+    for args in [
+        &["--help"][..],
+        &["screenshot", "--help"],
+        &["help", "screenshot"],
+    ] {
+        let out = omnimod(args);
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
+        let help = String::from_utf8_lossy(&out.stdout);
+        assert!(help.contains("Usage: omnimod"), "{args:?}: {help}");
+    }
+    for (args, name) in [
+        (&["--version"][..], "omnimod"),
+        (&["screenshot", "--version"], "omnimod-screenshot"),
+    ] {
+        let out = omnimod(args);
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        let version = format!("{name} {}", env!("CARGO_PKG_VERSION"));
+        assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), version);
+    }
+}
+
+/// A teacher's folder named in another encoding: the PNG lands at that very path.
+#[cfg(unix)]
+#[test]
+fn a_path_that_is_not_utf8_is_written_as_given() {
+    use std::os::unix::ffi::OsStrExt as _;
+    let dir = scratch("bytes");
+    let png = dir.join(std::ffi::OsStr::from_bytes(b"le\xe7on.png"));
+    let out = Command::new(env!("CARGO_BIN_EXE_omnimod"))
+        .args([
+            "screenshot",
+            "--preset",
+            "paper-1",
+            "--size",
+            "64x36",
+            "--out",
+        ])
+        .arg(&png)
+        .output()
+        .expect("the omnimod binary runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(
+        image::open(&png).expect("a readable PNG").dimensions(),
+        (64, 36)
+    );
 }

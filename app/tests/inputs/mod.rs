@@ -232,7 +232,7 @@ fn cli_seeds() -> Vec<Vec<u8>> {
         .collect()
 }
 
-/// The longest error line the command line prints (it shortens what it echoes).
+/// The longest line of a refusal (it shortens what it echoes).
 const CLI_MESSAGE_MAX: usize = 400;
 
 fn check_cli(data: &[u8]) -> Option<String> {
@@ -253,18 +253,27 @@ fn check_cli(data: &[u8]) -> Option<String> {
             assert_ne!(frames, Some(0));
             None
         }
-        Ok(Cli::Help) => None,
-        Err(message) => {
-            // Until it is fixed: the app's command line echoes control characters
-            // (tests/fuzz_inputs.rs, `app_cli_error_echoes_a_line_break`).
-            let echoed = message.replace(|c: char| c.is_control(), " ");
-            one_line(&echoed);
+        // The help or the version.
+        Err(stop) if stop.code == 0 => None,
+        Err(stop) => {
+            assert_eq!((stop.code, stop.to_stderr), (2, true), "{stop:?}");
+            let mut lines = stop.text.lines();
+            let first = lines.next().unwrap_or_default();
+            assert!(first.starts_with("error: "), "{:.300}", stop.text);
+            one_line(first);
+            for line in stop.text.lines() {
+                assert!(
+                    line.len() <= CLI_MESSAGE_MAX,
+                    "a {}-byte line: {line:.200}",
+                    line.len()
+                );
+            }
             assert!(
-                message.len() <= CLI_MESSAGE_MAX,
-                "a {}-byte error line: {message:.200}",
-                message.len()
+                stop.text.lines().any(|l| l.starts_with("Usage: omnimod")),
+                "no usage line: {:.300}",
+                stop.text
             );
-            Some(message)
+            Some(first.to_owned())
         }
     }
 }
