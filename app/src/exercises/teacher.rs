@@ -1,6 +1,7 @@
 //! A teacher's set: built-in exercises named in the page's query
 //! (`?exercises=lone-drive,order-matters`, or `omnimod --exercises ...`), and
-//! exercise files carried whole in a link's fragment (`#exercise=<base64url>`).
+//! exercise files carried whole in a link's fragment (`#exercise=z.<base64url of
+//! the deflated file>`, or the first format's plain base64url, which still opens).
 
 use omnimod_sim::Exercise;
 use omnimod_sim::exercise::builtin;
@@ -99,13 +100,8 @@ pub fn from_query(query: &str) -> Option<Named> {
 
 /// `#exercise=...` for `exercise`; append it to the page's address.
 pub fn fragment(exercise: &Exercise) -> String {
-    let pretty = exercise.to_json();
-    let compact =
-        serde_json::from_str::<serde_json::Value>(&pretty).map_or(pretty, |v| v.to_string());
-    format!(
-        "#{FRAGMENT_KEY}={}",
-        share::encode_base64url(compact.as_bytes())
-    )
+    let compact = share::compact(&exercise.to_json());
+    format!("#{FRAGMENT_KEY}={}", share::pack(compact.as_bytes()))
 }
 
 /// The exercise in a link: a whole address, `#exercise=...`, or the text after `#`.
@@ -114,23 +110,16 @@ pub fn from_link(text: &str) -> Result<Option<Exercise>, String> {
     let Some(value) = share::fragment_value(text.trim(), FRAGMENT_KEY) else {
         return Ok(None);
     };
-    if value.is_empty() {
-        return Err("the link is damaged: it has no exercise after \"exercise=\"".to_owned());
-    }
-    if value.len() > share::MAX_ENCODED {
-        return Err(LinkError::TooLong {
-            length: value.chars().count(),
-        }
-        .to_string());
-    }
-    let bytes = share::decode_base64url(value).map_err(|e| match e {
+    // The scenario's messages, in an exercise's words.
+    let json = share::unpack(value).map_err(|e| match e {
+        LinkError::Empty => "the link is damaged: it has no exercise after \"exercise=\"".to_owned(),
         LinkError::BadCharacter { found, position } => format!(
             "the link is damaged: {found:?} (character {position}) cannot be part of an exercise; was the link copied in full?"
         ),
+        LinkError::CannotUnpack => "the link is damaged: the exercise in it cannot be unpacked; was the link copied in full?".to_owned(),
+        LinkError::NotText => "the link is damaged: the exercise in it is not text".to_owned(),
         other => other.to_string(),
     })?;
-    let json = String::from_utf8(bytes)
-        .map_err(|_| "the link is damaged: the exercise in it is not text".to_owned())?;
     Exercise::from_json(&json)
         .map(Some)
         .map_err(|e| format!("the link's exercise cannot be used: {e}"))
@@ -202,6 +191,41 @@ mod tests {
         assert!(named(&"z".repeat(5000)).message().unwrap().len() < 200);
     }
 
+    /// The first format: the compact file in base64url, as links were made before deflate.
+    fn first_format(bytes: &[u8]) -> String {
+        use base64::Engine as _;
+        base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(bytes)
+    }
+
+    /// lone-drive's link as the first format wrote it (`fragment` before deflate).
+    const LONE_DRIVE_FIRST_FORMAT: &str = "1474 #exercise=eyJhbGxvd2VkIjp7ImRvY2tpbmciOmZhbHNlLCJtYXhfc2VnbWVudHMiOjQsInR3aXN0Ijp0cnVlLCJ3aGVlbHMiOnRydWV9LCJjb25jZXB0IjoiQSBsb25lIG1vZHVsZSBpcyBhIGRpZmZlcmVudGlhbC1kcml2ZSByb2JvdDogaXQgY2FuIGRyaXZlIGZvcndhcmQgYW5kIHR1cm4sIG9uZSBhZnRlciB0aGUgb3RoZXIgb3IgdG9nZXRoZXIuIiwiZXhwbGFuYXRpb24iOiJEcml2aW5nIHN0cmFpZ2h0IGFuZCB0dXJuaW5nIG9uIHRoZSBzcG90IGFyZSB0aGUgdHdvIG1vdGlvbnMgYSBkaWZmZXJlbnRpYWwgZHJpdmUgaGFzLiBEb25lIG9uZSBhZnRlciB0aGUgb3RoZXIgdGhleSByZWFjaCBhbnkgcG9zZS4iLCJnb2FsIjp7InJlYWNoIjp7ImhlYWRpbmdfZGVnIjo1LjAsInBvc2UiOnsidGhldGEiOjEuNTcwNzk2MzI2Nzk0ODk2NiwieCI6NDAwLjAsInkiOjAuMH0sInBvc2l0aW9uIjoyMC4wfX0sImhpbnRzIjpbIlR3byBzZWdtZW50cyBhcmUgZW5vdWdoOiBvbmUgdGhhdCBkcml2ZXMsIG9uZSB0aGF0IHR1cm5zLiIsIlR1cm5pbmcgYXQgMC41IHJhZC9zIGZvciAzLjE0IHMgaXMgYSBxdWFydGVyIHR1cm4gKHBpLzIgcmFkKS4iXSwiaWQiOiJsb25lLWRyaXZlIiwibGV2ZWwiOjEsInNvbHV0aW9uIjp7InJvdXRpbmUiOlt7ImR1cmF0aW9uIjo0LCJ0d2lzdCI6eyJvbWVnYSI6MCwidngiOjEwMCwidnkiOjB9fSx7ImR1cmF0aW9uIjozLjE0MTU5MjY1MzU4OTc5MywidHdpc3QiOnsib21lZ2EiOjAuNSwidngiOjAsInZ5IjowfX1dfSwic3RhcnQiOnsiY2hhaW4iOlsiSSJdLCJwb3NlIjp7InRoZXRhIjowLjAsIngiOjAuMCwieSI6MC4wfX0sInRhc2siOiJEcml2ZSB0aGUgbG9uZSBtb2R1bGUgSSB0byB4ID0gNDAwIG1tLCB5ID0gMCwgYW5kIGxlYXZlIGl0IGZhY2luZyBsZWZ0IChoZWFkaW5nIDkwIGRlZykuIiwidGl0bGUiOiJEcml2ZSBhIGxvbmUgbW9kdWxlIiwidmVyc2lvbiI6MSwid3JvbmciOlt7InJvdXRpbmUiOlt7ImR1cmF0aW9uIjo0LCJ0d2lzdCI6eyJvbWVnYSI6MCwidngiOjEwMCwidnkiOjB9fV19LHsicm91dGluZSI6W3siZHVyYXRpb24iOjQsInR3aXN0Ijp7Im9tZWdhIjowLjUsInZ4IjoxMDAsInZ5IjowfX1dfV19";
+
+    #[test]
+    fn an_exercise_link_of_the_first_format_still_opens() {
+        let e = builtin("lone-drive").unwrap();
+        assert_eq!(from_link(LONE_DRIVE_FIRST_FORMAT), Ok(Some(e.clone())));
+        // Measured: the first format gave 1474 characters for lone-drive and 1826
+        // for couple-and-strafe; deflated they are 743 and 868.
+        let mut lengths = Vec::new();
+        for id in ["lone-drive", "couple-and-strafe"] {
+            let e = builtin(id).unwrap();
+            let old = format!(
+                "#exercise={}",
+                first_format(share::compact(&e.to_json()).as_bytes())
+            );
+            assert_eq!(from_link(&old), Ok(Some(e.clone())));
+            let new = fragment(&e);
+            assert!(
+                new.len() * 5 < old.len() * 3,
+                "{id}: {} vs {}",
+                new.len(),
+                old.len()
+            );
+            lengths.push(new.len());
+        }
+        assert_eq!(lengths.len(), 2);
+    }
+
     #[test]
     fn an_exercise_travels_in_a_link() {
         let e = builtin("couple-and-strafe").unwrap();
@@ -224,20 +248,24 @@ mod tests {
             why("#exercise=ab*d")
         );
         assert!(why("#exercise=Zm9vY").contains("cut short"));
-        let not_text = share::encode_base64url(&[0xff, 0xfe]);
+        let not_text = first_format(&[0xff, 0xfe]);
         assert!(why(&format!("#exercise={not_text}")).contains("not text"));
         let bad = builtin("lone-drive")
             .unwrap()
             .to_json()
             .replace("\"level\": 1", "\"level\": 0");
-        let message = why(&format!(
-            "#exercise={}",
-            share::encode_base64url(bad.as_bytes())
-        ));
+        let message = why(&format!("#exercise={}", first_format(bad.as_bytes())));
         assert!(message.contains("level"), "{message}");
         assert!(
             why(&format!("#exercise={}", "A".repeat(share::MAX_ENCODED + 1))).contains("too long")
         );
+        assert!(why("#exercise=z.").contains("no exercise"));
+        assert!(
+            why(&format!("#exercise=z.{}", first_format(&[0xff; 30])))
+                .contains("cannot be unpacked")
+        );
+        let bomb = share::pack(&vec![b' '; 8 << 20]);
+        assert!(why(&format!("#exercise={bomb}")).contains("more than"));
     }
 
     #[test]
