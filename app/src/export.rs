@@ -5,33 +5,51 @@ use omnimod_sim::Wheel;
 use crate::player::Recording;
 use crate::robot::wheel_label;
 
-/// The run, a row per recorded sample: time, pose, body twist, wheel speeds.
-pub fn csv(recording: &Recording, wheels: &[Wheel]) -> String {
-    let mut out = String::from("t_s,x_mm,y_mm,theta_rad,vx_mm_s,vy_mm_s,omega_rad_s");
-    for w in wheels {
-        out.push(',');
-        out.push_str(&wheel_label(w, true).replace(' ', "_"));
-        out.push_str("_rad_s");
-    }
-    out.push('\n');
+/// The run, a row per recorded sample: time, pose, body twist, wheel speeds; with
+/// a header, written by the `csv` crate (RFC 4180: fields quoted where they need it).
+pub fn csv(recording: &Recording, wheels: &[Wheel]) -> Result<Vec<u8>, String> {
+    let failed = |e: csv::Error| format!("the run could not be written as CSV: {e}");
+    let mut out = csv::Writer::from_writer(Vec::new());
+    let mut header: Vec<String> = [
+        "t_s",
+        "x_mm",
+        "y_mm",
+        "theta_rad",
+        "vx_mm_s",
+        "vy_mm_s",
+        "omega_rad_s",
+    ]
+    .map(str::to_owned)
+    .to_vec();
+    header.extend(
+        wheels
+            .iter()
+            .map(|w| format!("{}_rad_s", wheel_label(w, true).replace(' ', "_"))),
+    );
+    out.write_record(&header).map_err(failed)?;
     for r in recording.records() {
-        let mut row = format!(
-            "{},{},{},{},{},{},{}",
-            r.t, r.pose.x, r.pose.y, r.pose.theta, r.twist.vx, r.twist.vy, r.twist.omega
-        );
-        for k in 0..wheels.len() {
-            row.push(',');
-            row.push_str(
-                &r.wheel_speeds
-                    .get(k)
-                    .map(f64::to_string)
-                    .unwrap_or_default(),
-            );
-        }
-        row.push('\n');
-        out.push_str(&row);
+        let mut row: Vec<String> = [
+            r.t,
+            r.pose.x,
+            r.pose.y,
+            r.pose.theta,
+            r.twist.vx,
+            r.twist.vy,
+            r.twist.omega,
+        ]
+        .map(|v| v.to_string())
+        .to_vec();
+        // A sample from before a module was added has no speed for its wheels: empty.
+        row.extend((0..wheels.len()).map(|k| {
+            r.wheel_speeds
+                .get(k)
+                .map(f64::to_string)
+                .unwrap_or_default()
+        }));
+        out.write_record(&row).map_err(failed)?;
     }
-    out
+    out.into_inner()
+        .map_err(|e| format!("the run could not be written as CSV: {}", e.error()))
 }
 
 /// The part of a window screenshot inside `rect` (points), as PNG bytes.
@@ -74,7 +92,7 @@ mod tests {
     use omnimod_sim::{Chain, Pose, Twist};
 
     #[test]
-    fn the_csv_has_a_header_and_a_row_per_sample() {
+    fn the_csv_has_a_header_and_a_row_per_sample() -> Result<(), String> {
         let wheels = Chain::paper(2).wheels();
         let mut rec = Recording::default();
         for i in 0..3 {
@@ -82,18 +100,43 @@ mod tests {
                 t: f64::from(i),
                 pose: Pose::new(1.0, 2.0, 0.5),
                 twist: Twist::new(3.0, 4.0, 0.1),
-                wheel_speeds: vec![1.5; 4],
+                // The first sample is from before the second module: two speeds short.
+                wheel_speeds: vec![1.5; if i == 0 { 2 } else { 4 }],
             });
         }
-        let text = csv(&rec, &wheels);
+        let bytes = csv(&rec, &wheels)?;
+        let text = String::from_utf8(bytes.clone()).map_err(|e| e.to_string())?;
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 4);
-        assert!(
-            lines[0].starts_with("t_s,x_mm") && lines[0].ends_with("M2_R_rad_s"),
-            "{}",
-            lines[0]
+        assert_eq!(
+            lines[0],
+            "t_s,x_mm,y_mm,theta_rad,vx_mm_s,vy_mm_s,omega_rad_s,\
+             M1_L_rad_s,M1_R_rad_s,M2_L_rad_s,M2_R_rad_s"
         );
-        assert_eq!(lines[1], "0,1,2,0.5,3,4,0.1,1.5,1.5,1.5,1.5");
+        assert_eq!(lines[1], "0,1,2,0.5,3,4,0.1,1.5,1.5,,");
+        assert_eq!(lines[2], "1,1,2,0.5,3,4,0.1,1.5,1.5,1.5,1.5");
+
+        // A reader sees a header and rows of the same width.
+        let mut reader = ::csv::Reader::from_reader(bytes.as_slice());
+        let header = reader.headers().map_err(|e| e.to_string())?.clone();
+        assert_eq!(header.len(), 11);
+        let rows: Vec<::csv::StringRecord> = reader
+            .records()
+            .collect::<Result<_, _>>()
+            .map_err(|e| e.to_string())?;
+        assert_eq!(rows.len(), 3);
+        assert!(rows.iter().all(|r| r.len() == header.len()));
+        Ok(())
+    }
+
+    #[test]
+    fn an_empty_run_is_the_header_alone() -> Result<(), String> {
+        let bytes = csv(&Recording::default(), &Chain::paper(1).wheels())?;
+        assert_eq!(
+            String::from_utf8(bytes).map_err(|e| e.to_string())?,
+            "t_s,x_mm,y_mm,theta_rad,vx_mm_s,vy_mm_s,omega_rad_s,M1_L_rad_s,M1_R_rad_s\n"
+        );
+        Ok(())
     }
 
     #[test]

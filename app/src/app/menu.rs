@@ -43,9 +43,10 @@ impl OmnimodApp {
                 }
                 ui.separator();
                 if ui.button("Export run as CSV…").clicked() {
-                    let csv = export::csv(&self.recording, self.world.selected().robot.wheels());
-                    self.files
-                        .save("omnimod-run.csv", csv.into_bytes(), "text/csv");
+                    match export::csv(&self.recording, self.world.selected().robot.wheels()) {
+                        Ok(csv) => self.files.save("omnimod-run.csv", csv, "text/csv"),
+                        Err(e) => self.tell(e, true),
+                    }
                 }
                 if ui.button("Export view as PNG…").clicked() {
                     self.png_request = Some(self.view.rect());
