@@ -31,7 +31,7 @@
 import { spawn } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { inflateSync } from 'node:zlib';
+import { inflateRawSync, inflateSync } from 'node:zlib';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -392,8 +392,12 @@ function sameModules(a, b) {
     return JSON.stringify(a) === JSON.stringify(b);
 }
 
+// A link's value: `z.` and the deflated file in base64url, or (links made before
+// deflate, which still open) the file's base64url alone.
 function base64urlDecode(text) {
-    return Buffer.from(text.replace(/-/g, '+').replace(/_/g, '/'), 'base64').toString('utf8');
+    const deflated = text.startsWith('z.');
+    const bytes = Buffer.from((deflated ? text.slice(2) : text).replace(/-/g, '+').replace(/_/g, '/'), 'base64');
+    return (deflated ? inflateRawSync(bytes) : bytes).toString('utf8');
 }
 
 function base64urlEncode(text) {
@@ -527,8 +531,8 @@ async function runBackend(backend) {
             cleanRecord(linkedRecord);
             await fresh.close();
         }
-        // A link with another chain (the link is base64url of the scenario file): the app must
-        // take its modules from the link, not from its defaults.
+        // A link with another chain, written in the links' first format (base64url of the
+        // scenario file, no deflate): the app must take its modules from the link.
         let scenario = null;
         try {
             scenario = JSON.parse(base64urlDecode(link.slice('#scenario='.length)));
