@@ -124,6 +124,12 @@ impl OmnimodApp {
         }
     }
 
+    /// Uses `dialog` instead of the platform's file dialog (tests answer it themselves).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn use_file_dialog(&mut self, dialog: Box<dyn crate::io::files::Dialog>) {
+        self.files = Files::with_dialog(dialog);
+    }
+
     /// What the app knows, as the panels read it.
     pub fn state(&self) -> &AppState {
         &self.state

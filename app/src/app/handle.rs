@@ -48,11 +48,10 @@ impl OmnimodApp {
                 self.file_purpose = Some(FilePurpose::OpenExercise);
                 self.files.open("Open an exercise", "json");
             }
-            Command::ExportCsv => {
-                let csv = export::csv(state.recording(), state.robot().wheels());
-                self.files
-                    .save("omnimod-run.csv", csv.into_bytes(), "text/csv");
-            }
+            Command::ExportCsv => match export::csv(state.recording(), state.robot().wheels()) {
+                Ok(csv) => self.files.save("omnimod-run.csv", csv, "text/csv"),
+                Err(e) => state.tell(e, true),
+            },
             Command::ExportPng => self.request_png(),
             Command::CopyLink => {
                 let link = crate::io::page::page_url(&self.link());

@@ -1,10 +1,9 @@
 //! `omnimod screenshot`: the scene at a moment of a scenario, rendered off-screen to a PNG.
 
-use std::io::Read as _;
 use std::path::Path;
 
 use omnimod_sim::glam::{DVec2, DVec3};
-use omnimod_sim::{PAPER_SEGMENT_S, Scenario, limits};
+use omnimod_sim::{PAPER_SEGMENT_S, Scenario};
 
 use crate::platform::cli::{ScreenshotArgs, Source};
 use crate::scene::offscreen::{Headless, render_image};
@@ -77,13 +76,8 @@ pub fn load(source: &Source) -> Result<Scenario, String> {
 }
 
 pub fn read_scenario(path: &Path) -> Result<Scenario, String> {
-    let file =
-        std::fs::File::open(path).map_err(|e| format!("could not open {}: {e}", path.display()))?;
-    let mut text = String::new();
-    // One byte past the limit is enough to know the file is too large.
-    file.take(limits::FILE_BYTES as u64 + 1)
-        .read_to_string(&mut text)
-        .map_err(|e| format!("could not read {}: {e}", path.display()))?;
+    let text = omnimod_sim::files::read_capped(path)
+        .map_err(|e| format!("could not open {}: {e}", path.display()))?;
     Scenario::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
