@@ -131,7 +131,7 @@ pub fn from_link(text: &str) -> Result<Option<Exercise>, String> {
 pub fn read_file(path: &std::path::Path) -> Result<Exercise, String> {
     let shown = path.display();
     let text =
-        omnimod_sim::files::read_capped(path).map_err(|e| format!("cannot read {shown}: {e}"))?;
+        omnimod_sim::files::read_capped(path).map_err(|e| format!("cannot open {shown}: {e}"))?;
     Exercise::from_json(&text).map_err(|e| format!("{shown}: {e}"))
 }
 
