@@ -12,12 +12,12 @@ use crate::files::Files;
 use crate::player::{Player, Recording};
 use crate::routine_panel::RoutineAction;
 use crate::saved::{Restored, Saved};
-use crate::scene::SceneSnapshot;
-use crate::scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, ZoneView};
 use crate::scene_view::SceneView;
 use crate::settings::Settings;
 use crate::world::{Body, World, WorldEdit};
 use crate::{chain_panel, drive_panel, format, jacobian_panel, plots, routine_panel, share};
+use omnimod_scene::SceneSnapshot;
+use omnimod_scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, ZoneView};
 
 mod exercise;
 mod menu;

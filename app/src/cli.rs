@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use omnimod_sim::Preset;
 
-use crate::scene::Projection;
+use omnimod_scene::Projection;
 
 /// What the user asked for on the command line.
 #[derive(Clone, Debug, PartialEq)]

@@ -27,7 +27,6 @@ mod plots;
 pub mod robot;
 mod routine_panel;
 pub mod saved;
-pub mod scene;
 mod scene_view;
 pub mod settings;
 pub mod share;

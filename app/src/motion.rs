@@ -4,8 +4,8 @@
 use omnimod_sim::glam::DVec2;
 use omnimod_sim::{Chain, Integrator, Pose, Rollers, Twist, WheelPhases};
 
-use crate::scene::snapshot::{TrailKind, TrailView, roller_rates};
-use crate::scene::trail::Trail;
+use omnimod_scene::snapshot::{TrailKind, TrailView, roller_rates};
+use omnimod_scene::trail::Trail;
 
 /// A frame longer than this (the window was hidden, the laptop slept) is not
 /// replayed in full: the robot would jump across the floor.

@@ -7,8 +7,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use egui::{Rect, Sense, Ui};
 use omnimod_sim::glam::DVec2;
 
-use crate::scene::gpu::COLOR_FORMAT;
-use crate::scene::{Camera, Projection, SceneRenderer, SceneSnapshot};
+use omnimod_scene::gpu::COLOR_FORMAT;
+use omnimod_scene::{Camera, Projection, SceneRenderer, SceneSnapshot};
 
 #[derive(Debug, Default)]
 pub struct SceneView {

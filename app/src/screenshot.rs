@@ -3,12 +3,12 @@
 use std::io::Read as _;
 use std::path::Path;
 
-use omnimod_sim::glam::{DVec2, DVec3};
 use omnimod_sim::{PAPER_SEGMENT_S, Scenario, limits};
 
 use crate::cli::{ScreenshotArgs, Source};
-use crate::scene::offscreen::{Headless, render_image};
-use crate::scene::{Camera, Projection, SceneRenderer, SceneSnapshot, replay};
+pub use omnimod_scene::camera::framed;
+use omnimod_scene::offscreen::{Headless, render_image};
+use omnimod_scene::{SceneRenderer, replay};
 
 /// Renders the screenshot `args` asks for; the message says what was written, or what went wrong.
 pub fn run(args: &ScreenshotArgs) -> Result<String, String> {
@@ -64,40 +64,4 @@ pub fn read_scenario(path: &Path) -> Result<Scenario, String> {
         .read_to_string(&mut text)
         .map_err(|e| format!("could not read {}: {e}", path.display()))?;
     Scenario::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))
-}
-
-/// A camera that shows the whole path so far and the robot, in a view `aspect` wide.
-pub fn framed(snapshot: &SceneSnapshot, projection: Projection, aspect: f64) -> Camera {
-    let mut min = DVec2::splat(f64::INFINITY);
-    let mut max = DVec2::splat(f64::NEG_INFINITY);
-    let mut add = |p: DVec2| {
-        min = min.min(p);
-        max = max.max(p);
-    };
-    for trail in &snapshot.trails {
-        for &(_, p) in &trail.points {
-            add(p);
-        }
-    }
-    for robot in &snapshot.robots {
-        let front = robot.modules.first().map_or(0.0, |m| m.axle_x) + 160.0;
-        let rear = robot.modules.last().map_or(0.0, |m| m.axle_x) - 160.0;
-        for corner in [
-            DVec2::new(front, 160.0),
-            DVec2::new(front, -160.0),
-            DVec2::new(rear, 160.0),
-            DVec2::new(rear, -160.0),
-        ] {
-            add(robot.pose.transform_point(corner));
-        }
-    }
-    let mut camera = Camera {
-        projection,
-        ..Camera::default()
-    };
-    if min.is_finite() && max.is_finite() {
-        camera.frame(min, max, aspect);
-    }
-    camera.target = DVec3::new(camera.target.x, camera.target.y, 40.0);
-    camera
 }

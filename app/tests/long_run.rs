@@ -6,8 +6,8 @@
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
 use omnimod::player::{Player, RECORD_CAPACITY, Record, Recording};
-use omnimod::scene::trail::TRAIL_CAPACITY;
 use omnimod::world::World;
+use omnimod_scene::trail::TRAIL_CAPACITY;
 use omnimod_sim::{Pose, Preset, RunConfig};
 
 /// One simulated hour: the paper's two-module routine, its four segments 15 minutes each.

@@ -270,7 +270,7 @@ fn check(h: &Harness<'_, OmnimodApp>, step: usize, what: &str) {
         assert!(body.robot.modules().len() <= MAX_MODULES);
         for view in body.motion.trail_views(body.robot.chain()) {
             assert!(
-                view.points.len() <= omnimod::scene::trail::TRAIL_CAPACITY,
+                view.points.len() <= omnimod_scene::trail::TRAIL_CAPACITY,
                 "step {step} ({what}): a trail grew to {}",
                 view.points.len()
             );

@@ -1,13 +1,13 @@
 //! Off-screen frame time of the scene renderer at 1280 x 720: building the instances,
 //! uploading them, drawing and waiting for the GPU, for 1, 16 and 256 modules
-//! (256 as sixteen chains of sixteen). Run with `cargo bench -p omnimod --bench scene`.
+//! (256 as sixteen chains of sixteen). Run with `cargo bench -p omnimod-scene --bench scene`.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use divan::black_box;
-use omnimod::scene::draw;
-use omnimod::scene::offscreen::{Headless, OffscreenTarget};
-use omnimod::scene::snapshot::{RobotState, RobotView};
-use omnimod::scene::{Camera, SceneRenderer, SceneSnapshot};
+use omnimod_scene::draw;
+use omnimod_scene::offscreen::{Headless, OffscreenTarget};
+use omnimod_scene::snapshot::{RobotState, RobotView};
+use omnimod_scene::{Camera, SceneRenderer, SceneSnapshot};
 use omnimod_sim::glam::{DVec2, DVec3};
 use omnimod_sim::{Chain, Kinematics, ModuleType, MotorLimit, Pose, Rollers, Twist, WheelPhases};
 

@@ -6,39 +6,19 @@
 //! `UPDATE_SNAPSHOTS=1` rewrites the reference images.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
-use egui_kittest::{SnapshotOptions, image_snapshot_options};
-use omnimod::scene::gpu::FrameStats;
-use omnimod::scene::offscreen::{GpuError, Headless, OffscreenTarget, render_image};
-use omnimod::scene::snapshot::{RobotState, RobotView};
-use omnimod::scene::{Camera, Projection, SceneRenderer, SceneSnapshot, replay};
+mod support;
+
+use omnimod_scene::camera::framed;
+use omnimod_scene::offscreen::{GpuError, OffscreenTarget, render_image};
+use omnimod_scene::snapshot::{RobotState, RobotView};
+use omnimod_scene::{Camera, Projection, SceneRenderer, SceneSnapshot};
 use omnimod_sim::glam::{DVec2, DVec3};
 use omnimod_sim::{
     Chain, Kinematics, Latch, ModuleType, MotorLimit, PAPER_SEGMENT_S, Pose, Preset, Rollers,
     Scenario, Twist, WheelPhases,
 };
-
-/// The headless device. No adapter is a failure, never a skip: the test command installs
-/// lavapipe, so a machine without one is set up wrong.
-fn gpu() -> Headless {
-    match Headless::new() {
-        Ok(gpu) => gpu,
-        Err(e) => panic!("no GPU adapter: {e}"),
-    }
-}
-
-fn render(
-    gpu: &Headless,
-    camera: &Camera,
-    snapshot: &SceneSnapshot,
-    w: u32,
-    h: u32,
-) -> (image::RgbaImage, FrameStats) {
-    let mut renderer = SceneRenderer::new(&gpu.device, &gpu.adapter);
-    match render_image(gpu, &mut renderer, camera, snapshot, w, h) {
-        Ok(out) => out,
-        Err(e) => panic!("render failed: {e}"),
-    }
-}
+use support::snapshot::{Tolerance, assert_snapshot};
+use support::{gpu, render, replay};
 
 /// Mean absolute difference per channel (0 to 255) inside `rect` (x, y, w, h), or the whole image.
 fn difference(
@@ -125,14 +105,17 @@ fn the_four_paper_routines_match_their_reference_images() {
     ] {
         let scenario = Scenario::preset(preset, PAPER_SEGMENT_S);
         let snapshot = replay::snapshot_at(&scenario, t).expect("replay");
-        let camera = omnimod::screenshot::framed(&snapshot, camera, 16.0 / 9.0);
+        let camera = framed(&snapshot, camera, 16.0 / 9.0);
         let (image, stats) = render(&gpu, &camera, &snapshot, 640, 360);
         assert!(stats.draw_calls <= 7, "{stats:?}");
         // lavapipe renders the same pixels run to run; the tolerance absorbs other drivers' rounding.
-        image_snapshot_options(
+        assert_snapshot(
             &image,
-            format!("scene_{}", preset.name()),
-            &SnapshotOptions::new().threshold(1.2).max_failed_pixels(400),
+            &format!("scene_{}", preset.name()),
+            Tolerance {
+                threshold: 24,
+                max_failed_pixels: 400,
+            },
         );
     }
 }
@@ -153,7 +136,7 @@ fn the_caster_region_changes_when_the_latch_locks() {
     let (a, _) = render(&gpu, &camera, &down, w, h);
     let (b, _) = render(&gpu, &camera, &up, w, h);
     // The ball's centre, down and lifted, seen by the camera: the region around both.
-    let pivot_x = omnimod::scene::body::LATCH_PIVOT_X;
+    let pivot_x = omnimod_scene::body::LATCH_PIVOT_X;
     let ball = |angle: f64| {
         let (back, dz) = latch.ball_offset(angle);
         DVec3::new(pivot_x - back, 0.0, latch.pivot_height() + dz)
@@ -188,7 +171,7 @@ fn phases_after(types: &[ModuleType], twist: Twist, t: f64) -> WheelPhases {
         .inverse(twist, &MotorLimit::new(1e4, false).expect("limit"))
         .expect("ik")
         .wheel_speeds;
-    let rates = omnimod::scene::snapshot::roller_rates(&chain, twist, &speeds, &Rollers::default());
+    let rates = omnimod_scene::snapshot::roller_rates(&chain, twist, &speeds, &Rollers::default());
     let mut phases = WheelPhases::new(chain.wheel_count());
     phases.advance(&speeds, &rates, t);
     phases
@@ -249,7 +232,7 @@ fn a_longer_run_does_not_grow_the_trail_past_its_bound() {
     let trail_points = |s: &SceneSnapshot| s.trails.iter().map(|t| t.points.len()).sum::<usize>();
     let short = replay::snapshot_at(&circle(60.0), 60.0).expect("replay");
     let long = replay::snapshot_at(&circle(3600.0), 3600.0).expect("replay");
-    let bound = omnimod::scene::trail::TRAIL_CAPACITY;
+    let bound = omnimod_scene::trail::TRAIL_CAPACITY;
     for trail in &long.trails {
         assert!(trail.points.len() <= bound, "{} points", trail.points.len());
     }
@@ -267,7 +250,7 @@ fn a_longer_run_does_not_grow_the_trail_past_its_bound() {
         );
     }
     let gpu = gpu();
-    let camera = omnimod::screenshot::framed(&long, Projection::Top, 1.0);
+    let camera = framed(&long, Projection::Top, 1.0);
     let (_, stats) = render(&gpu, &camera, &long, 256, 256);
     assert!(stats.instances < 3 * bound as u32 + 2000, "{stats:?}");
 }
@@ -305,7 +288,7 @@ fn impossible_targets_are_refused_with_a_message() {
     let mut single = SceneRenderer::with_samples(&gpu.device, 1);
     let snapshot = replay::snapshot_at(&Scenario::preset(Preset::Paper2, PAPER_SEGMENT_S), 1.0)
         .expect("replay");
-    let camera = omnimod::screenshot::framed(&snapshot, Projection::Orbit, 1.0);
+    let camera = framed(&snapshot, Projection::Orbit, 1.0);
     let (image, _) = render_image(&gpu, &mut single, &camera, &snapshot, 96, 96)
         .expect("a single-sample render");
     let mut colours: Vec<[u8; 4]> = image.pixels().map(|p| p.0).collect();

@@ -1,12 +1,14 @@
-//! A scenario replayed to a moment: the snapshot a screenshot shows at time t.
-//! The model steps as sim-core's `run` does; wheel and roller phases and the
-//! trails are accumulated from its samples.
+//! Test support: a scenario's main chain replayed kinematically to a moment, so the
+//! image tests can draw the paper's routines without the app's world. The model
+//! steps as sim-core's `run` does; wheel and roller phases and the trails are
+//! accumulated from its samples.
 
 use omnimod_sim::glam::DVec2;
 use omnimod_sim::{Latch, ModelError, Rollers, Scenario, Segment, WheelPhases};
 
-use super::snapshot::{RobotState, RobotView, SceneSnapshot, TrailKind, TrailView, roller_rates};
-use super::trail::{TRAIL_CAPACITY, Trail};
+use omnimod_scene::SceneSnapshot;
+use omnimod_scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, roller_rates};
+use omnimod_scene::trail::{TRAIL_CAPACITY, Trail};
 
 /// All module trails together hold at most this many points, so a long chain draws
 /// as many trail segments as a short one.

@@ -8,6 +8,8 @@
 use omnimod_sim::glam::camera::rh::{proj::directx, view};
 use omnimod_sim::glam::{DVec2, DVec3, Mat4, Vec3};
 
+use crate::snapshot::SceneSnapshot;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Projection {
     #[default]
@@ -185,6 +187,42 @@ impl Camera {
             forward,
         }
     }
+}
+
+/// A camera that shows the whole path so far and the robot, in a view `aspect` wide.
+pub fn framed(snapshot: &SceneSnapshot, projection: Projection, aspect: f64) -> Camera {
+    let mut min = DVec2::splat(f64::INFINITY);
+    let mut max = DVec2::splat(f64::NEG_INFINITY);
+    let mut add = |p: DVec2| {
+        min = min.min(p);
+        max = max.max(p);
+    };
+    for trail in &snapshot.trails {
+        for &(_, p) in &trail.points {
+            add(p);
+        }
+    }
+    for robot in &snapshot.robots {
+        let front = robot.modules.first().map_or(0.0, |m| m.axle_x) + 160.0;
+        let rear = robot.modules.last().map_or(0.0, |m| m.axle_x) - 160.0;
+        for corner in [
+            DVec2::new(front, 160.0),
+            DVec2::new(front, -160.0),
+            DVec2::new(rear, 160.0),
+            DVec2::new(rear, -160.0),
+        ] {
+            add(robot.pose.transform_point(corner));
+        }
+    }
+    let mut camera = Camera {
+        projection,
+        ..Camera::default()
+    };
+    if min.is_finite() && max.is_finite() {
+        camera.frame(min, max, aspect);
+    }
+    camera.target = DVec3::new(camera.target.x, camera.target.y, 40.0);
+    camera
 }
 
 #[cfg(test)]

@@ -4,11 +4,11 @@
 use omnimod_sim::glam::{DQuat, DVec2, DVec3};
 use omnimod_sim::{Latch, Rollers, Side};
 
-use super::super::body;
-use super::super::mesh::Kind;
-use super::super::paint::{Paint, colors};
-use super::super::snapshot::{ModuleView, RobotView, WheelView};
 use super::{Builder, Frame};
+use crate::body;
+use crate::mesh::Kind;
+use crate::paint::{Paint, colors};
+use crate::snapshot::{ModuleView, RobotView, WheelView};
 
 pub(super) fn draw(b: &mut Builder, robot: &RobotView, rollers: &Rollers, latch: &Latch) {
     let f = Frame::new(robot.pose);

@@ -5,11 +5,11 @@
 use bytemuck::{Pod, Zeroable};
 use wgpu::util::DeviceExt as _;
 
-use super::camera::Camera;
-use super::draw::{self, DrawList, Instance};
-use super::mesh::{Kind, Meshes, Vertex};
-use super::paint::Paint;
-use super::snapshot::SceneSnapshot;
+use crate::camera::Camera;
+use crate::draw::{self, DrawList, Instance};
+use crate::mesh::{Kind, Meshes, Vertex};
+use crate::paint::Paint;
+use crate::snapshot::SceneSnapshot;
 
 /// The colour format the scene is rendered in: sRGB-encoded values in a plain unorm
 /// texture (the shaders encode), which is what egui samples and a PNG stores, and
@@ -57,7 +57,7 @@ pub struct SceneRenderer {
     bind_group: wgpu::BindGroup,
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
-    ranges: [super::mesh::Range; Kind::COUNT],
+    ranges: [crate::mesh::Range; Kind::COUNT],
     instances: wgpu::Buffer,
     instance_capacity: u64,
     targets: Option<Targets>,
@@ -244,7 +244,7 @@ impl SceneRenderer {
         stats
     }
 
-    fn write_frame(&self, queue: &wgpu::Queue, camera: &Camera, view: &super::camera::View) {
+    fn write_frame(&self, queue: &wgpu::Queue, camera: &Camera, view: &crate::camera::View) {
         // Enough floor to reach the horizon of a zoomed-out view, bounded so f32 stays exact.
         let half = (camera.distance * 6.0).clamp(6000.0, 200_000.0) as f32;
         let light = omnimod_sim::glam::Vec3::new(-0.35, -0.55, 0.76).normalize();

@@ -1,5 +1,9 @@
+//! # omnimod-scene
+//!
 //! The 3D scene: a read-only snapshot of the simulation, drawn by a wgpu renderer
-//! that knows nothing of egui, on screen or off it.
+//! that knows nothing of eframe or egui, into any texture: the app's window, a
+//! screenshot, an image test. Like rerun's `re_renderer`, it takes a snapshot and
+//! draws it.
 
 pub mod body;
 pub mod camera;

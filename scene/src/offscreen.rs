@@ -1,9 +1,9 @@
 //! Rendering without a window: a headless device, an off-screen target, and the
 //! pixels read back. Screenshots, image tests and the benchmark use it.
 
-use super::camera::Camera;
-use super::gpu::{COLOR_FORMAT, FrameStats, SceneRenderer};
-use super::snapshot::SceneSnapshot;
+use crate::camera::Camera;
+use crate::gpu::{COLOR_FORMAT, FrameStats, SceneRenderer};
+use crate::snapshot::SceneSnapshot;
 
 #[derive(Debug, thiserror::Error)]
 pub enum GpuError {

@@ -7,7 +7,7 @@ use omnimod_sim::{
     Chain, Latch, ModuleType, Pose, Rollers, Side, Twist, Wheel, WheelContact, WheelPhases,
 };
 
-use super::trail::Trail;
+use crate::trail::Trail;
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneSnapshot {

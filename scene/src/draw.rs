@@ -6,10 +6,10 @@ use bytemuck::{Pod, Zeroable};
 use omnimod_sim::Pose;
 use omnimod_sim::glam::{DQuat, DVec2, DVec3};
 
-use super::glyphs;
-use super::mesh::Kind;
-use super::paint::{Paint, colors};
-use super::snapshot::{SceneSnapshot, TrailKind, TrailView, ZoneView};
+use crate::glyphs;
+use crate::mesh::Kind;
+use crate::paint::{Paint, colors};
+use crate::snapshot::{SceneSnapshot, TrailKind, TrailView, ZoneView};
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
@@ -328,8 +328,8 @@ impl Frame {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::body;
-    use crate::scene::snapshot::{RobotState, RobotView};
+    use crate::body;
+    use crate::snapshot::{RobotState, RobotView};
     use omnimod_sim::{Chain, ModuleType, Rollers, Twist, WheelPhases};
 
     fn robot(types: &[ModuleType], twist: Twist) -> RobotView {

@@ -3,11 +3,11 @@
 
 use omnimod_sim::glam::{DQuat, DVec2, DVec3};
 
-use super::super::body;
-use super::super::mesh::Kind;
-use super::super::paint::colors;
-use super::super::snapshot::RobotView;
 use super::{ARROW_SECONDS, Builder, Frame};
+use crate::body;
+use crate::mesh::Kind;
+use crate::paint::colors;
+use crate::snapshot::RobotView;
 
 pub(super) fn draw(b: &mut Builder, f: &Frame, robot: &RobotView) {
     let r = f.point(DVec3::new(0.0, 0.0, 0.0));
