@@ -1,6 +1,6 @@
 // Lit instanced meshes. Each instance places one unit mesh with a translation,
 // a rotation (unit quaternion) and a per-axis scale; colour alpha is how unlit
-// it is (1 for glyphs and markers that must read the same from every side).
+// it is (1 for markers that must read the same from every side).
 
 struct Frame {
     view_proj: mat4x4<f32>,
