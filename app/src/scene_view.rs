@@ -8,7 +8,7 @@ use egui::{Rect, Sense, Ui};
 use omnimod_sim::glam::DVec2;
 
 use omnimod_scene::gpu::COLOR_FORMAT;
-use omnimod_scene::{Camera, Projection, SceneRenderer, SceneSnapshot};
+use omnimod_scene::{Camera, Projection, SceneRenderer, SceneSnapshot, SceneTheme};
 
 #[derive(Debug, Default)]
 pub struct SceneView {
@@ -132,6 +132,9 @@ impl SceneView {
             self.gpu = None;
         }
         let gpu = self.gpu.get_or_insert_with(|| Gpu::new(state));
+        gpu.renderer.set_theme(scene_theme(ui.visuals()));
+        // Labels are set at the UI's size: crisp on a high-DPI screen and at any UI scale.
+        gpu.renderer.set_text_scale(ppp);
         let target = match gpu.target.take() {
             Some(t) if t.size == size => t,
             old => new_target(state, size, old.map(|t| t.id)),
@@ -189,6 +192,19 @@ impl SceneView {
                 c.zoom(f64::from(zoom));
             }
         }
+    }
+}
+
+/// The scene's palette for the app's theme. The scene keeps its light look under the dark
+/// theme too (as it always had); the high-contrast theme, recognised by its black panels
+/// and forced text colour, turns every label white on black.
+fn scene_theme(visuals: &egui::Visuals) -> SceneTheme {
+    let high_contrast =
+        visuals.override_text_color.is_some() && visuals.panel_fill == egui::Color32::BLACK;
+    if high_contrast {
+        SceneTheme::high_contrast()
+    } else {
+        SceneTheme::default()
     }
 }
 

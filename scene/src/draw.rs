@@ -1,15 +1,16 @@
-//! From a snapshot to instances: every module, wheel, roller, caster, trail,
-//! arrow and label becomes one instance of a unit mesh. The GPU then draws each
-//! mesh kind with one call, however many modules there are.
+//! From a snapshot to instances and labels: every module, wheel, roller, caster,
+//! trail and arrow becomes one instance of a unit mesh, and every label a text at a
+//! world point. The GPU then draws each mesh kind with one call, however many
+//! modules there are, and all the labels with one more.
 
 use bytemuck::{Pod, Zeroable};
 use omnimod_sim::Pose;
 use omnimod_sim::glam::{DQuat, DVec2, DVec3};
 
-use crate::glyphs;
 use crate::mesh::Kind;
 use crate::paint::{Paint, colors};
 use crate::snapshot::{SceneSnapshot, TrailKind, TrailView, ZoneView};
+use crate::text::{Label, LabelKind, texts};
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
@@ -21,13 +22,16 @@ pub struct Instance {
     pub color: [f32; 4],
 }
 
-/// Instances grouped by mesh kind, positioned relative to a local origin.
+/// Instances grouped by mesh kind, positioned relative to a local origin, and the labels.
 #[derive(Debug, Default)]
 pub struct DrawList {
     pub by_kind: [Vec<Instance>; Kind::COUNT],
+    /// In the order they were pushed; the layout sorts them by priority.
+    pub labels: Vec<Label>,
 }
 
 impl DrawList {
+    /// The number of mesh instances.
     pub fn len(&self) -> usize {
         self.by_kind.iter().map(Vec::len).sum()
     }
@@ -49,8 +53,7 @@ const TRAIL_FADE: f32 = 0.75;
 
 pub(super) struct Builder {
     origin: DVec3,
-    /// Floor labels read along `right` with their tops towards `up`: facing the viewer.
-    right: DVec3,
+    /// The floor's unit vector towards the top of the view, for placing a label below a mark.
     up: DVec3,
     list: DrawList,
 }
@@ -133,59 +136,40 @@ impl Builder {
         }
     }
 
-    /// Text lying on a plane: `right` is the reading direction, `up` the glyphs' up, both unit vectors.
-    pub(super) fn text(
+    /// A label centred on the screen point of the world point `at`.
+    pub(super) fn label(
         &mut self,
-        text: &str,
+        text: impl Into<String>,
         at: DVec3,
-        right: DVec3,
-        up: DVec3,
-        pixel: f64,
+        kind: LabelKind,
         paint: Paint,
     ) {
-        let normal = right.cross(up);
-        let rotation = DQuat::from_mat3(&omnimod_sim::glam::DMat3::from_cols(right, up, normal));
-        for (x, y) in glyphs::pixels(text) {
-            let p = at + right * (f64::from(x) * pixel) + up * (f64::from(y) * pixel);
-            self.push(
-                Kind::Box,
-                p,
-                rotation,
-                DVec3::new(pixel * 0.92, pixel * 0.92, 0.6),
+        self.label_on(text, at, kind, paint, None);
+    }
+
+    /// A label with its own halo colour.
+    pub(super) fn label_on(
+        &mut self,
+        text: impl Into<String>,
+        at: DVec3,
+        kind: LabelKind,
+        paint: Paint,
+        halo: Option<Paint>,
+    ) {
+        if at.is_finite() {
+            self.list.labels.push(Label {
+                text: text.into(),
+                at,
+                kind,
                 paint,
-            );
+                halo,
+            });
         }
-    }
-
-    /// Text centred on the floor point `at`, facing the viewer.
-    pub(super) fn label(&mut self, text: &str, at: DVec3, pixel: f64, paint: Paint) {
-        let (right, up) = (self.right, self.up);
-        self.centred_text(text, at, right, up, pixel, paint);
-    }
-
-    pub(super) fn centred_text(
-        &mut self,
-        text: &str,
-        at: DVec3,
-        right: DVec3,
-        up: DVec3,
-        pixel: f64,
-        paint: Paint,
-    ) {
-        let w = f64::from(glyphs::width(text)) * pixel;
-        self.text(
-            text,
-            at - right * (w / 2.0) - up * (3.5 * pixel),
-            right,
-            up,
-            pixel,
-            paint,
-        );
     }
 }
 
-/// Builds the instances for `snapshot`, relative to `origin` (world mm), with floor
-/// labels reading along `right` (a unit floor vector, the view's right).
+/// Builds the instances for `snapshot`, relative to `origin` (world mm); `right` is the
+/// view's right on the floor (a unit vector), so marks' labels go below them on screen.
 pub fn build(snapshot: &SceneSnapshot, origin: DVec3, right: DVec2) -> DrawList {
     let right = if right.is_finite() && right.length() > 0.5 {
         right.normalize()
@@ -194,7 +178,6 @@ pub fn build(snapshot: &SceneSnapshot, origin: DVec3, right: DVec2) -> DrawList 
     };
     let mut b = Builder {
         origin,
-        right: right.extend(0.0),
         up: DVec3::new(-right.y, right.x, 0.0),
         list: DrawList::default(),
     };
@@ -243,8 +226,12 @@ fn draw_zone(b: &mut Builder, zone: &ZoneView) {
             paint,
         );
     }
-    let text = if zone.inside { "IN CAPTURE" } else { "CAPTURE" };
-    b.label(text, at(d + 200.0, -(w + 150.0)), 5.0, paint);
+    let text = if zone.inside {
+        texts::IN_CAPTURE
+    } else {
+        texts::CAPTURE
+    };
+    b.label(text, at(d + 200.0, -(w + 150.0)), LabelKind::Zone, paint);
 }
 
 fn floor_labels(b: &mut Builder) {
@@ -255,20 +242,25 @@ fn floor_labels(b: &mut Builder) {
     for i in -5..=5 {
         let x = (ox / 1000.0).round() * 1000.0 + f64::from(i) * 1000.0;
         if x != 0.0 {
-            let label = format!("{}m", (x / 1000.0) as i64);
-            b.label(&label, DVec3::new(x + 60.0, -60.0, z), 6.0, ink);
+            let label = texts::metres((x / 1000.0) as i64);
+            b.label(label, DVec3::new(x + 60.0, -60.0, z), LabelKind::Metre, ink);
         }
         let y = (oy / 1000.0).round() * 1000.0 + f64::from(i) * 1000.0;
         if y != 0.0 {
-            let label = format!("{}m", (y / 1000.0) as i64);
-            b.label(&label, DVec3::new(60.0, y + 60.0, z), 6.0, ink);
+            let label = texts::metres((y / 1000.0) as i64);
+            b.label(label, DVec3::new(60.0, y + 60.0, z), LabelKind::Metre, ink);
         }
     }
-    b.label("x", DVec3::new(500.0, 60.0, z), 10.0, colors::icr().unlit());
     b.label(
-        "y",
+        texts::X_AXIS,
+        DVec3::new(500.0, 60.0, z),
+        LabelKind::Axis,
+        colors::icr().unlit(),
+    );
+    b.label(
+        texts::Y_AXIS,
         DVec3::new(60.0, 500.0, z),
-        10.0,
+        LabelKind::Axis,
         colors::wheel_velocity().unlit(),
     );
 }

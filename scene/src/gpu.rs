@@ -8,8 +8,12 @@ use wgpu::util::DeviceExt as _;
 use crate::camera::Camera;
 use crate::draw::{self, DrawList, Instance};
 use crate::mesh::{Kind, Meshes, Vertex};
-use crate::paint::Paint;
 use crate::snapshot::SceneSnapshot;
+use crate::text::PlacedLabel;
+use crate::text::font::Font;
+use crate::text::gpu::TextRenderer;
+use crate::text::layout::Screen;
+use crate::theme::SceneTheme;
 
 /// The colour format the scene is rendered in: sRGB-encoded values in a plain unorm
 /// texture (the shaders encode), which is what egui samples and a PNG stores, and
@@ -33,12 +37,11 @@ struct FrameUniform {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FrameStats {
     pub draw_calls: u32,
+    /// Mesh instances.
     pub instances: u32,
-}
-
-/// The background colour (linear), also the far floor's.
-pub fn background() -> Paint {
-    Paint::srgb(214, 222, 230)
+    /// Labels laid out, and their glyphs.
+    pub labels: u32,
+    pub glyphs: u32,
 }
 
 #[derive(Debug)]
@@ -62,6 +65,10 @@ pub struct SceneRenderer {
     instance_capacity: u64,
     targets: Option<Targets>,
     samples: u32,
+    /// `None` only if the font could not be read (logged once): the scene then has no labels.
+    text: Option<TextRenderer>,
+    theme: SceneTheme,
+    text_scale: f32,
 }
 
 impl SceneRenderer {
@@ -127,6 +134,13 @@ impl SceneRenderer {
         });
         let instance_capacity = 1024;
         let instances = instance_buffer(device, instance_capacity);
+        let text = match Font::new() {
+            Ok(font) => Some(TextRenderer::new(device, font, samples, depth_state())),
+            Err(e) => {
+                log::error!("{e}");
+                None
+            }
+        };
         Self {
             mesh_pipeline,
             ground_pipeline,
@@ -139,7 +153,27 @@ impl SceneRenderer {
             instance_capacity,
             targets: None,
             samples,
+            text,
+            theme: SceneTheme::default(),
+            text_scale: 1.0,
         }
+    }
+
+    /// The palette for the app's theme; the default is the scene's usual look.
+    pub fn set_theme(&mut self, theme: SceneTheme) {
+        self.theme = theme;
+    }
+
+    /// How big labels are: the UI's pixels per point (1 in screenshots by default).
+    pub fn set_text_scale(&mut self, scale: f32) {
+        if scale.is_finite() && scale > 0.0 {
+            self.text_scale = scale;
+        }
+    }
+
+    /// The labels of the last frame as laid out, in pixels of its target.
+    pub fn labels(&self) -> &[PlacedLabel] {
+        self.text.as_ref().map_or(&[], TextRenderer::placed)
     }
 
     pub fn samples(&self) -> u32 {
@@ -163,8 +197,37 @@ impl SceneRenderer {
         }
         let view = camera.view(size[0] as f32 / size[1] as f32);
         let list = draw::build(snapshot, view.origin, view.right);
+        self.render_list(device, queue, target, camera, &list)
+    }
+
+    /// Draws a list already built for `camera` (its instances relative to the view's
+    /// origin, as `draw::build` makes them) into `target`.
+    pub fn render_list(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        camera: &Camera,
+        list: &DrawList,
+    ) -> FrameStats {
+        let texture = target.texture();
+        let size = [texture.width(), texture.height()];
+        if size[0] == 0 || size[1] == 0 {
+            return FrameStats::default();
+        }
+        let view = camera.view(size[0] as f32 / size[1] as f32);
         self.write_frame(queue, camera, &view);
-        self.upload(device, queue, &list);
+        self.upload(device, queue, list);
+        let screen = Screen {
+            view_proj: view.view_proj,
+            origin: view.origin,
+            size,
+            scale: self.text_scale,
+        };
+        let glyphs = match &mut self.text {
+            Some(text) => text.prepare(device, queue, &list.labels, &screen, &self.theme),
+            None => 0,
+        };
         self.ensure_targets(device, size);
         let Some(targets) = &self.targets else {
             return FrameStats::default();
@@ -178,7 +241,7 @@ impl SceneRenderer {
                 None => (target, None),
             };
             // The clear colour goes into the target as is: sRGB-encoded, like the shaders' output.
-            let bg = background().encoded();
+            let bg = self.theme.background.encoded();
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -207,7 +270,13 @@ impl SceneRenderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            self.draw(&mut pass, &list)
+            let mut stats = self.draw(&mut pass, list);
+            if let Some(text) = &self.text {
+                stats.draw_calls += text.draw(&mut pass);
+                stats.labels = u32::try_from(text.placed().len()).unwrap_or(u32::MAX);
+            }
+            stats.glyphs = glyphs;
+            stats
         };
         queue.submit([encoder.finish()]);
         stats
@@ -248,7 +317,7 @@ impl SceneRenderer {
         // Enough floor to reach the horizon of a zoomed-out view, bounded so f32 stays exact.
         let half = (camera.distance * 6.0).clamp(6000.0, 200_000.0) as f32;
         let light = omnimod_sim::glam::Vec3::new(-0.35, -0.55, 0.76).normalize();
-        let bg = background().linear();
+        let bg = self.theme.background.linear();
         let uniform = FrameUniform {
             view_proj: view.view_proj.to_cols_array_2d(),
             eye: [view.eye.x, view.eye.y, view.eye.z, 0.0],

@@ -8,7 +8,6 @@
 pub mod body;
 pub mod camera;
 pub mod draw;
-pub mod glyphs;
 pub mod gpu;
 pub mod mesh;
 #[cfg(not(target_arch = "wasm32"))]
@@ -16,8 +15,12 @@ pub mod offscreen;
 pub mod paint;
 pub mod replay;
 pub mod snapshot;
+pub mod text;
+pub mod theme;
 pub mod trail;
 
 pub use camera::{Camera, Projection};
 pub use gpu::{FrameStats, SceneRenderer};
 pub use snapshot::SceneSnapshot;
+pub use text::{Label, LabelKind, PlacedLabel};
+pub use theme::SceneTheme;

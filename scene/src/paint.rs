@@ -87,6 +87,7 @@ pub mod colors {
     pub fn over_limit() -> Paint {
         Paint::srgb(220, 50, 50)
     }
+    /// A module's type on its deck, outlined in the frame's colour.
     pub fn label() -> Paint {
         Paint::srgb(250, 250, 250).unlit()
     }

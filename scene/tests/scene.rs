@@ -107,7 +107,8 @@ fn the_four_paper_routines_match_their_reference_images() {
         let snapshot = replay::snapshot_at(&scenario, t).expect("replay");
         let camera = framed(&snapshot, camera, 16.0 / 9.0);
         let (image, stats) = render(&gpu, &camera, &snapshot, 640, 360);
-        assert!(stats.draw_calls <= 7, "{stats:?}");
+        // The floor, one call per mesh kind, one for all the labels.
+        assert!(stats.draw_calls <= 8, "{stats:?}");
         // lavapipe renders the same pixels run to run; the tolerance absorbs other drivers' rounding.
         assert_snapshot(
             &image,

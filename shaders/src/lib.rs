@@ -3,7 +3,8 @@
 //! The scene's WGSL, embedded with `include_str!` so the app and the web build
 //! carry no shader files. The mesh and ground shaders share the `Frame` uniform
 //! layout that `omnimod_scene::gpu` writes; the text shader reads only the glyph
-//! atlas. The test in `tests/validate.rs` checks that each parses, validates and translates to the GLSL ES 3.0 a WebGL2 browser runs.
+//! atlas. The test in `tests/validate.rs` checks that each parses, validates and
+//! translates to the GLSL ES 3.0 a WebGL2 browser runs.
 
 /// Lit, instanced meshes: chassis, wheels, rollers, casters, arrows, trails.
 pub const MESH: &str = include_str!("mesh.wgsl");

@@ -8,6 +8,7 @@ use crate::body;
 use crate::mesh::Kind;
 use crate::paint::colors;
 use crate::snapshot::RobotView;
+use crate::text::{LabelKind, texts};
 
 pub(super) fn draw(b: &mut Builder, f: &Frame, robot: &RobotView) {
     let r = f.point(DVec3::new(0.0, 0.0, 0.0));
@@ -67,7 +68,7 @@ pub(super) fn draw(b: &mut Builder, f: &Frame, robot: &RobotView) {
                     paint.unlit(),
                 );
                 let below = icr - b.up * 45.0 + DVec3::Z;
-                b.label("ICR", below, 5.0, paint.unlit());
+                b.label(texts::ICR, below, LabelKind::Icr, paint.unlit());
             }
             None => {
                 // Pure translation: the centre is at infinity, along the line through R across the motion.
@@ -91,7 +92,12 @@ pub(super) fn draw(b: &mut Builder, f: &Frame, robot: &RobotView) {
                 }
                 let along = v_world.normalize_or_zero();
                 let label_at = r + across * (reach * 0.55) - along * 60.0 + DVec3::Z;
-                b.label("ICR AT INFINITY", label_at, 5.0, paint.unlit());
+                b.label(
+                    texts::ICR_AT_INFINITY,
+                    label_at,
+                    LabelKind::Icr,
+                    paint.unlit(),
+                );
             }
         }
     }
@@ -122,6 +128,6 @@ pub(super) fn draw(b: &mut Builder, f: &Frame, robot: &RobotView) {
             b.beam(p(a0), p(a1), 3.0, 1.5, paint.unlit());
         }
         let below = qw - b.up * (radius + 70.0) + DVec3::Z;
-        b.label("Q FREE", below, 5.0, paint.unlit());
+        b.label(texts::Q_FREE, below, LabelKind::Free, paint.unlit());
     }
 }

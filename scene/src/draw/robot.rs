@@ -1,7 +1,7 @@
 //! A module as drawn: chassis, deck and type label, connectors, the latch arm
 //! with its caster, and the Mecanum wheels with their rollers.
 
-use omnimod_sim::glam::{DQuat, DVec2, DVec3};
+use omnimod_sim::glam::{DQuat, DVec3};
 use omnimod_sim::{Latch, Rollers, Side};
 
 use super::{Builder, Frame};
@@ -9,6 +9,7 @@ use crate::body;
 use crate::mesh::Kind;
 use crate::paint::{Paint, colors};
 use crate::snapshot::{ModuleView, RobotView, WheelView};
+use crate::text::LabelKind;
 
 pub(super) fn draw(b: &mut Builder, robot: &RobotView, rollers: &Rollers, latch: &Latch) {
     let f = Frame::new(robot.pose);
@@ -55,14 +56,12 @@ fn draw_module(b: &mut Builder, f: &Frame, m: &ModuleView, latch: &Latch) {
         colour,
     );
     let deck_top = f.point(DVec3::new(ax + 8.0, 0.0, body::TOP + body::DECK + 0.4));
-    // Read from behind: left to right is -y, up is forward.
-    b.centred_text(
+    b.label_on(
         m.ty.name(),
         deck_top,
-        f.vector(DVec2::NEG_Y),
-        f.vector(DVec2::X),
-        5.0,
+        LabelKind::Module,
         colors::label(),
+        Some(colors::frame()),
     );
     // Male connector (front): a block and a lead-in cone.
     let front = body::HALF_LENGTH;
