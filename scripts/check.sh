@@ -34,7 +34,7 @@ APT_PACKAGES=(
     mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri
     xvfb xauth imagemagick x11-apps x11-utils
     libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0
-    chromium python3
+    chromium python3 tesseract-ocr tesseract-ocr-eng
 )
 # Node.js and npm drive Chromium (playwright-core). Debian's only where the machine has no node of its own: a
 # NodeSource nodejs, for one, bundles npm and conflicts with Debian's npm package.

@@ -1,7 +1,7 @@
 //! The labels' typeface: Hack, egui's monospace font, from `epaint_default_fonts`,
 //! so the web page carries no second copy of it. Its serifed "I" keeps a module's
 //! type "I" / "II" from reading as a bar, "1" or "11", as egui's Ubuntu Light does.
-//! Outlines come from skrifa and are filled with vello_cpu, as egui does.
+//! Outlines come from skrifa and are filled with `vello_cpu`, as egui does.
 
 use skrifa::instance::{LocationRef, Size};
 use skrifa::outline::{DrawSettings, OutlineGlyphCollection, OutlinePen};
@@ -17,9 +17,6 @@ pub enum FontError {
     #[error("the labels' font could not be read: {0}")]
     Read(String),
 }
-
-/// How far each outline is grown, per pixel of size.
-const EMBOLDEN: f64 = 0.0;
 
 /// One parsed font face.
 pub struct Font {
@@ -196,7 +193,7 @@ mod tests {
         let Some(p) = font.glyph('P').and_then(|id| font.rasterise(id, 20.0)) else {
             panic!("no P");
         };
-        assert!(p.height >= 12 && p.alpha.iter().any(|&a| a == 255));
+        assert!(p.height >= 12 && p.alpha.contains(&255));
         assert!(
             font.glyph(' ')
                 .and_then(|id| font.rasterise(id, 20.0))
