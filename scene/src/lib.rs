@@ -13,6 +13,7 @@ pub mod mesh;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
 pub mod paint;
+mod pipelines;
 pub mod replay;
 pub mod snapshot;
 pub mod text;

@@ -165,6 +165,9 @@ fn wheel_view(w: &Wheel, contact: WheelContact, state: &RobotState<'_>, i: usize
 }
 
 /// Roller spin rates (rad/s) for a chain moving with `twist` at `wheel_speeds`, in the Jacobian's order.
+///
+/// Kinematics, kept here only until sim-core's `omnimod_sim::roller_rates` (the same maths)
+/// is merged; then this function goes and its callers use sim-core's.
 pub fn roller_rates(
     chain: &Chain,
     twist: Twist,

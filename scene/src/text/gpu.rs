@@ -152,6 +152,15 @@ impl TextRenderer {
         theme: &SceneTheme,
     ) -> Result<Vec<GlyphInstance>, Full> {
         let (w, h) = (screen.size[0] as f32, screen.size[1] as f32);
+        // Pixels (y down) to clip space (y up).
+        let clip = |r: [f32; 4]| {
+            [
+                r[0] / w * 2.0 - 1.0,
+                1.0 - r[1] / h * 2.0,
+                r[2] / w * 2.0 - 1.0,
+                1.0 - r[3] / h * 2.0,
+            ]
+        };
         let side = self.atlas.side() as f32;
         let opacity = theme.halo_opacity.clamp(0.0, 1.0);
         let mut out = Vec::new();
@@ -162,15 +171,9 @@ impl TextRenderer {
             let halo = label.halo.unwrap_or(theme.halo).encoded();
             let halo = [halo[0], halo[1], halo[2], opacity];
             if theme.boxed {
-                let r = l.placed.rect;
                 let [u, v] = self.atlas.solid_uv();
                 out.push(GlyphInstance {
-                    rect: [
-                        r[0] / w * 2.0 - 1.0,
-                        1.0 - r[1] / h * 2.0,
-                        r[2] / w * 2.0 - 1.0,
-                        1.0 - r[3] / h * 2.0,
-                    ],
+                    rect: clip(l.placed.rect),
                     uv: [u, v, u, v],
                     fill,
                     halo,
@@ -184,12 +187,7 @@ impl TextRenderer {
                 let y0 = l.pen[1] + e.top as f32;
                 let (x1, y1) = (x0 + e.width as f32, y0 + e.height as f32);
                 out.push(GlyphInstance {
-                    rect: [
-                        x0 / w * 2.0 - 1.0,
-                        1.0 - y0 / h * 2.0,
-                        x1 / w * 2.0 - 1.0,
-                        1.0 - y1 / h * 2.0,
-                    ],
+                    rect: clip([x0, y0, x1, y1]),
                     uv: [
                         e.x as f32 / side,
                         e.y as f32 / side,
