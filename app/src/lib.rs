@@ -11,6 +11,6 @@ pub mod command;
 pub mod io;
 pub mod panels;
 pub mod platform;
-pub mod scene;
+
 pub mod state;
 pub mod widgets;

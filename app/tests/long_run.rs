@@ -5,9 +5,9 @@
 //! the hour must come out the same, bit for bit, when run again.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
-use omnimod::scene::trail::TRAIL_CAPACITY;
 use omnimod::state::player::{Player, RECORD_CAPACITY, Recording, RunSample};
 use omnimod::state::world::World;
+use omnimod_scene::trail::TRAIL_CAPACITY;
 use omnimod_sim::{Pose, Preset, RunConfig};
 
 /// One simulated hour: the paper's two-module routine, its four segments 15 minutes each.

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use clap::{Args, CommandFactory as _, Parser, Subcommand};
 use omnimod_sim::Preset;
 
-use crate::scene::Projection;
+use omnimod_scene::Projection;
 
 /// What the user asked for on the command line.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,13 +2,13 @@
 
 use std::path::Path;
 
-use omnimod_sim::glam::{DVec2, DVec3};
 use omnimod_sim::{PAPER_SEGMENT_S, Scenario};
 
 use crate::platform::cli::{ScreenshotArgs, Source};
-use crate::scene::offscreen::{Headless, render_image};
-use crate::scene::{Camera, Projection, SceneRenderer, SceneSnapshot};
 use crate::state::{AppState, Playback, Tab};
+pub use omnimod_scene::camera::framed;
+use omnimod_scene::offscreen::{Headless, render_image};
+use omnimod_scene::{SceneRenderer, SceneSnapshot};
 
 /// The frame the screenshot's run is stepped at (s): the app's, at 60 frames a second.
 const FRAME_S: f64 = 1.0 / 60.0;
@@ -79,42 +79,6 @@ pub fn read_scenario(path: &Path) -> Result<Scenario, String> {
     let text = omnimod_sim::files::read_capped(path)
         .map_err(|e| format!("could not open {}: {e}", path.display()))?;
     Scenario::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))
-}
-
-/// A camera that shows the whole path so far and the robot, in a view `aspect` wide.
-pub fn framed(snapshot: &SceneSnapshot, projection: Projection, aspect: f64) -> Camera {
-    let mut min = DVec2::splat(f64::INFINITY);
-    let mut max = DVec2::splat(f64::NEG_INFINITY);
-    let mut add = |p: DVec2| {
-        min = min.min(p);
-        max = max.max(p);
-    };
-    for trail in &snapshot.trails {
-        for &(_, p) in &trail.points {
-            add(p);
-        }
-    }
-    for robot in &snapshot.robots {
-        let front = robot.modules.first().map_or(0.0, |m| m.axle_x) + 160.0;
-        let rear = robot.modules.last().map_or(0.0, |m| m.axle_x) - 160.0;
-        for corner in [
-            DVec2::new(front, 160.0),
-            DVec2::new(front, -160.0),
-            DVec2::new(rear, 160.0),
-            DVec2::new(rear, -160.0),
-        ] {
-            add(robot.pose.transform_point(corner));
-        }
-    }
-    let mut camera = Camera {
-        projection,
-        ..Camera::default()
-    };
-    if min.is_finite() && max.is_finite() {
-        camera.frame(min, max, aspect);
-    }
-    camera.target = DVec3::new(camera.target.x, camera.target.y, 40.0);
-    camera
 }
 
 #[cfg(test)]

@@ -1,8 +1,8 @@
 //! What the scene shows this frame, built from the state alone: the renderer reads it
 //! and never the state.
 
-use crate::scene::SceneSnapshot;
-use crate::scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, ZoneView};
+use omnimod_scene::SceneSnapshot;
+use omnimod_scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, ZoneView};
 
 use super::AppState;
 

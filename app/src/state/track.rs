@@ -4,8 +4,8 @@
 use omnimod_sim::glam::DVec2;
 use omnimod_sim::{Chain, Integrator, Pose, Rollers, Twist, WheelPhases};
 
-use crate::scene::snapshot::{TrailKind, TrailView, roller_rates};
-use crate::scene::trail::Trail;
+use omnimod_scene::snapshot::{TrailKind, TrailView};
+use omnimod_scene::trail::Trail;
 
 /// A frame longer than this (the window was hidden, the laptop slept) is not
 /// replayed in full: the robot would jump across the floor.
@@ -64,7 +64,7 @@ impl Track {
         if !next.is_finite() {
             return;
         }
-        let rates = roller_rates(chain, twist, speeds, &Rollers::default());
+        let rates = omnimod_sim::roller_rates(chain, twist, speeds, &Rollers::default());
         self.phases.advance(speeds, &rates, dt);
         self.pose = next;
         self.time += dt;

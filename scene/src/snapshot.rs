@@ -7,7 +7,7 @@ use omnimod_sim::{
     Chain, Latch, ModuleType, Pose, Rollers, Side, Twist, Wheel, WheelContact, WheelPhases,
 };
 
-use super::trail::Trail;
+use crate::trail::Trail;
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneSnapshot {
@@ -162,19 +162,4 @@ fn wheel_view(w: &Wheel, contact: WheelContact, state: &RobotState<'_>, i: usize
         ground_velocity: contact.ground_velocity,
         over_limit: state.over_limit.get(i).copied().unwrap_or(false),
     }
-}
-
-/// Roller spin rates (rad/s) for a chain moving with `twist` at `wheel_speeds`, in the Jacobian's order.
-pub fn roller_rates(
-    chain: &Chain,
-    twist: Twist,
-    wheel_speeds: &[f64],
-    rollers: &Rollers,
-) -> Vec<f64> {
-    chain
-        .wheels()
-        .iter()
-        .zip(wheel_speeds)
-        .map(|(w, &s)| w.contact(twist, s, rollers).roller_rate)
-        .collect()
 }

@@ -5,17 +5,22 @@
 use bytemuck::{Pod, Zeroable};
 use wgpu::util::DeviceExt as _;
 
-use super::camera::Camera;
-use super::draw::{self, DrawList, Instance};
-use super::mesh::{Kind, Meshes, Vertex};
-use super::paint::Paint;
-use super::snapshot::SceneSnapshot;
+use crate::camera::Camera;
+use crate::draw::{self, DrawList, Instance};
+use crate::mesh::{Kind, Meshes};
+use crate::pipelines::{depth_state, ground_pipeline, instance_buffer, mesh_pipeline};
+use crate::snapshot::SceneSnapshot;
+use crate::text::PlacedLabel;
+use crate::text::font::Font;
+use crate::text::gpu::TextRenderer;
+use crate::text::layout::Screen;
+use crate::theme::SceneTheme;
 
 /// The colour format the scene is rendered in: sRGB-encoded values in a plain unorm
 /// texture (the shaders encode), which is what egui samples and a PNG stores, and
 /// which needs no sRGB view reinterpretation that WebGL2 lacks.
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// Multisampling where the adapter has it; a single sample otherwise.
 const PREFERRED_SAMPLES: u32 = 4;
 
@@ -33,12 +38,11 @@ struct FrameUniform {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FrameStats {
     pub draw_calls: u32,
+    /// Mesh instances.
     pub instances: u32,
-}
-
-/// The background colour (linear), also the far floor's.
-pub fn background() -> Paint {
-    Paint::srgb(214, 222, 230)
+    /// Labels laid out, and their glyphs.
+    pub labels: u32,
+    pub glyphs: u32,
 }
 
 #[derive(Debug)]
@@ -57,11 +61,15 @@ pub struct SceneRenderer {
     bind_group: wgpu::BindGroup,
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
-    ranges: [super::mesh::Range; Kind::COUNT],
+    ranges: [crate::mesh::Range; Kind::COUNT],
     instances: wgpu::Buffer,
     instance_capacity: u64,
     targets: Option<Targets>,
     samples: u32,
+    /// `None` only if the font could not be read (logged once): the scene then has no labels.
+    text: Option<TextRenderer>,
+    theme: SceneTheme,
+    text_scale: f32,
 }
 
 impl SceneRenderer {
@@ -127,6 +135,13 @@ impl SceneRenderer {
         });
         let instance_capacity = 1024;
         let instances = instance_buffer(device, instance_capacity);
+        let text = match Font::new() {
+            Ok(font) => Some(TextRenderer::new(device, font, samples, depth_state())),
+            Err(e) => {
+                log::error!("{e}");
+                None
+            }
+        };
         Self {
             mesh_pipeline,
             ground_pipeline,
@@ -139,7 +154,27 @@ impl SceneRenderer {
             instance_capacity,
             targets: None,
             samples,
+            text,
+            theme: SceneTheme::default(),
+            text_scale: 1.0,
         }
+    }
+
+    /// The palette for the app's theme; the default is the scene's usual look.
+    pub fn set_theme(&mut self, theme: SceneTheme) {
+        self.theme = theme;
+    }
+
+    /// How big labels are: the UI's pixels per point (1 in screenshots by default).
+    pub fn set_text_scale(&mut self, scale: f32) {
+        if scale.is_finite() && scale > 0.0 {
+            self.text_scale = scale;
+        }
+    }
+
+    /// The labels of the last frame as laid out, in pixels of its target.
+    pub fn labels(&self) -> &[PlacedLabel] {
+        self.text.as_ref().map_or(&[], TextRenderer::placed)
     }
 
     pub fn samples(&self) -> u32 {
@@ -163,8 +198,37 @@ impl SceneRenderer {
         }
         let view = camera.view(size[0] as f32 / size[1] as f32);
         let list = draw::build(snapshot, view.origin, view.right);
+        self.render_list(device, queue, target, camera, &list)
+    }
+
+    /// Draws a list already built for `camera` (its instances relative to the view's
+    /// origin, as `draw::build` makes them) into `target`.
+    pub fn render_list(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        camera: &Camera,
+        list: &DrawList,
+    ) -> FrameStats {
+        let texture = target.texture();
+        let size = [texture.width(), texture.height()];
+        if size[0] == 0 || size[1] == 0 {
+            return FrameStats::default();
+        }
+        let view = camera.view(size[0] as f32 / size[1] as f32);
         self.write_frame(queue, camera, &view);
-        self.upload(device, queue, &list);
+        self.upload(device, queue, list);
+        let screen = Screen {
+            view_proj: view.view_proj,
+            origin: view.origin,
+            size,
+            scale: self.text_scale,
+        };
+        let glyphs = match &mut self.text {
+            Some(text) => text.prepare(device, queue, &list.labels, &screen, &self.theme),
+            None => 0,
+        };
         self.ensure_targets(device, size);
         let Some(targets) = &self.targets else {
             return FrameStats::default();
@@ -178,7 +242,7 @@ impl SceneRenderer {
                 None => (target, None),
             };
             // The clear colour goes into the target as is: sRGB-encoded, like the shaders' output.
-            let bg = background().encoded();
+            let bg = self.theme.background.encoded();
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -207,7 +271,13 @@ impl SceneRenderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            self.draw(&mut pass, &list)
+            let mut stats = self.draw(&mut pass, list);
+            if let Some(text) = &self.text {
+                stats.draw_calls += text.draw(&mut pass);
+                stats.labels = u32::try_from(text.placed().len()).unwrap_or(u32::MAX);
+            }
+            stats.glyphs = glyphs;
+            stats
         };
         queue.submit([encoder.finish()]);
         stats
@@ -244,11 +314,11 @@ impl SceneRenderer {
         stats
     }
 
-    fn write_frame(&self, queue: &wgpu::Queue, camera: &Camera, view: &super::camera::View) {
+    fn write_frame(&self, queue: &wgpu::Queue, camera: &Camera, view: &crate::camera::View) {
         // Enough floor to reach the horizon of a zoomed-out view, bounded so f32 stays exact.
         let half = (camera.distance * 6.0).clamp(6000.0, 200_000.0) as f32;
         let light = omnimod_sim::glam::Vec3::new(-0.35, -0.55, 0.76).normalize();
-        let bg = background().linear();
+        let bg = self.theme.background.linear();
         let uniform = FrameUniform {
             view_proj: view.view_proj.to_cols_array_2d(),
             eye: [view.eye.x, view.eye.y, view.eye.z, 0.0],
@@ -306,123 +376,4 @@ impl SceneRenderer {
         let depth = texture("scene depth", DEPTH_FORMAT);
         self.targets = Some(Targets { size, msaa, depth });
     }
-}
-
-fn instance_buffer(device: &wgpu::Device, capacity: u64) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("scene instances"),
-        size: capacity * size_of::<Instance>() as u64,
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
-}
-
-fn depth_state() -> wgpu::DepthStencilState {
-    wgpu::DepthStencilState {
-        format: DEPTH_FORMAT,
-        depth_write_enabled: Some(true),
-        depth_compare: Some(wgpu::CompareFunction::LessEqual),
-        stencil: wgpu::StencilState::default(),
-        bias: wgpu::DepthBiasState::default(),
-    }
-}
-
-fn color_target() -> [Option<wgpu::ColorTargetState>; 1] {
-    [Some(wgpu::ColorTargetState {
-        format: COLOR_FORMAT,
-        blend: None,
-        write_mask: wgpu::ColorWrites::ALL,
-    })]
-}
-
-/// What differs between the scene's two pipelines.
-struct PipelineSpec<'a> {
-    label: &'a str,
-    source: &'static str,
-    buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
-    cull_mode: Option<wgpu::Face>,
-}
-
-fn pipeline(
-    device: &wgpu::Device,
-    layout: &wgpu::PipelineLayout,
-    samples: u32,
-    spec: &PipelineSpec<'_>,
-) -> wgpu::RenderPipeline {
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(spec.label),
-        source: wgpu::ShaderSource::Wgsl(spec.source.into()),
-    });
-    let targets = color_target();
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(spec.label),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
-            module: &shader,
-            entry_point: Some("vs_main"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: spec.buffers,
-        },
-        primitive: wgpu::PrimitiveState {
-            cull_mode: spec.cull_mode,
-            ..wgpu::PrimitiveState::default()
-        },
-        depth_stencil: Some(depth_state()),
-        multisample: wgpu::MultisampleState {
-            count: samples,
-            ..wgpu::MultisampleState::default()
-        },
-        fragment: Some(wgpu::FragmentState {
-            module: &shader,
-            entry_point: Some("fs_main"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            targets: &targets,
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
-}
-
-fn mesh_pipeline(
-    device: &wgpu::Device,
-    layout: &wgpu::PipelineLayout,
-    samples: u32,
-) -> wgpu::RenderPipeline {
-    let vertex_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32];
-    let instance_attributes =
-        wgpu::vertex_attr_array![3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4];
-    let buffers = [
-        Some(wgpu::VertexBufferLayout {
-            array_stride: size_of::<Vertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &vertex_attributes,
-        }),
-        Some(wgpu::VertexBufferLayout {
-            array_stride: size_of::<Instance>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &instance_attributes,
-        }),
-    ];
-    let spec = PipelineSpec {
-        label: "mesh.wgsl",
-        source: omnimod_shaders::MESH,
-        buffers: &buffers,
-        cull_mode: Some(wgpu::Face::Back),
-    };
-    pipeline(device, layout, samples, &spec)
-}
-
-fn ground_pipeline(
-    device: &wgpu::Device,
-    layout: &wgpu::PipelineLayout,
-    samples: u32,
-) -> wgpu::RenderPipeline {
-    // The floor is seen from above only, and built from the vertex index alone.
-    let spec = PipelineSpec {
-        label: "ground.wgsl",
-        source: omnimod_shaders::GROUND,
-        buffers: &[],
-        cull_mode: None,
-    };
-    pipeline(device, layout, samples, &spec)
 }
