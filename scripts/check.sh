@@ -71,8 +71,9 @@ stage "clippy (native)"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
 stage "clippy (wasm32)"
-# The crates that ship in the web page: the model's library and the app.
-cargo clippy -p omnimod-sim --lib --target wasm32-unknown-unknown --locked -- -D warnings
+# The crates that ship in the web page: the model's library, the scene renderer and the app.
+cargo clippy -p omnimod-sim --lib --no-default-features --target wasm32-unknown-unknown --locked -- -D warnings
+cargo clippy -p omnimod-scene --lib --target wasm32-unknown-unknown --locked -- -D warnings
 cargo clippy -p omnimod --bins --target wasm32-unknown-unknown --locked -- -D warnings
 
 stage "one egui, one wgpu"

@@ -16,11 +16,8 @@ use crate::text::gpu::TextRenderer;
 use crate::text::layout::Screen;
 use crate::theme::SceneTheme;
 
-/// The colour format the scene is rendered in: sRGB-encoded values in a plain unorm
-/// texture (the shaders encode), which is what egui samples and a PNG stores, and
-/// which needs no sRGB view reinterpretation that WebGL2 lacks.
-pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+pub use crate::pipelines::COLOR_FORMAT;
+use crate::pipelines::DEPTH_FORMAT;
 /// Multisampling where the adapter has it; a single sample otherwise.
 const PREFERRED_SAMPLES: u32 = 4;
 

@@ -2,8 +2,13 @@
 //! they share with the text pipeline: depth, colour target, instance buffers.
 
 use crate::draw::Instance;
-use crate::gpu::{COLOR_FORMAT, DEPTH_FORMAT};
 use crate::mesh::Vertex;
+
+/// The colour format the scene is rendered in: sRGB-encoded values in a plain unorm
+/// texture (the shaders encode), which is what egui samples and a PNG stores, and
+/// which needs no sRGB view reinterpretation that WebGL2 lacks.
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 
 pub(crate) fn instance_buffer(device: &wgpu::Device, capacity: u64) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {

@@ -65,8 +65,11 @@ fn dependency_tree(args: &[&str]) -> Vec<String> {
     names
 }
 
-/// Dependencies only the command lines need (argument parsing, CSV output).
+/// Dependencies only omnimod-sim's command line needs (argument parsing, CSV output).
 const CLI_ONLY: [&str; 4] = ["clap", "clap_builder", "csv", "csv-core"];
+/// What only the desktop binary needs: its command line, native dialogs, atomic saves.
+/// (The page exports its run as CSV too, so `csv` is not among them.)
+const DESKTOP_ONLY: [&str; 4] = ["clap", "clap_builder", "rfd", "tempfile"];
 
 #[test]
 fn the_web_build_does_not_pull_cli_only_dependencies() {
@@ -75,9 +78,15 @@ fn the_web_build_does_not_pull_cli_only_dependencies() {
     assert!(web.iter().any(|n| n == "omnimod-sim"), "{web:?}");
     let found: Vec<_> = web
         .iter()
-        .filter(|n| CLI_ONLY.contains(&n.as_str()))
+        .filter(|n| DESKTOP_ONLY.contains(&n.as_str()))
         .collect();
     assert!(found.is_empty(), "the web build pulls {found:?}");
+    // The desktop has them, so the check above looks for the right names.
+    let desktop = dependency_tree(&["-p", "omnimod"]);
+    assert!(
+        DESKTOP_ONLY.iter().all(|n| desktop.iter().any(|c| c == n)),
+        "{desktop:?}"
+    );
     // The model library as the workspace depends on it (no default features).
     let lib = dependency_tree(&["-p", "omnimod-sim", "--no-default-features"]);
     let found: Vec<_> = lib

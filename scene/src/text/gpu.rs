@@ -7,7 +7,7 @@ use super::atlas::{Atlas, Full, START_SIDE};
 use super::font::Font;
 use super::layout::{self, Laid, Screen};
 use super::{Label, PlacedLabel};
-use crate::gpu::COLOR_FORMAT;
+use crate::pipelines::COLOR_FORMAT;
 use crate::theme::SceneTheme;
 
 #[repr(C)]

@@ -3,6 +3,7 @@
 
 use std::collections::VecDeque;
 use std::fs;
+use std::pin::Pin;
 use std::sync::Mutex;
 
 use egui_kittest::Harness;

@@ -7,6 +7,8 @@
 #[cfg(not(target_arch = "wasm32"))]
 mod desktop;
 #[cfg(not(target_arch = "wasm32"))]
+mod dialog;
+#[cfg(not(target_arch = "wasm32"))]
 pub(crate) mod disk;
 #[cfg(not(target_arch = "wasm32"))]
 mod native;
@@ -16,7 +18,7 @@ mod typed;
 mod web;
 
 #[cfg(not(target_arch = "wasm32"))]
-pub use desktop::{Answer, Ask, AskKind, Dialog, NO_DIALOG};
+pub use dialog::{Answer, Ask, AskKind, Dialog, NO_DIALOG};
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{NativeDialog, dialog_service};
 

@@ -3,7 +3,7 @@
 use std::ffi::OsString;
 use std::path::Path;
 
-use super::desktop::{Answer, Ask, AskKind, Dialog};
+use super::dialog::{Answer, Ask, AskKind, Dialog};
 
 /// The platform's open and save dialogs.
 #[derive(Debug)]

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use super::desktop::{Ask, AskKind, NO_DIALOG};
+use super::dialog::{Ask, AskKind, NO_DIALOG};
 use super::disk;
 
 /// Tall enough fields and buttons to hit with a finger on a touch screen.

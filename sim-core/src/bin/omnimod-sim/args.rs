@@ -5,15 +5,8 @@ use std::path::Path;
 
 use omnimod_sim::{Chain, Geometry, ModuleType, MotorLimit, Twist};
 
+pub use crate::cli::echo;
 use crate::cli::{ChainArgs, GeometryArgs};
-
-/// Most characters of an argument an error quotes: enough to recognise it.
-const ECHO_CHARS: usize = 40;
-
-/// User text as an error quotes it: one line, at most [`ECHO_CHARS`] characters.
-pub fn echo(s: &str) -> String {
-    omnimod_sim::text::one_line_within(s, ECHO_CHARS)
-}
 
 /// A path as messages show it.
 pub fn shown(path: &Path) -> String {

@@ -158,8 +158,16 @@ pub enum ExerciseCmd {
     },
 }
 
+/// Most characters of an argument an error quotes: enough to recognise it.
+const ECHO_CHARS: usize = 40;
+
+/// User text as an error quotes it: one line, at most [`ECHO_CHARS`] characters.
+pub fn echo(s: &str) -> String {
+    omnimod_sim::text::one_line_within(s, ECHO_CHARS)
+}
+
 /// A refusal of the command line's shape (an unknown flag, a missing value) as one
-/// line, in clap's words; the user's text in it is quoted as `args::echo` quotes it.
+/// line, in clap's words; the user's text in it is quoted as [`echo`] quotes it.
 #[must_use]
 pub fn reason(e: &clap::Error) -> String {
     let mut text = e.render().to_string();
@@ -169,7 +177,7 @@ pub fn reason(e: &clap::Error) -> String {
             ContextKind::InvalidArg | ContextKind::InvalidValue | ContextKind::InvalidSubcommand
         );
         if let (true, ContextValue::String(s)) = (quoted, value) {
-            let short = crate::args::echo(s);
+            let short = echo(s);
             if short != *s {
                 text = text.replace(s.as_str(), &short);
             }
