@@ -14,6 +14,8 @@ mod drive_panel;
 pub mod exercises;
 mod export;
 pub mod files;
+#[cfg(test)]
+mod fonts;
 mod format;
 mod jacobian_panel;
 mod joystick;
