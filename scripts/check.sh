@@ -26,11 +26,11 @@ report() {
 }
 trap report EXIT
 
-# Debian packages: a C toolchain for the build scripts, lavapipe (Vulkan on the CPU) and EGL for headless wgpu, Xvfb and
+# Debian packages: a C toolchain for the build scripts (and C++ for the wasm-opt crate, which builds binaryen), lavapipe (Vulkan on the CPU) and EGL for headless wgpu, Xvfb and
 # ImageMagick for the desktop window, the X11 client libraries winit loads at run time; Chromium and python3 (the
 # page's server) for the browser test.
 APT_PACKAGES=(
-    gcc libc6-dev pkg-config
+    gcc g++ libc6-dev pkg-config
     mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri
     xvfb xauth imagemagick x11-apps x11-utils
     libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0
@@ -106,7 +106,8 @@ stage "desktop app under Xvfb"
 bash scripts/desktop-smoke.sh
 
 stage "web build"
-# Its own target dir (target/wasm); installs the wasm-bindgen CLI of Cargo.lock's version if missing.
+# Its own target dir (target/wasm); installs the wasm-bindgen CLI of Cargo.lock's version and the pinned
+# wasm-opt crate (binaryen 116) if missing, then runs wasm-opt -Oz after wasm-bindgen.
 bash scripts/web-build.sh
 
 stage "browser test"
