@@ -8,9 +8,10 @@
 
 pub mod app;
 pub mod command;
+#[cfg(test)]
+mod fonts;
 pub mod io;
 pub mod panels;
 pub mod platform;
-
 pub mod state;
 pub mod widgets;
