@@ -2,7 +2,7 @@
 //! on the way in, atomic on the way out.
 
 use std::fs::File;
-use std::io::{self, Read as _, Write as _};
+use std::io::{self, Write as _};
 use std::path::{Path, PathBuf};
 
 use omnimod_sim::limits;
@@ -42,31 +42,22 @@ pub fn with_extension(path: PathBuf, extension: &str) -> PathBuf {
 /// one that is not UTF-8 (nothing is loaded then). The message names the file.
 pub fn read_text(path: &Path) -> Result<String, String> {
     let name = display_name(path);
-    let cannot = |e: io::Error| format!("cannot open {name}: {e}");
-    let file = File::open(path).map_err(cannot)?;
-    let meta = file.metadata().map_err(cannot)?;
-    if meta.is_dir() {
+    if path.is_dir() {
         return Err(format!("{name} is a folder, not a file"));
     }
-    let too_large = |bytes: u64| {
-        format!(
+    // sim-core's reader, as every file of outside data is read: one byte past the cap at most.
+    let text = omnimod_sim::files::read_capped(path).map_err(|e| match e.kind() {
+        io::ErrorKind::InvalidData => format!("{name} is not a text file (UTF-8)"),
+        _ => format!("cannot open {name}: {e}"),
+    })?;
+    if text.len() > limits::FILE_BYTES {
+        let bytes = std::fs::metadata(path).map_or(text.len() as u64, |m| m.len());
+        return Err(format!(
             "{name} has {bytes} bytes; a file may have at most {} bytes",
             limits::FILE_BYTES
-        )
-    };
-    let max = u64::try_from(limits::FILE_BYTES).unwrap_or(u64::MAX);
-    if meta.len() > max {
-        return Err(too_large(meta.len()));
+        ));
     }
-    // The size can lie (a file still growing, a device): read one byte past the cap at most.
-    let mut bytes = Vec::new();
-    file.take(max.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(cannot)?;
-    if bytes.len() > limits::FILE_BYTES {
-        return Err(too_large(meta.len().max(max.saturating_add(1))));
-    }
-    String::from_utf8(bytes).map_err(|_| format!("{name} is not a text file (UTF-8)"))
+    Ok(text)
 }
 
 /// Writes `bytes` to `path` so that it holds either the old contents or the new,
