@@ -188,12 +188,9 @@ impl SceneRenderer {
         camera: &Camera,
         snapshot: &SceneSnapshot,
     ) -> FrameStats {
-        let texture = target.texture();
-        let size = [texture.width(), texture.height()];
-        if size[0] == 0 || size[1] == 0 {
+        let Some((_, view)) = view_of(target, camera) else {
             return FrameStats::default();
-        }
-        let view = camera.view(size[0] as f32 / size[1] as f32);
+        };
         let list = draw::build(snapshot, view.origin, view.right);
         self.render_list(device, queue, target, camera, &list)
     }
@@ -208,12 +205,9 @@ impl SceneRenderer {
         camera: &Camera,
         list: &DrawList,
     ) -> FrameStats {
-        let texture = target.texture();
-        let size = [texture.width(), texture.height()];
-        if size[0] == 0 || size[1] == 0 {
+        let Some((size, view)) = view_of(target, camera) else {
             return FrameStats::default();
-        }
-        let view = camera.view(size[0] as f32 / size[1] as f32);
+        };
         self.write_frame(queue, camera, &view);
         self.upload(device, queue, list);
         let screen = Screen {
@@ -373,4 +367,12 @@ impl SceneRenderer {
         let depth = texture("scene depth", DEPTH_FORMAT);
         self.targets = Some(Targets { size, msaa, depth });
     }
+}
+
+/// The target's size and the camera's view of it; `None` for a target with a zero
+/// side, which draws nothing.
+fn view_of(target: &wgpu::TextureView, camera: &Camera) -> Option<([u32; 2], crate::camera::View)> {
+    let texture = target.texture();
+    let size = [texture.width(), texture.height()];
+    (size[0] > 0 && size[1] > 0).then(|| (size, camera.view(size[0] as f32 / size[1] as f32)))
 }
