@@ -72,4 +72,31 @@ pub enum Command {
     // The view.
     SetSettings(Settings),
     DismissNotice,
+
+    // The history of edits.
+    Undo,
+    Redo,
+}
+
+impl Command {
+    /// Whether the student did something: a message about an earlier action then goes.
+    /// Typing, scrubbing, the held keys (read every frame) and the view are not actions.
+    pub fn is_action(&self) -> bool {
+        if let Self::OpenTeacherSet(set) = self {
+            // The app's start opens the (often empty) set a command line named.
+            return !set.is_empty();
+        }
+        !matches!(
+            self,
+            Self::Keys(_)
+                | Self::Scrub(_)
+                | Self::SetAnswer(_)
+                | Self::SetEvents(_)
+                | Self::SetSettings(_)
+                | Self::DismissNotice
+                | Self::ShowOpenLink
+                | Self::ShowExportExercise
+                | Self::SetPlaybackSpeed(_)
+        )
+    }
 }

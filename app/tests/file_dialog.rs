@@ -89,7 +89,13 @@ fn a_scenario_is_opened_saved_a_cancel_changes_nothing_and_a_bad_file_is_named()
     );
 
     menu(&mut h, "Open scenario…");
-    assert_eq!(notice(&h), ("Opened lesson.json.".to_owned(), false));
+    assert_eq!(
+        notice(&h),
+        (
+            "Opened lesson.json; it replaced your lone module.".to_owned(),
+            false
+        )
+    );
     assert_eq!(
         h.state().state().world().selected().robot.modules(),
         [ModuleType::I, ModuleType::I, ModuleType::II]
@@ -139,7 +145,13 @@ fn with_no_dialog_service_the_app_offers_a_path_field() {
     h.run_steps(1);
     h.get_by_label("Open").click();
     h.run_steps(3);
-    assert_eq!(notice(&h), ("Opened lesson.json.".to_owned(), false));
+    assert_eq!(
+        notice(&h),
+        (
+            "Opened lesson.json; it replaced your lone module.".to_owned(),
+            false
+        )
+    );
     assert_eq!(h.state().state().scenario().routine, paper_2.routine);
 
     // The run as CSV, to a typed name: the extension is added.

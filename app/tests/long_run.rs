@@ -169,7 +169,8 @@ fn floor_news_stops_after_4096_events() {
     }
     assert_eq!(world.bodies.len(), 1, "the auto-dock docked");
     assert!(
-        said.iter().any(|(text, _)| text.starts_with("locked")),
+        said.iter()
+            .any(|e| e.kind == omnimod_sim::floor::FloorEventKind::Locked),
         "the notice line heard nothing: {said:?}"
     );
 }

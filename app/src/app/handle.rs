@@ -7,10 +7,14 @@ use super::{FilePurpose, OmnimodApp};
 use crate::command::Command;
 use crate::io::files::FileEvent;
 use crate::io::{export, share, teacher};
+use crate::state::Notice;
 
 impl OmnimodApp {
     pub(super) fn handle(&mut self, command: Command) {
         let state = &mut self.state;
+        if command.is_action() {
+            state.acted();
+        }
         match command {
             Command::LoadScenario(scenario) => state.load(*scenario),
             Command::Edit(edit) => state.edit(edit),
@@ -35,6 +39,8 @@ impl OmnimodApp {
             Command::Exercise(step) => state.exercise_step(step),
             Command::SetSettings(settings) => state.set_settings(settings.checked()),
             Command::DismissNotice => state.dismiss_notice(),
+            Command::Undo => state.undo(),
+            Command::Redo => state.redo(),
             Command::OpenScenarioFile => {
                 self.file_purpose = Some(FilePurpose::OpenScenario);
                 self.files.open("Open a scenario", "json");
@@ -97,7 +103,8 @@ impl OmnimodApp {
         }
     }
 
-    /// Loads a shared link's scenario or exercise; a broken link changes nothing and says why.
+    /// Loads a shared link's scenario or exercise; a broken link changes nothing and says
+    /// why in a plain sentence, the parser's words behind "details".
     pub fn open_link(&mut self, link: &str) {
         match teacher::from_link(link) {
             Ok(Some(e)) => {
@@ -110,19 +117,24 @@ impl OmnimodApp {
                 return;
             }
             Ok(None) => {}
-            Err(e) => {
-                self.state.tell(format!("{e}; nothing was loaded"), true);
+            Err(problem) => {
+                self.tell_problem(problem);
                 return;
             }
         }
         match share::from_link(link) {
-            Ok(Some(scenario)) => {
-                self.state.load(scenario);
-                self.state.tell("Opened the scenario from the link.", false);
-            }
+            // A link opens at the start of its routine, paused: Play is one click away.
+            Ok(Some(scenario)) => self
+                .state
+                .replace_with(scenario, "the scenario from the link"),
             Ok(None) => {}
-            Err(e) => self.state.tell(format!("{e}; nothing was loaded"), true),
+            Err(e) => self.tell_problem(e.into()),
         }
+    }
+
+    fn tell_problem(&mut self, problem: share::LinkProblem) {
+        self.state
+            .notify(Notice::new(problem.headline, true).with_details(problem.detail));
     }
 
     /// The page's query: `?exercises=id1,id2` opens those built-ins as the teacher's set;
@@ -177,10 +189,7 @@ impl OmnimodApp {
         match event {
             FileEvent::Opened { name, text } => match self.file_purpose.take() {
                 Some(FilePurpose::OpenScenario) => match Scenario::from_json(&text) {
-                    Ok(s) => {
-                        self.state.load(s);
-                        self.state.tell(format!("Opened {name}."), false);
-                    }
+                    Ok(s) => self.state.replace_with(s, &name),
                     Err(e) => self
                         .state
                         .tell(format!("{name}: {e}; nothing was loaded"), true),

@@ -5,11 +5,11 @@
 //! half-used: the app starts from the defaults, and the record is kept aside under
 //! [`UNREADABLE_KEY`] when the first new one replaces it, so nothing is lost with it.
 
-use omnimod_sim::{MAX_MODULES, ModuleType, Pose, Preset, Scenario, Segment, limits};
+use omnimod_sim::{MAX_MODULES, ModuleType, Pose, Preset, Scenario, Segment, Twist, limits};
 use serde::{Deserialize, Serialize};
 
 use crate::state::chain_model::ChainModel;
-use crate::state::drive::{DriveInput, clamp_twist};
+use crate::state::drive::DriveInput;
 use crate::state::settings::Settings;
 use crate::state::world::{Body, MAX_ROBOTS, World};
 use crate::state::{AppState, Tab};
@@ -169,9 +169,11 @@ impl Saved {
             check.validate().map_err(|e| e.to_string())?;
         }
         let mut input = self.input;
-        input.twist = clamp_twist(input.twist);
+        // The app opens at rest: what drove the robot last time waits for the student.
+        input.twist = Twist::ZERO;
         // No chain has more wheels; the drive fits the list to the chain anyway.
         input.wheels.truncate(2 * MAX_MODULES);
+        input.wheels.iter_mut().for_each(|w| *w = 0.0);
         let selected = self.selected.min(bodies.len() - 1);
         Ok(Restored {
             world: World::from_bodies(bodies, selected),
@@ -220,8 +222,7 @@ mod tests {
     use super::*;
 
     use crate::io::memory_storage::MemoryStorage;
-    use crate::state::drive::DEFAULT_TWIST;
-    use omnimod_sim::Twist;
+    use crate::state::drive::{DEFAULT_TWIST, clamp_twist};
 
     #[test]
     fn a_saved_floor_comes_back() -> Result<(), omnimod_sim::ModelError> {
@@ -247,7 +248,8 @@ mod tests {
         );
         assert_eq!(back.world.bodies[0].track.pose(), Pose::new(5.0, 6.0, 0.7));
         assert_eq!(back.world.selected, 1);
-        assert_eq!(back.input.twist, Twist::new(10.0, -20.0, 0.5));
+        // The robot opens at rest, whatever drove it when the page closed.
+        assert_eq!(back.input.twist, Twist::ZERO);
         assert_eq!(back.routine, routine);
         assert_eq!(back.tab, Tab::Routine);
         Ok(())

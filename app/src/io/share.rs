@@ -57,6 +57,49 @@ pub enum LinkError {
     Scenario(#[from] ScenarioError),
 }
 
+/// A link cut short: the student's most likely mistake, said plainly.
+pub const CUT_SHORT: &str =
+    "This link is damaged or cut short (it ends too early); nothing was loaded.";
+const DAMAGED: &str =
+    "This link is damaged (it holds characters a link never has); nothing was loaded.";
+const TOO_LONG: &str = "This link is too long to open; nothing was loaded.";
+const UNUSABLE: &str = "What this link carries cannot be used here; nothing was loaded.";
+
+/// A link that cannot be opened, as a student is told: one plain sentence, and the
+/// technical detail (a parser's words) for the "details" toggle.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{detail}")]
+pub struct LinkProblem {
+    pub headline: &'static str,
+    pub detail: String,
+}
+
+impl LinkProblem {
+    /// A problem in the JSON the link unpacked to: cut short if the parser ran out of text.
+    pub fn in_json(detail: String) -> Self {
+        let cut = detail.contains("EOF while parsing");
+        Self {
+            headline: if cut { CUT_SHORT } else { UNUSABLE },
+            detail,
+        }
+    }
+}
+
+impl From<LinkError> for LinkProblem {
+    fn from(e: LinkError) -> Self {
+        let headline = match &e {
+            LinkError::Empty | LinkError::CutShort | LinkError::CannotUnpack => CUT_SHORT,
+            LinkError::BadCharacter { .. } | LinkError::NotText => DAMAGED,
+            LinkError::TooLong { .. } | LinkError::TooLarge => TOO_LONG,
+            LinkError::Scenario(inner) => return Self::in_json(format!("{e}: {inner}")),
+        };
+        Self {
+            headline,
+            detail: e.to_string(),
+        }
+    }
+}
+
 /// `#scenario=…` for `scenario`; append it to the page's address (without its own fragment).
 #[must_use]
 pub fn fragment(scenario: &Scenario) -> String {

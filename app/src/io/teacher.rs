@@ -6,7 +6,7 @@
 use omnimod_sim::Exercise;
 use omnimod_sim::exercise::builtin;
 
-use crate::io::share::{self, LinkError};
+use crate::io::share::{self, LinkError, LinkProblem};
 
 const QUERY_KEY: &str = "exercises";
 const FRAGMENT_KEY: &str = "exercise";
@@ -106,23 +106,31 @@ pub fn fragment(exercise: &Exercise) -> String {
 
 /// The exercise in a link: a whole address, `#exercise=...`, or the text after `#`.
 /// `Ok(None)`: the link carries no exercise. An error is one line saying what is wrong.
-pub fn from_link(text: &str) -> Result<Option<Exercise>, String> {
+pub fn from_link(text: &str) -> Result<Option<Exercise>, LinkProblem> {
     let Some(value) = share::fragment_value(text.trim(), FRAGMENT_KEY) else {
         return Ok(None);
     };
     // The scenario's messages, in an exercise's words.
-    let json = share::unpack(value).map_err(|e| match e {
-        LinkError::Empty => "the link is damaged: it has no exercise after \"exercise=\"".to_owned(),
-        LinkError::BadCharacter { found, position } => format!(
-            "the link is damaged: {found:?} (character {position}) cannot be part of an exercise; was the link copied in full?"
-        ),
-        LinkError::CannotUnpack => "the link is damaged: the exercise in it cannot be unpacked; was the link copied in full?".to_owned(),
-        LinkError::NotText => "the link is damaged: the exercise in it is not text".to_owned(),
-        other => other.to_string(),
+    let json = share::unpack(value).map_err(|e| {
+        let detail = match &e {
+            LinkError::Empty => {
+                "the link is damaged: it has no exercise after \"exercise=\"".to_owned()
+            }
+            LinkError::BadCharacter { found, position } => format!(
+                "the link is damaged: {found:?} (character {position}) cannot be part of an exercise; was the link copied in full?"
+            ),
+            LinkError::CannotUnpack => "the link is damaged: the exercise in it cannot be unpacked; was the link copied in full?".to_owned(),
+            LinkError::NotText => "the link is damaged: the exercise in it is not text".to_owned(),
+            other => other.to_string(),
+        };
+        LinkProblem {
+            detail,
+            ..LinkProblem::from(e)
+        }
     })?;
     Exercise::from_json(&json)
         .map(Some)
-        .map_err(|e| format!("the link's exercise cannot be used: {e}"))
+        .map_err(|e| LinkProblem::in_json(format!("the link's exercise cannot be used: {e}")))
 }
 
 /// An exercise file from the desktop's disk, or one line saying why not.
@@ -231,7 +239,7 @@ mod tests {
 
     #[test]
     fn a_damaged_exercise_link_says_why() {
-        let why = |t: &str| from_link(t).err().unwrap_or_default();
+        let why = |t: &str| from_link(t).err().map(|e| e.detail).unwrap_or_default();
         assert!(why("#exercise=").contains("no exercise"));
         assert!(
             why("#exercise=ab*d").contains("'*' (character 3)"),

@@ -29,14 +29,16 @@ impl View for TimelinePanel {
 fn scrubber(ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
     let end = state.recording().end();
     ui.horizontal(|ui| {
-        ui.label("Recorded run:");
+        let label = ui.label("Recorded run:");
         let mut t = state.scrub().unwrap_or(end);
-        let slider = ui.add_enabled(
-            end > 0.0,
-            egui::Slider::new(&mut t, 0.0..=end.max(1e-3))
-                .suffix(" s")
-                .fixed_decimals(2),
-        );
+        let slider = ui
+            .add_enabled(
+                end > 0.0,
+                egui::Slider::new(&mut t, 0.0..=end.max(1e-3))
+                    .suffix(" s")
+                    .fixed_decimals(2),
+            )
+            .labelled_by(label.id);
         // Only the student's hand scrubs: the slider also reports a change when the run grows.
         let touched = slider.dragged() || slider.clicked() || slider.has_focus();
         if slider.changed() && touched {

@@ -11,9 +11,9 @@ use serde::{Deserialize, Serialize};
 pub const TWIST_SPEED_RANGE: RangeInclusive<f64> = -200.0..=200.0;
 pub const OMEGA_RANGE: RangeInclusive<f64> = -1.5..=1.5;
 
-/// A first run strafes while turning (a 250 mm circle, so it stays in view),
-/// which is the motion a lone differential-drive module can never make.
-pub const DEFAULT_TWIST: Twist = Twist::new(0.0, 50.0, 0.2);
+/// The app opens at rest: a robot that drives off before the student touches
+/// anything teaches nothing and hides the controls' effect.
+pub const DEFAULT_TWIST: Twist = Twist::ZERO;
 
 /// Wheel sliders reach beyond the paper's 8.8 rad/s, so over-limit wheels can be tried.
 pub const WHEEL_RANGE: RangeInclusive<f64> = -12.0..=12.0;
@@ -106,6 +106,11 @@ impl DriveInput {
             self.twist = Twist::ZERO;
             self.keys_active = false;
         }
+    }
+
+    /// Whether the keyboard is driving (a key is held).
+    pub fn driving_by_keys(&self) -> bool {
+        self.keys_active
     }
 
     /// The joystick's deflection (-1 to 1 each: forward, left) sets the translation.

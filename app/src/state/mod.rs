@@ -8,8 +8,11 @@
 pub mod chain_model;
 pub mod comparison;
 pub mod drive;
+mod editing;
 pub mod exercises;
 mod exercising;
+pub mod history;
+pub mod notice;
 pub mod player;
 pub mod settings;
 mod snapshot;
@@ -25,6 +28,8 @@ use self::chain_model::ChainModel;
 use self::comparison::ComparisonView;
 use self::drive::DriveInput;
 use self::exercises::Exercises;
+use self::history::{EditKind, History};
+pub use self::notice::{Lasts, Notice};
 use self::player::{Player, Recording};
 use self::settings::Settings;
 use self::world::{Body, World, WorldEdit};
@@ -37,13 +42,6 @@ pub enum Tab {
     Routine,
     /// Classroom exercises: the routine plays as in the Routine tab.
     Exercises,
-}
-
-/// A line under the menu: what just happened, or what went wrong.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Notice {
-    pub text: String,
-    pub error: bool,
 }
 
 /// One of the playback buttons, in the Routine tab or an exercise's routine.
@@ -86,6 +84,10 @@ pub struct AppState {
     /// The scenario last loaded, while it has docking events: a reset puts its whole
     /// floor back, since the events may have docked or split its robots.
     loaded: Option<Box<Scenario>>,
+    /// The edits that can be undone and redone.
+    history: History,
+    /// Seconds of frames since the app started: the history merges a drag's edits by it.
+    clock: f64,
 }
 
 impl Default for AppState {
@@ -124,6 +126,8 @@ impl AppState {
             exercises: Exercises::default(),
             motion: None,
             loaded: None,
+            history: History::default(),
+            clock: 0.0,
         }
     }
 
@@ -201,10 +205,7 @@ impl AppState {
     }
 
     pub fn tell(&mut self, text: impl Into<String>, error: bool) {
-        self.notice = Some(Notice {
-            text: text.into(),
-            error,
-        });
+        self.notify(Notice::new(text, error));
     }
 
     pub fn dismiss_notice(&mut self) {
@@ -223,12 +224,21 @@ impl AppState {
         self.input = input;
     }
 
+    /// The drive keys held this frame; pressing one after none is an action.
     pub fn keys(&mut self, held: drive::KeysHeld) {
+        let before = self.input.driving_by_keys();
         self.input.keys(held);
+        if !before && self.input.driving_by_keys() {
+            self.acted();
+        }
     }
 
     pub fn set_routine(&mut self, routine: Vec<Segment>) {
-        self.player.routine = routine;
+        if routine != self.player.routine {
+            let before = self.floorplan();
+            self.remember(EditKind::Routine, "edit the routine", before);
+            self.player.routine = routine;
+        }
     }
 
     pub fn set_playback_speed(&mut self, speed: f64) {
@@ -250,8 +260,13 @@ impl AppState {
 
     /// Applies a floor edit; one that cannot be done leaves everything unchanged and says why.
     pub fn edit(&mut self, edit: WorldEdit) {
+        let before = self.floorplan();
+        let label = Self::edit_label(&edit);
         match self.world.apply(edit) {
             Ok(()) => {
+                if let Some(label) = label {
+                    self.remember(EditKind::Robots, label, before);
+                }
                 // The floor is the student's now, not the loaded scenario's.
                 self.loaded = None;
                 self.recording.clear();
@@ -263,6 +278,8 @@ impl AppState {
 
     /// Puts the selected robot back at the origin.
     pub fn reset_pose(&mut self) {
+        let before = self.floorplan();
+        self.remember(EditKind::Robots, "reset the pose", before);
         self.world.place_selected(Pose::ORIGIN);
         self.loaded = None;
         self.recording.clear();
@@ -270,6 +287,11 @@ impl AppState {
 
     /// The model switch and the parameters; refused parameters change nothing and say why.
     pub fn set_physics(&mut self, model: omnimod_sim::Model, params: omnimod_sim::FloorParams) {
+        if model == self.world.model() && params == *self.world.params() {
+            return;
+        }
+        let before = self.floorplan();
+        self.remember(EditKind::Physics, "change the physics", before);
         self.world.set_model(model);
         self.loaded = None;
         if let Err(e) = self.world.set_params(params) {
@@ -336,6 +358,9 @@ impl AppState {
         let _ = world.set_params(params);
         world.set_model(scenario.floor.model);
         self.world = world;
+        // A link or file opens at rest, paused at its routine's start.
+        self.input.twist = omnimod_sim::Twist::ZERO;
+        self.input.wheels.iter_mut().for_each(|w| *w = 0.0);
         self.exercises.left();
         self.comparison = None;
         self.input.enforce_limit = scenario.config.motor_limit.enforce;
@@ -358,10 +383,9 @@ impl AppState {
 
     /// Loads one of the paper's routines and says so.
     pub fn load_preset(&mut self, preset: Preset) {
-        self.load(Scenario::preset(preset, omnimod_sim::PAPER_SEGMENT_S));
-        self.tell(
-            format!("Loaded the paper's routine {}.", preset.name()),
-            false,
+        self.replace_with(
+            Scenario::preset(preset, omnimod_sim::PAPER_SEGMENT_S),
+            &format!("the paper's routine {}", preset.name()),
         );
     }
 

@@ -2,6 +2,7 @@
 //! the live drive input; both recorded for the plots and the scrubber. This is the one
 //! place the app advances the simulation.
 
+use omnimod_sim::floor::{FloorEvent, FloorEventKind};
 use omnimod_sim::{Motion, Twist};
 
 use super::player::RunSample;
@@ -11,6 +12,9 @@ impl AppState {
     /// Advances the simulation by a frame of `dt` seconds: the drive input in the Drive
     /// tab, the routine in the others; the mechanism and auto-docks run either way.
     pub fn frame(&mut self, dt: f64) {
+        if dt.is_finite() && dt > 0.0 {
+            self.clock += dt;
+        }
         let motion = match self.tab {
             Tab::Drive => {
                 self.player.playing = false;
@@ -130,7 +134,7 @@ impl AppState {
             // Docking events run with the routine, as a scenario run and the checker run them.
             self.routine_events(t0, dt);
             let said = self.world.step(Some(&command), dt);
-            self.tell_events(said);
+            self.tell_events(&said);
             self.record(t0 + dt);
             last = Some(motion);
         }
@@ -144,7 +148,7 @@ impl AppState {
         }
         let command = omnimod_sim::Command::Wheels(motion.wheel_speeds.clone());
         let said = self.world.step(Some(&command), dt);
-        self.tell_events(said);
+        self.tell_events(&said);
         let t = self.world.selected().track.time();
         self.record(t);
     }
@@ -153,7 +157,7 @@ impl AppState {
     fn idle_step(&mut self, dt: f64) {
         if self.world.busy() {
             let said = self.world.step(None, dt);
-            self.tell_events(said);
+            self.tell_events(&said);
         }
     }
 
@@ -169,10 +173,36 @@ impl AppState {
         });
     }
 
-    /// The mechanism's news goes to the notice line; the last word wins.
-    fn tell_events(&mut self, said: Vec<(String, bool)>) {
-        if let Some((text, ok)) = said.into_iter().last() {
-            self.tell(text, !ok);
+    /// The mechanism's news goes to the notice line, naming modules as the robot panel
+    /// does; the last word wins.
+    fn tell_events(&mut self, happened: &[FloorEvent]) {
+        if let Some(e) = happened.last() {
+            let text = self.describe_event(e);
+            self.tell(text, !e.ok);
+        }
+    }
+
+    fn describe_event(&self, e: &FloorEvent) -> String {
+        let front = self.world.module_name(e.front);
+        let rear = self.world.module_name(e.rear);
+        let m = &e.message;
+        match (e.kind, e.ok) {
+            (FloorEventKind::Dock, true) => format!("Docking {rear} behind {front}: {m}."),
+            (FloorEventKind::Dock, false) => format!("Cannot dock {rear} behind {front}: {m}."),
+            (FloorEventKind::AutoDock, true) => format!("Auto-dock of {rear} behind {front}: {m}."),
+            (FloorEventKind::AutoDock, false) => {
+                format!("Auto-dock of {rear} behind {front} gave up: {m}.")
+            }
+            (FloorEventKind::Undock, true) => format!("Undocking after {front}: {m}."),
+            (FloorEventKind::Undock, false) => format!("Cannot undock after {front}: {m}."),
+            (FloorEventKind::Locked, _) => format!("Locked: {front} and {rear} are one robot now."),
+            (FloorEventKind::Unlocked, _) => {
+                format!("Unlocked: {front} and {rear}; the rear part backs away.")
+            }
+            (FloorEventKind::Separated, _) => {
+                format!("Separated: {front} and {rear} are two robots now.")
+            }
+            (FloorEventKind::Command, _) => format!("The robot of {front} stopped: {m}."),
         }
     }
 }

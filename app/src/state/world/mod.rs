@@ -3,7 +3,7 @@
 //! mechanism; the bodies here mirror its robots, front module first, in its order,
 //! with the trails and chain editing the app adds.
 
-use omnimod_sim::floor::{AutoDockPhase, Stage};
+use omnimod_sim::floor::{AutoDockPhase, FloorEvent, Stage};
 use omnimod_sim::glam::DVec2;
 use omnimod_sim::{Command, Floor, FloorParams, Model, ModuleType, Pose, Twist, WheelPhases};
 
@@ -272,8 +272,8 @@ impl World {
 
     /// Advances the floor by `dt` (clamped to `MAX_DT`), the selected robot told `command`,
     /// every other robot holding still unless the mechanism or an auto-dock drives it.
-    /// Returns the floor events this step produced (text, whether it went well), for the notice line.
-    pub fn step(&mut self, command: Option<&Command>, dt: f64) -> Vec<(String, bool)> {
+    /// Returns the floor events this step produced, for the notice line.
+    pub fn step(&mut self, command: Option<&Command>, dt: f64) -> Vec<FloorEvent> {
         if !(dt.is_finite() && dt > 0.0) {
             return Vec::new();
         }
@@ -298,17 +298,24 @@ impl World {
         }
         let events = self.floor.events();
         let new = (self.floor.event_count() - before).min(events.len());
-        let said = events[events.len() - new..]
-            .iter()
-            .map(|e| {
-                (
-                    format!("{}: {}", e.kind.name().replace('_', "-"), e.message),
-                    e.ok,
-                )
-            })
-            .collect();
+        let happened = events[events.len() - new..].to_vec();
         self.sync(dt);
-        said
+        happened
+    }
+
+    /// A floor module's name as the robot panel shows it: "M3", or "M1 of robot 2"
+    /// when there are several robots (the floor counts modules from 0 in placing order).
+    pub fn module_name(&self, m: usize) -> String {
+        let found = self
+            .numbers
+            .iter()
+            .enumerate()
+            .find_map(|(b, numbers)| numbers.iter().position(|&n| n == m).map(|k| (b, k)));
+        match found {
+            Some((_, k)) if self.bodies.len() == 1 => format!("M{}", k + 1),
+            Some((b, k)) => format!("M{} of robot {}", k + 1, b + 1),
+            None => "a module no longer on the floor".to_owned(),
+        }
     }
 
     /// Mirrors the floor's robots: new bodies where a dock or undock changed them,
