@@ -8,3 +8,4 @@ pub mod cli;
 pub mod screenshot;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod widget_map;

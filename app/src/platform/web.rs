@@ -3,6 +3,7 @@
 use eframe::wasm_bindgen::JsCast as _;
 
 use crate::app::OmnimodApp;
+use crate::platform::widget_map::WidgetMap;
 
 const CANVAS_ID: &str = "omnimod_canvas";
 
@@ -32,12 +33,18 @@ pub fn start() {
                 canvas,
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
+                    // The browser test asks for the map of the controls with `?e2e`.
+                    let widgets = query.as_deref().is_some_and(wants_widget_map).then(|| {
+                        let map = WidgetMap::default();
+                        map.install(&cc.egui_ctx);
+                        map
+                    });
                     let mut app = OmnimodApp::new(cc, None, link.as_deref());
                     if let Some(query) = &query {
                         app.open_exercises_query(query);
                     }
                     app.contact_bench = bench;
-                    Ok(Box::new(Published(app)))
+                    Ok(Box::new(Published { app, widgets }))
                 }),
             )
             .await;
@@ -52,25 +59,40 @@ fn find_canvas() -> Option<web_sys::HtmlCanvasElement> {
     document.get_element_by_id(CANVAS_ID)?.dyn_into().ok()
 }
 
-/// The app, writing its summary into the page after every frame.
-struct Published(OmnimodApp);
+fn wants_widget_map(query: &str) -> bool {
+    query
+        .trim_start_matches('?')
+        .split('&')
+        .any(|pair| pair == "e2e" || pair.starts_with("e2e="))
+}
+
+/// The app, writing its summary (and, for the browser test, its controls' map) into the
+/// page after every frame.
+struct Published {
+    app: OmnimodApp,
+    widgets: Option<WidgetMap>,
+}
 
 impl eframe::App for Published {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
-        self.0.ui(ui, frame);
-        publish(&self.0.summary());
+        self.app.ui(ui, frame);
+        publish("data-state", &self.app.summary());
+        if let Some(map) = &self.widgets {
+            // The previous frame's: this frame's map is made after the frame ends.
+            publish("data-widgets", &map.latest());
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        self.0.save(storage);
+        self.app.save(storage);
     }
 }
 
-/// Writes the app's read-only summary into the canvas's `data-state` attribute, for the
-/// browser test. Nothing reads it back into the app.
-fn publish(summary: &str) {
+/// Writes a read-only attribute of the canvas for the browser test. Nothing reads it
+/// back into the app.
+fn publish(attribute: &str, value: &str) {
     if let Some(canvas) = find_canvas() {
-        // A page that removed the attribute's element simply has no summary.
-        canvas.set_attribute("data-state", summary).ok();
+        // A page that removed the canvas simply has no summary.
+        canvas.set_attribute(attribute, value).ok();
     }
 }
