@@ -6,6 +6,8 @@ use omnimod_sim::{Command, Pose, Segment, Twist};
 
 /// Slowest and fastest playback.
 pub const PLAYBACK_SPEEDS: std::ops::RangeInclusive<f64> = 0.1..=10.0;
+/// Routine times closer than this (s) are the same time.
+const BOUNDARY_EPS: f64 = 1e-12;
 /// One press of "Step" advances the routine this much (s).
 pub const STEP_S: f64 = 0.1;
 /// At most this many recorded samples; older ones are thinned (every other one kept).
@@ -106,7 +108,9 @@ impl Player {
     pub fn command_at(&self, t: f64) -> Option<(usize, &Command)> {
         let mut start = 0.0;
         for (i, s) in self.routine.iter().enumerate() {
-            if t < start + s.duration {
+            // A clock summed from frames lands a hair short of a boundary; `run` then
+            // starts the next segment's piece there, and so must the command.
+            if t + BOUNDARY_EPS < start + s.duration {
                 return Some((i, &s.command));
             }
             start += s.duration;
@@ -146,7 +150,7 @@ impl Player {
         while left > 1e-12 && self.time < end - 1e-12 {
             let next = self
                 .boundaries()
-                .find(|b| *b > self.time + 1e-12)
+                .find(|b| *b > self.time + BOUNDARY_EPS)
                 .unwrap_or(end);
             let piece = left.min(next - self.time);
             pieces.push((self.time, piece));
@@ -191,6 +195,15 @@ mod tests {
         assert!((pieces[0].1 - 0.05).abs() < 1e-12 && (pieces[1].0 - 1.0).abs() < 1e-12);
         assert!((p.time - 1.05).abs() < 1e-12);
         assert!(matches!(p.command_at(p.time), Some((1, _))));
+    }
+
+    #[test]
+    fn a_piece_a_hair_short_of_a_boundary_ran_the_old_segment() {
+        let mut p = player();
+        p.time = 1.0 - 4e-15;
+        let pieces = p.advance(0.05);
+        assert_eq!(pieces.len(), 1);
+        assert!(matches!(p.command_at(pieces[0].0), Some((1, _))));
     }
 
     #[test]

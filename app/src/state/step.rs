@@ -5,6 +5,7 @@
 use omnimod_sim::{Motion, Twist};
 
 use super::player::RunSample;
+use super::track::MAX_DT;
 use super::{AppState, Playback, Tab};
 
 impl AppState {
@@ -114,7 +115,17 @@ impl AppState {
         let limit = self.input.limit();
         self.world.set_enforce_limit(limit.enforce);
         let mut last = None;
-        for &(t0, dt) in pieces {
+        // The floor takes at most `MAX_DT` a step: a longer piece (a fast playback)
+        // is cut so that the robot covers all of it.
+        let pieces: Vec<(f64, f64)> = pieces
+            .iter()
+            .flat_map(|&(t0, dt)| {
+                let n = (dt / MAX_DT).ceil().max(1.0) as usize;
+                let each = dt / n as f64;
+                (0..n).map(move |k| (t0 + k as f64 * each, each))
+            })
+            .collect();
+        for &(t0, dt) in &pieces {
             let Some((_, command)) = self.player.command_at(t0) else {
                 continue;
             };
@@ -174,5 +185,28 @@ impl AppState {
         if let Some((text, ok)) = said.into_iter().last() {
             self.tell(text, !ok);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use omnimod_sim::{Command, Segment};
+
+    use super::*;
+
+    #[test]
+    fn a_fast_playback_covered_only_part_of_each_frame() {
+        let mut s = AppState::default();
+        s.set_routine(vec![Segment {
+            command: Command::Twist(Twist::new(100.0, 0.0, 0.0)),
+            duration: 5.0,
+        }]);
+        s.set_tab(Tab::Routine);
+        s.set_playback_speed(10.0);
+        s.playback(Playback::Play);
+        // A frame of 0.1 s at 10x is a second of routine: 100 mm at 100 mm/s.
+        s.frame(0.1);
+        let x = s.world().selected().track.pose().x;
+        assert!((x - 100.0).abs() < 1e-6, "{x}");
     }
 }
