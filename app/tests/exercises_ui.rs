@@ -1,6 +1,7 @@
 //! The Exercises tab as a student uses it, through `egui_kittest`: answering a
-//! question, showing a driving exercise's answer, a wrong answer's reason, and the
-//! progress surviving a save and a restart.
+//! question, showing a driving exercise's answer, a wrong answer's reason, the
+//! progress surviving a save and a restart, a checked attempt played before its
+//! verdict, and the task, answer and Check in view together.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
 use egui::accesskit::Role;
@@ -9,6 +10,8 @@ use egui_kittest::kittest::Queryable as _;
 use omnimod::app::OmnimodApp;
 use omnimod::io::memory_storage::MemoryStorage;
 use omnimod::state::Tab;
+use omnimod::state::exercises::Feedback;
+use omnimod_sim::exercise::{builtin, check};
 
 fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
     let mut harness = Harness::builder()
@@ -24,6 +27,21 @@ fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
 fn click(h: &mut Harness<'static, OmnimodApp>, label: &str) {
     h.get_by_label(label).click_accesskit();
     h.run_steps(2);
+}
+
+/// Runs frames until the checked attempt has played and its verdict shows.
+fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
+    for _ in 0..2000 {
+        if !h.state().state().exercises().is_checking() {
+            break;
+        }
+        h.run_steps(1);
+    }
+    h.run_steps(1);
+    assert!(
+        !h.state().state().exercises().is_checking(),
+        "it played to the end"
+    );
 }
 
 fn type_answer(h: &mut Harness<'static, OmnimodApp>, text: &str) {
@@ -67,6 +85,7 @@ fn a_student_answers_checks_shows_an_answer_and_keeps_progress() {
         "the solution is in the routine table"
     );
     click(&mut h, "Check");
+    wait_for_verdict(&mut h);
     assert!(
         h.query_by_label("Passed, but the answer was shown: no stars")
             .is_some()
@@ -114,6 +133,7 @@ fn a_driving_exercise_is_started_built_and_checked_from_the_tab() {
     // A routine that only drives forward ends facing the wrong way.
     click(&mut h, "+ Twist segment");
     click(&mut h, "Check");
+    wait_for_verdict(&mut h);
     assert!(h.query_by_label("Not yet:").is_some());
     assert!(h.query_by_label_contains("heading is 90 deg").is_some());
     // Play runs it in the scene, from the exercise's start.
@@ -200,4 +220,155 @@ fn a_teachers_link_opens_its_set_and_a_bad_one_changes_nothing() {
     );
     h.run_steps(2);
     assert_eq!(h.state().state().exercises().teacher().len(), 3);
+}
+
+fn pose(h: &Harness<'static, OmnimodApp>) -> omnimod_sim::Pose {
+    h.state().state().world().selected().track.pose()
+}
+
+#[test]
+fn check_showed_the_verdict_without_playing_the_attempt() {
+    let mut h = harness(None);
+    click(&mut h, "Exercises");
+    click(&mut h, "Drive a lone module");
+    click(&mut h, "Start");
+    click(&mut h, "+ Twist segment");
+    // Played once, the robot is away from the start before Check.
+    click(&mut h, "Play");
+    h.run_steps(12);
+    assert!(pose(&h).x > 100.0, "{:?}", pose(&h));
+
+    h.get_by_label("Check").click_accesskit();
+    h.run_steps(2);
+    // Back at the start, two frames in: the verdict waits while it plays.
+    let first = pose(&h).x;
+    assert!(first < 60.0, "{first}");
+    assert!(
+        h.query_by_label_contains("Checking: your attempt plays")
+            .is_some()
+    );
+    assert!(h.query_by_label("Skip").is_some());
+    assert!(h.query_by_label("Not yet:").is_none());
+    h.run_steps(2);
+    assert!(pose(&h).x > first, "it moves over frames");
+    assert!(h.query_by_label("Not yet:").is_none());
+    wait_for_verdict(&mut h);
+
+    // The checker's verdict, for the same routine from the same start.
+    let exercise = builtin("lone-drive").expect("a built-in");
+    let routine = h.state().state().scenario().routine;
+    let attempt = omnimod::state::exercises::attempt::attempt(&routine, &[], None);
+    let want = check(&exercise, &attempt);
+    assert!(!want.passed);
+    assert!(matches!(
+        h.state().state().exercises().feedback(),
+        Some(Feedback::Checked { verdict, .. }) if *verdict == want
+    ));
+    assert!(h.query_by_label("Not yet:").is_some());
+    for reason in &want.reasons {
+        assert!(
+            h.query_by_label(&format!("- {reason}")).is_some(),
+            "{reason}"
+        );
+    }
+    assert!((pose(&h).x - 200.0).abs() < 1.0, "it played to the end");
+
+    // Skip: the verdict at once, the robot where the attempt ends.
+    h.get_by_label("Check").click_accesskit();
+    h.run_steps(2);
+    click(&mut h, "Skip");
+    assert!(h.query_by_label("Not yet:").is_some());
+    assert!((pose(&h).x - 200.0).abs() < 1.0);
+    assert_eq!(
+        h.state()
+            .state()
+            .exercises()
+            .progress
+            .record("lone-drive")
+            .attempts,
+        2
+    );
+}
+
+#[test]
+fn enter_in_the_answer_box_did_not_submit() {
+    let mut h = harness(None);
+    click(&mut h, "Exercises");
+    click(&mut h, "Why a lone module cannot strafe");
+    type_answer(&mut h, "2");
+    assert!(h.query_by_label("Passed: 3 stars").is_none());
+    h.key_press(egui::Key::Enter);
+    h.run_steps(2);
+    assert!(h.query_by_label("Passed: 3 stars").is_some());
+}
+
+#[test]
+fn level_2_still_showed_the_level_1_exercise() {
+    let mut h = harness(None);
+    click(&mut h, "Exercises");
+    click(&mut h, "Drive a lone module");
+    assert!(h.query_by_label("Level 1: Drive a lone module").is_some());
+    click(&mut h, "Level 2");
+    assert!(h.query_by_label("Couple two modules and strafe").is_some());
+    assert!(h.query_by_label_contains("Drive a lone module").is_none());
+    assert!(h.query_by_label_contains("Level 1:").is_none());
+    assert!(h.query_by_label_contains("Drive the lone module").is_none());
+    click(&mut h, "Couple two modules and strafe");
+    assert!(
+        h.query_by_label("Level 2: Couple two modules and strafe")
+            .is_some()
+    );
+}
+
+/// The app at a laptop's 1366 x 768 and the default UI scale.
+fn laptop() -> Harness<'static, OmnimodApp> {
+    let mut h = Harness::builder()
+        .with_size([1366.0, 768.0])
+        .wgpu()
+        .build_eframe(|_cc| OmnimodApp::from_storage(None, None));
+    h.run_steps(3);
+    h
+}
+
+fn in_view(h: &Harness<'static, OmnimodApp>, label: &str) -> bool {
+    let rect = h.get_by_label(label).rect();
+    rect.max.y <= 768.0 && rect.min.y >= 0.0
+}
+
+#[test]
+fn check_sat_below_the_fold_at_1366_by_768() {
+    let mut h = laptop();
+    click(&mut h, "Exercises");
+    click(&mut h, "Drive a lone module");
+    click(&mut h, "Start");
+    assert!(in_view(&h, "Check"), "{:?}", h.get_by_label("Check").rect());
+    assert!(
+        h.query_by_label_contains("Task: Drive the lone module")
+            .is_some()
+    );
+    assert!(in_view(&h, "Start"));
+    // A question: its answer box and Check together.
+    click(&mut h, "Why a lone module cannot strafe");
+    click(&mut h, "Start");
+    assert!(in_view(&h, "Check"));
+    let field = h.get_by_role(Role::TextInput).rect();
+    assert!(field.max.y <= 768.0, "{field:?}");
+}
+
+#[test]
+fn the_presets_notice_stayed_in_the_exercise() {
+    let mut h = laptop();
+    click(&mut h, "Routine");
+    click(&mut h, "paper-3");
+    assert!(
+        h.query_by_label_contains("Loaded the paper's routine paper-3")
+            .is_some()
+    );
+    click(&mut h, "Exercises");
+    click(&mut h, "Drive a lone module");
+    click(&mut h, "Start");
+    assert!(
+        h.query_by_label_contains("Loaded the paper's routine")
+            .is_none()
+    );
 }

@@ -1,21 +1,25 @@
 //! The Exercises tab: level choice, the level's exercises with their stars, and the
 //! picked one's task, routine or answer, Check / Try again / Show answer and hints.
 
-use egui::{Button, Color32, DragValue, RichText, Ui};
+use egui::{Button, RichText, Ui};
+use omnimod_sim::Exercise;
 use omnimod_sim::exercise::{Goal, Question, Reach};
-use omnimod_sim::{Exercise, limits};
 
 use super::routine;
 use super::view::View;
 use crate::command::Command;
-use crate::state::exercises::events::{EventKind, EventRow, MAX_EVENT_ROWS};
 use crate::state::exercises::progress::ExerciseRecord;
-use crate::state::exercises::{Exercises, Feedback, Level, Pick};
+use crate::state::exercises::{Exercises, Level, Pick};
 use crate::state::{AppState, ExerciseStep};
 use crate::widgets::format::num;
-use crate::widgets::palette;
 
-const PASSED: Color32 = Color32::from_rgb(40, 150, 70);
+mod events;
+mod verdict;
+
+use events::events;
+use verdict::{feedback, hints};
+/// The exercise list's most height (points): about six exercises.
+const LIST_HEIGHT: f32 = 140.0;
 
 /// The Exercises tab: level choice, the level's exercises with their stars, and the
 /// picked one's task, routine or answer, Check / Try again / Show answer and hints.
@@ -34,29 +38,55 @@ impl View for ExercisesPanel {
             return;
         };
         let (pick, exercise) = exercise;
-        details(ui, x, pick, exercise);
-        buttons(ui, x, exercise, commands);
-        task(ui, state, exercise, commands);
-        let can_check = matches!(exercise.goal, Goal::Question(_)) || x.is_active();
-        let check = ui
-            .add_enabled(can_check, Button::new(RichText::new("Check").strong()))
-            .on_hover_text("Simulate your attempt and say what is right or wrong")
-            .on_disabled_hover_text("Press Start first");
-        if check.clicked() {
-            commands.push(Command::Exercise(ExerciseStep::Check));
+        // The task, the answer and Check come first, so that they are in view
+        // together; the longer material follows.
+        heading(ui, pick, exercise);
+        if let Goal::Question(q) = &exercise.goal {
+            answer(ui, x, q, commands);
         }
-        feedback(ui, x, exercise);
+        buttons(ui, x, exercise, commands);
+        feedback(ui, x, exercise, state.check_speed(), commands);
         hints(ui, x, exercise, commands);
+        routine_work(ui, state, exercise, commands);
+        details(ui, x, exercise);
     }
 }
 
-/// The student's work: the routine (and docking events) for a goal to reach, or the answer.
-fn task(ui: &mut Ui, state: &AppState, exercise: &Exercise, commands: &mut Vec<Command>) {
+/// The typed answer, with Check beside it; Enter in the box checks it too.
+fn answer(ui: &mut Ui, x: &Exercises, q: &Question, commands: &mut Vec<Command>) {
+    let mut answer = x.answer.clone();
+    ui.horizontal(|ui| {
+        ui.label("Your answer:");
+        let field = ui.add(
+            egui::TextEdit::singleline(&mut answer)
+                .desired_width(200.0)
+                .char_limit(2000)
+                .hint_text(answer_hint(q)),
+        );
+        if answer != x.answer {
+            commands.push(Command::SetAnswer(answer.clone()));
+        }
+        let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        if check_button(ui, true).clicked() || entered {
+            commands.push(Command::Exercise(ExerciseStep::Check));
+        }
+    });
+}
+
+fn check_button(ui: &mut Ui, enabled: bool) -> egui::Response {
+    ui.add_enabled(enabled, Button::new(RichText::new("Check").strong()))
+        .on_hover_text("Simulate your attempt and say what is right or wrong")
+        .on_disabled_hover_text("Press Start first")
+}
+
+/// The student's routine (and docking events) for a goal to reach.
+fn routine_work(ui: &mut Ui, state: &AppState, exercise: &Exercise, commands: &mut Vec<Command>) {
     let x = state.exercises();
     match &exercise.goal {
         Goal::Reach(_) if x.is_active() => {
             ui.add_space(4.0);
             ui.strong("Your routine");
+            ui.label(allowed(exercise));
             let player = state.player();
             routine::controls(ui, player, commands);
             // The table's own scroll area takes the height left in the panel's view,
@@ -74,22 +104,9 @@ fn task(ui: &mut Ui, state: &AppState, exercise: &Exercise, commands: &mut Vec<C
         }
         Goal::Reach(_) => {
             ui.label("Press Start to put the robot where the exercise begins, then build your routine here.");
+            ui.label(allowed(exercise));
         }
-        Goal::Question(q) => {
-            let mut answer = x.answer.clone();
-            ui.horizontal(|ui| {
-                ui.label("Your answer:");
-                ui.add(
-                    egui::TextEdit::singleline(&mut answer)
-                        .desired_width(200.0)
-                        .char_limit(2000)
-                        .hint_text(answer_hint(q)),
-                );
-            });
-            if answer != x.answer {
-                commands.push(Command::SetAnswer(answer));
-            }
-        }
+        Goal::Question(_) => {}
     }
 }
 
@@ -124,22 +141,28 @@ fn list(ui: &mut Ui, x: &Exercises, commands: &mut Vec<Command>) {
         ui.label(format!("Teacher's set: {stars} of {most} stars"));
     }
     let mut picked = None;
-    egui::Grid::new("exercise_list")
-        .num_columns(3)
-        .spacing([8.0, 2.0])
+    // A teacher's long set scrolls on its own rather than push the task out of view.
+    egui::ScrollArea::vertical()
+        .id_salt("exercise_list")
+        .max_height(LIST_HEIGHT)
         .show(ui, |ui| {
-            for (pick, id, title) in &items {
-                let r = x.progress.record(id);
-                ui.monospace(stars_text(r.stars));
-                if ui
-                    .selectable_label(x.selected_pick() == Some(*pick), title)
-                    .clicked()
-                {
-                    picked = Some(*pick);
-                }
-                ui.label(mark(&r));
-                ui.end_row();
-            }
+            egui::Grid::new("exercise_list")
+                .num_columns(3)
+                .spacing([8.0, 2.0])
+                .show(ui, |ui| {
+                    for (pick, id, title) in &items {
+                        let r = x.progress.record(id);
+                        ui.monospace(stars_text(r.stars));
+                        if ui
+                            .selectable_label(x.selected_pick() == Some(*pick), title)
+                            .clicked()
+                        {
+                            picked = Some(*pick);
+                        }
+                        ui.label(mark(&r));
+                        ui.end_row();
+                    }
+                });
         });
     if let Some(p) = picked {
         commands.push(Command::SelectExercise(p));
@@ -164,19 +187,22 @@ fn mark(r: &ExerciseRecord) -> String {
     }
 }
 
-fn details(ui: &mut Ui, x: &Exercises, pick: Pick, e: &Exercise) {
+fn heading(ui: &mut Ui, pick: Pick, e: &Exercise) {
     let place = if pick.teacher {
         "Teacher's set".to_owned()
     } else {
         format!("Level {}", e.level)
     };
     ui.label(RichText::new(format!("{place}: {}", e.title)).heading());
-    ui.label(format!("Idea: {}", e.concept));
     ui.label(RichText::new(format!("Task: {}", e.task)).strong());
     if let Goal::Reach(reach) = &e.goal {
         ui.label(target(reach));
-        ui.label(allowed(e));
     }
+}
+
+fn details(ui: &mut Ui, x: &Exercises, e: &Exercise) {
+    ui.add_space(4.0);
+    ui.label(format!("Idea: {}", e.concept));
     let r = x.progress.record(&e.id);
     let mut line = format!(
         "Attempts: {}. Best: {}.",
@@ -244,12 +270,17 @@ fn buttons(ui: &mut Ui, x: &Exercises, e: &Exercise, commands: &mut Vec<Command>
         {
             commands.push(Command::Exercise(ExerciseStep::Start));
         }
-        if ui
-            .add_enabled(reach && x.is_active(), Button::new("Try again"))
-            .on_hover_text("Back to the start; your routine stays to be edited")
-            .clicked()
-        {
-            commands.push(Command::Exercise(ExerciseStep::TryAgain));
+        if reach {
+            if ui
+                .add_enabled(x.is_active(), Button::new("Try again"))
+                .on_hover_text("Back to the start; your routine stays to be edited")
+                .clicked()
+            {
+                commands.push(Command::Exercise(ExerciseStep::TryAgain));
+            }
+            if check_button(ui, x.is_active() && !x.is_checking()).clicked() {
+                commands.push(Command::Exercise(ExerciseStep::Check));
+            }
         }
         if ui
             .button("Show answer")
@@ -270,121 +301,6 @@ fn answer_hint(q: &Question) -> &'static str {
         }
         Question::Icr { .. } => "vx, vy, omega",
         Question::NotHolonomic { .. } => "module types: II, I, ...",
-    }
-}
-
-fn events(ui: &mut Ui, events: &mut Vec<EventRow>, modules: usize) {
-    ui.add_space(4.0);
-    ui.strong("Docking events");
-    ui.label(
-        "Modules are numbered from 0: the start robot's, front to rear, then each other robot's.",
-    );
-    let top = modules.saturating_sub(1);
-    let mut remove = None;
-    for (i, e) in events.iter_mut().enumerate() {
-        ui.push_id(("event", i), |ui| {
-            ui.horizontal_wrapped(|ui| {
-                egui::ComboBox::from_id_salt("kind")
-                    .selected_text(e.kind.label())
-                    .show_ui(ui, |ui| {
-                        for k in EventKind::ALL {
-                            ui.selectable_value(&mut e.kind, k, k.label());
-                        }
-                    });
-                ui.label("at t =");
-                ui.add(
-                    DragValue::new(&mut e.at)
-                        .range(0.0..=limits::ROUTINE_S)
-                        .speed(0.1)
-                        .suffix(" s"),
-                );
-                if e.kind == EventKind::Undock {
-                    ui.label("after module");
-                    ui.add(DragValue::new(&mut e.front).range(0..=top));
-                } else {
-                    ui.label("module");
-                    ui.add(DragValue::new(&mut e.rear).range(0..=top));
-                    ui.label("behind module");
-                    ui.add(DragValue::new(&mut e.front).range(0..=top));
-                }
-                if ui.button("Remove").clicked() {
-                    remove = Some(i);
-                }
-            });
-        });
-    }
-    if let Some(i) = remove {
-        events.remove(i);
-    }
-    if ui
-        .add_enabled(events.len() < MAX_EVENT_ROWS, Button::new("+ Event"))
-        .clicked()
-    {
-        events.push(EventRow {
-            kind: EventKind::Dock,
-            at: 0.0,
-            front: 0,
-            rear: 1.min(top),
-        });
-    }
-}
-
-fn feedback(ui: &mut Ui, x: &Exercises, e: &Exercise) {
-    match x.feedback() {
-        None => {}
-        Some(Feedback::Unreadable(why)) => {
-            ui.colored_label(palette::OVER_LIMIT, format!("Your answer: {why}"));
-        }
-        Some(Feedback::Checked {
-            verdict,
-            answer_shown,
-        }) => {
-            if verdict.passed {
-                let text = if *answer_shown {
-                    "Passed, but the answer was shown: no stars".to_owned()
-                } else {
-                    match verdict.stars {
-                        1 => "Passed: 1 star".to_owned(),
-                        n => format!("Passed: {n} stars"),
-                    }
-                };
-                ui.colored_label(PASSED, RichText::new(text).strong());
-                if verdict.stars < 3 && !*answer_shown {
-                    ui.label("A shorter routine earns more stars.");
-                }
-                ui.label(format!("Why it works: {}", e.explanation));
-            } else {
-                ui.colored_label(palette::OVER_LIMIT, RichText::new("Not yet:").strong());
-                for reason in &verdict.reasons {
-                    ui.label(format!("- {reason}"));
-                }
-            }
-            if let Some(p) = verdict.end_pose {
-                ui.label(format!(
-                    "The robot ended at x = {} mm, y = {} mm, heading {}°.",
-                    num(p.x, 0),
-                    num(p.y, 0),
-                    num(p.theta.to_degrees(), 0)
-                ));
-            }
-        }
-    }
-}
-
-fn hints(ui: &mut Ui, x: &Exercises, e: &Exercise, commands: &mut Vec<Command>) {
-    let n = e.hints.len();
-    if n == 0 {
-        return;
-    }
-    for (i, hint) in e.hints.iter().take(x.hints).enumerate() {
-        ui.label(format!("Hint {} of {n}: {hint}", i + 1));
-    }
-    if x.hints < n
-        && ui
-            .button(format!("Show hint {} of {n}", x.hints + 1))
-            .clicked()
-    {
-        commands.push(Command::RevealHint);
     }
 }
 

@@ -64,7 +64,10 @@ pub enum ExerciseStep {
     /// Back to the start, keeping the routine to edit.
     TryAgain,
     ShowAnswer,
+    /// Judge the attempt; a routine then plays in the scene before the verdict shows.
     Check,
+    /// Stop playing the checked attempt and show its verdict now.
+    Skip,
 }
 
 #[derive(Debug)]
@@ -228,6 +231,8 @@ impl AppState {
     }
 
     pub fn set_routine(&mut self, routine: Vec<Segment>) {
+        // An edit while a checked attempt plays would play a routine the checker did not judge.
+        self.skip_check();
         self.player.routine = routine;
     }
 

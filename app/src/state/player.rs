@@ -130,13 +130,21 @@ impl Player {
     /// (routine time at the piece's start, its length), scaled by the speed and
     /// cut at segment boundaries and at the routine's end. Advances the clock.
     pub fn advance(&mut self, wall_dt: f64) -> Vec<(f64, f64)> {
-        if !self.playing || !wall_dt.is_finite() || wall_dt <= 0.0 {
+        self.advance_at(wall_dt, self.speed)
+    }
+
+    /// As `advance`, at `speed` rather than the student's (a checked attempt plays briskly).
+    pub fn advance_at(&mut self, wall_dt: f64, speed: f64) -> Vec<(f64, f64)> {
+        if !self.playing || !wall_dt.is_finite() || wall_dt <= 0.0 || !speed.is_finite() {
             return Vec::new();
         }
-        let speed = self
-            .speed
-            .clamp(*PLAYBACK_SPEEDS.start(), *PLAYBACK_SPEEDS.end());
+        let speed = speed.clamp(*PLAYBACK_SPEEDS.start(), *PLAYBACK_SPEEDS.end());
         self.run(wall_dt.min(super::track::MAX_DT) * speed)
+    }
+
+    /// The rest of the routine in one go, as pieces.
+    pub fn finish_now(&mut self) -> Vec<(f64, f64)> {
+        self.run(f64::INFINITY)
     }
 
     /// One "Step": a fixed slice of routine time, playing or not.

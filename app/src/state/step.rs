@@ -23,7 +23,11 @@ impl AppState {
                 motion
             }
             Tab::Routine | Tab::Exercises => {
-                let pieces = self.player.advance(dt);
+                let pieces = if self.exercises.is_checking() {
+                    self.player.advance_at(dt, self.check_speed())
+                } else {
+                    self.player.advance(dt)
+                };
                 if pieces.is_empty() {
                     self.idle_step(dt);
                 }
@@ -35,6 +39,10 @@ impl AppState {
             self.scrub = None;
         }
         self.motion = motion;
+        // The checked attempt has played (or was stopped): its verdict shows.
+        if self.exercises.is_checking() && !self.player.playing {
+            self.exercises.settle();
+        }
     }
 
     /// What the drive input asks of the selected robot (`None` only if the model refuses it).
@@ -111,7 +119,7 @@ impl AppState {
     }
 
     /// Runs routine pieces (start time, length) on the selected robot; returns the last motion.
-    fn play_pieces(&mut self, pieces: &[(f64, f64)]) -> Option<Motion> {
+    pub(super) fn play_pieces(&mut self, pieces: &[(f64, f64)]) -> Option<Motion> {
         let limit = self.input.limit();
         self.world.set_enforce_limit(limit.enforce);
         let mut last = None;

@@ -1,12 +1,16 @@
 //! What the Exercises tab holds: the built-in and the teacher's exercises, which one
 //! is picked, the student's answer and events, the last verdict, and the progress.
 
-use omnimod_sim::exercise::{Goal, check};
+use omnimod_sim::exercise::Goal;
 use omnimod_sim::{Exercise, Segment, Verdict};
 
 use super::events::EventRow;
 use super::progress::Progress;
 use super::{answer, attempt};
+
+mod checking;
+
+use checking::Checked;
 
 /// The most exercises a teacher's set holds.
 pub const MAX_SET: usize = 50;
@@ -60,6 +64,8 @@ pub struct Exercises {
     /// How many of the picked exercise's hints are showing.
     pub hints: usize,
     feedback: Option<Feedback>,
+    /// The checker's verdict, held back while the attempt plays in the scene.
+    checking: Option<Checked>,
     pub progress: Progress,
 }
 
@@ -81,6 +87,7 @@ impl Exercises {
             events: Vec::new(),
             hints: 0,
             feedback: None,
+            checking: None,
             progress,
         }
     }
@@ -170,11 +177,32 @@ impl Exercises {
         self.feedback.as_ref()
     }
 
+    /// Shows the level's exercises; a pick from another level is let go, so the
+    /// level's page never shows an exercise that is not on it.
+    pub fn set_level(&mut self, level: Level) {
+        if !self.levels().contains(&level) {
+            return;
+        }
+        self.level = level;
+        let on_level = self
+            .selected
+            .is_some_and(|s| self.list(level).iter().any(|(p, _)| *p == s));
+        if !on_level {
+            self.settle();
+            self.selected = None;
+            self.answer.clear();
+            self.events.clear();
+            self.hints = 0;
+            self.feedback = None;
+        }
+    }
+
     /// Picks an exercise: a fresh answer, no events, no hints, no verdict.
     pub fn select(&mut self, pick: Pick) {
         if self.get(pick).is_none() || self.selected == Some(pick) {
             return;
         }
+        self.settle();
         self.selected = Some(pick);
         self.answer.clear();
         self.events.clear();
@@ -187,12 +215,15 @@ impl Exercises {
         self.active = self.selected;
     }
 
+    /// No verdict showing; one still held back is counted first, since it was an attempt.
     pub fn clear_feedback(&mut self) {
+        self.settle();
         self.feedback = None;
     }
 
     /// Something else replaced the floor (a scenario, a preset): no exercise is on it.
     pub fn left(&mut self) {
+        self.settle();
         self.active = None;
     }
 
@@ -232,34 +263,6 @@ impl Exercises {
         })
     }
 
-    /// Checks the picked exercise against `routine` (a driving goal) or the typed
-    /// answer (a question), and counts the attempt. Returns the verdict, if it was one.
-    pub fn check(&mut self, routine: &[Segment]) -> Option<&Verdict> {
-        let exercise = self.selected()?.clone();
-        let attempt = match &exercise.goal {
-            Goal::Reach(_) => attempt::attempt(routine, &self.events, None),
-            Goal::Question(_) => match answer::parse(&self.answer) {
-                Ok(a) => attempt::attempt(&[], &[], Some(a)),
-                Err(why) => {
-                    self.feedback = Some(Feedback::Unreadable(why));
-                    return None;
-                }
-            },
-        };
-        let verdict = check(&exercise, &attempt);
-        let id = exercise.id.clone();
-        let shown = self.progress.record(&id).answer_shown;
-        self.progress.checked(&id, &verdict);
-        self.feedback = Some(Feedback::Checked {
-            verdict,
-            answer_shown: shown,
-        });
-        match &self.feedback {
-            Some(Feedback::Checked { verdict, .. }) => Some(verdict),
-            _ => None,
-        }
-    }
-
     /// "Show answer": the reference answer goes in the answer field, or its routine is
     /// returned for the table and its events go in the editor. The exercise earns no stars after.
     pub fn show_answer(&mut self) -> Result<Option<Vec<Segment>>, String> {
@@ -280,6 +283,7 @@ impl Exercises {
                 Some(routine)
             }
         };
+        self.settle();
         self.progress.answer_shown(&id);
         self.feedback = None;
         Ok(routine)
@@ -311,7 +315,7 @@ impl Exercises {
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     /// The built-ins of these ids, in this order.
@@ -322,7 +326,7 @@ mod tests {
             .collect()
     }
 
-    fn pick_of(x: &Exercises, id: &str) -> Pick {
+    pub(super) fn pick_of(x: &Exercises, id: &str) -> Pick {
         x.builtins
             .iter()
             .position(|e| e.id == id)
@@ -353,26 +357,6 @@ mod tests {
     }
 
     #[test]
-    fn a_question_is_checked_from_the_typed_answer() {
-        let mut x = Exercises::default();
-        x.select(pick_of(&x, "lone-rank"));
-        x.answer = "3".to_owned();
-        let v = x.check(&[]).unwrap();
-        assert!(!v.passed && !v.reasons.is_empty());
-        x.answer = "two".to_owned();
-        assert!(x.check(&[]).is_none());
-        assert!(matches!(x.feedback(), Some(Feedback::Unreadable(_))));
-        x.answer = "2".to_owned();
-        assert!(x.check(&[]).is_some_and(|v| v.passed && v.stars == 3));
-        let r = x.progress.record("lone-rank");
-        assert_eq!(
-            (r.attempts, r.stars, r.solved),
-            (2, 3, true),
-            "an unreadable answer is no attempt"
-        );
-    }
-
-    #[test]
     fn a_shown_answer_passes_without_stars() {
         let mut x = Exercises::default();
         x.select(pick_of(&x, "couple-and-strafe"));
@@ -391,6 +375,27 @@ mod tests {
         x.select(pick_of(&x, "order-matters"));
         assert_eq!(x.show_answer(), Ok(None));
         assert_eq!(x.answer, "II, I");
+    }
+
+    #[test]
+    fn level_2_still_had_the_level_1_pick() {
+        let mut x = Exercises::default();
+        x.select(pick_of(&x, "lone-rank"));
+        x.answer = "2".to_owned();
+        x.set_level(Level::Builtin(2));
+        assert_eq!(x.level, Level::Builtin(2));
+        assert_eq!(x.selected(), None);
+        assert!(x.answer.is_empty());
+        // A pick on the level stays.
+        x.select(pick_of(&x, "couple-and-strafe"));
+        x.set_level(Level::Builtin(2));
+        assert_eq!(
+            x.selected().map(|e| e.id.as_str()),
+            Some("couple-and-strafe")
+        );
+        // No such level: nothing changes.
+        x.set_level(Level::Teacher);
+        assert_eq!(x.level, Level::Builtin(2));
     }
 
     #[test]

@@ -1,0 +1,62 @@
+//! The editor of the docking events a student adds to an attempt.
+
+use egui::{Button, DragValue, Ui};
+use omnimod_sim::limits;
+
+use crate::state::exercises::events::{EventKind, EventRow, MAX_EVENT_ROWS};
+
+pub(super) fn events(ui: &mut Ui, events: &mut Vec<EventRow>, modules: usize) {
+    ui.add_space(4.0);
+    ui.strong("Docking events");
+    ui.label(
+        "Modules are numbered from 0: the start robot's, front to rear, then each other robot's.",
+    );
+    let top = modules.saturating_sub(1);
+    let mut remove = None;
+    for (i, e) in events.iter_mut().enumerate() {
+        ui.push_id(("event", i), |ui| {
+            ui.horizontal_wrapped(|ui| {
+                egui::ComboBox::from_id_salt("kind")
+                    .selected_text(e.kind.label())
+                    .show_ui(ui, |ui| {
+                        for k in EventKind::ALL {
+                            ui.selectable_value(&mut e.kind, k, k.label());
+                        }
+                    });
+                ui.label("at t =");
+                ui.add(
+                    DragValue::new(&mut e.at)
+                        .range(0.0..=limits::ROUTINE_S)
+                        .speed(0.1)
+                        .suffix(" s"),
+                );
+                if e.kind == EventKind::Undock {
+                    ui.label("after module");
+                    ui.add(DragValue::new(&mut e.front).range(0..=top));
+                } else {
+                    ui.label("module");
+                    ui.add(DragValue::new(&mut e.rear).range(0..=top));
+                    ui.label("behind module");
+                    ui.add(DragValue::new(&mut e.front).range(0..=top));
+                }
+                if ui.button("Remove").clicked() {
+                    remove = Some(i);
+                }
+            });
+        });
+    }
+    if let Some(i) = remove {
+        events.remove(i);
+    }
+    if ui
+        .add_enabled(events.len() < MAX_EVENT_ROWS, Button::new("+ Event"))
+        .clicked()
+    {
+        events.push(EventRow {
+            kind: EventKind::Dock,
+            at: 0.0,
+            front: 0,
+            rear: 1.min(top),
+        });
+    }
+}
