@@ -24,7 +24,7 @@ pub(super) fn feedback(
         ui.horizontal_wrapped(|ui| {
             ui.label(
                 RichText::new(format!(
-                    "Checking: your attempt plays in the scene at {}×…",
+                    "Checking: your attempt plays at {}×…",
                     num(speed, 1)
                 ))
                 .strong(),
