@@ -6,6 +6,8 @@ use omnimod_sim::{Command, Pose, Segment, Twist};
 
 /// Slowest and fastest playback.
 pub const PLAYBACK_SPEEDS: std::ops::RangeInclusive<f64> = 0.1..=10.0;
+/// Routine times closer than this (s) are the same time.
+const BOUNDARY_EPS: f64 = 1e-12;
 /// One press of "Step" advances the routine this much (s).
 pub const STEP_S: f64 = 0.1;
 /// At most this many recorded samples; older ones are thinned (every other one kept).
@@ -106,7 +108,9 @@ impl Player {
     pub fn command_at(&self, t: f64) -> Option<(usize, &Command)> {
         let mut start = 0.0;
         for (i, s) in self.routine.iter().enumerate() {
-            if t < start + s.duration {
+            // A clock summed from frames lands a hair short of a boundary; `run` then
+            // starts the next segment's piece there, and so must the command.
+            if t + BOUNDARY_EPS < start + s.duration {
                 return Some((i, &s.command));
             }
             start += s.duration;
@@ -126,13 +130,21 @@ impl Player {
     /// (routine time at the piece's start, its length), scaled by the speed and
     /// cut at segment boundaries and at the routine's end. Advances the clock.
     pub fn advance(&mut self, wall_dt: f64) -> Vec<(f64, f64)> {
-        if !self.playing || !wall_dt.is_finite() || wall_dt <= 0.0 {
+        self.advance_at(wall_dt, self.speed)
+    }
+
+    /// As `advance`, at `speed` rather than the student's (a checked attempt plays briskly).
+    pub fn advance_at(&mut self, wall_dt: f64, speed: f64) -> Vec<(f64, f64)> {
+        if !self.playing || !wall_dt.is_finite() || wall_dt <= 0.0 || !speed.is_finite() {
             return Vec::new();
         }
-        let speed = self
-            .speed
-            .clamp(*PLAYBACK_SPEEDS.start(), *PLAYBACK_SPEEDS.end());
+        let speed = speed.clamp(*PLAYBACK_SPEEDS.start(), *PLAYBACK_SPEEDS.end());
         self.run(wall_dt.min(super::track::MAX_DT) * speed)
+    }
+
+    /// The rest of the routine in one go, as pieces.
+    pub fn finish_now(&mut self) -> Vec<(f64, f64)> {
+        self.run(f64::INFINITY)
     }
 
     /// One "Step": a fixed slice of routine time, playing or not.
@@ -146,7 +158,7 @@ impl Player {
         while left > 1e-12 && self.time < end - 1e-12 {
             let next = self
                 .boundaries()
-                .find(|b| *b > self.time + 1e-12)
+                .find(|b| *b > self.time + BOUNDARY_EPS)
                 .unwrap_or(end);
             let piece = left.min(next - self.time);
             pieces.push((self.time, piece));
@@ -191,6 +203,15 @@ mod tests {
         assert!((pieces[0].1 - 0.05).abs() < 1e-12 && (pieces[1].0 - 1.0).abs() < 1e-12);
         assert!((p.time - 1.05).abs() < 1e-12);
         assert!(matches!(p.command_at(p.time), Some((1, _))));
+    }
+
+    #[test]
+    fn a_piece_a_hair_short_of_a_boundary_ran_the_old_segment() {
+        let mut p = player();
+        p.time = 1.0 - 4e-15;
+        let pieces = p.advance(0.05);
+        assert_eq!(pieces.len(), 1);
+        assert!(matches!(p.command_at(pieces[0].0), Some((1, _))));
     }
 
     #[test]

@@ -6,6 +6,7 @@ use omnimod_sim::floor::{FloorEvent, FloorEventKind};
 use omnimod_sim::{Motion, Twist};
 
 use super::player::RunSample;
+use super::track::MAX_DT;
 use super::{AppState, Playback, Tab};
 
 impl AppState {
@@ -26,7 +27,11 @@ impl AppState {
                 motion
             }
             Tab::Routine | Tab::Exercises => {
-                let pieces = self.player.advance(dt);
+                let pieces = if self.exercises.is_checking() {
+                    self.player.advance_at(dt, self.check_speed())
+                } else {
+                    self.player.advance(dt)
+                };
                 if pieces.is_empty() {
                     self.idle_step(dt);
                 }
@@ -38,6 +43,10 @@ impl AppState {
             self.scrub = None;
         }
         self.motion = motion;
+        // The checked attempt has played (or was stopped): its verdict shows.
+        if self.exercises.is_checking() && !self.player.playing {
+            self.exercises.settle();
+        }
     }
 
     /// What the drive input asks of the selected robot (`None` only if the model refuses it).
@@ -114,11 +123,21 @@ impl AppState {
     }
 
     /// Runs routine pieces (start time, length) on the selected robot; returns the last motion.
-    fn play_pieces(&mut self, pieces: &[(f64, f64)]) -> Option<Motion> {
+    pub(super) fn play_pieces(&mut self, pieces: &[(f64, f64)]) -> Option<Motion> {
         let limit = self.input.limit();
         self.world.set_enforce_limit(limit.enforce);
         let mut last = None;
-        for &(t0, dt) in pieces {
+        // The floor takes at most `MAX_DT` a step: a longer piece (a fast playback)
+        // is cut so that the robot covers all of it.
+        let pieces: Vec<(f64, f64)> = pieces
+            .iter()
+            .flat_map(|&(t0, dt)| {
+                let n = (dt / MAX_DT).ceil().max(1.0) as usize;
+                let each = dt / n as f64;
+                (0..n).map(move |k| (t0 + k as f64 * each, each))
+            })
+            .collect();
+        for &(t0, dt) in &pieces {
             let Some((_, command)) = self.player.command_at(t0) else {
                 continue;
             };
@@ -204,5 +223,28 @@ impl AppState {
             }
             (FloorEventKind::Command, _) => format!("The robot of {front} stopped: {m}."),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use omnimod_sim::{Command, Segment};
+
+    use super::*;
+
+    #[test]
+    fn a_fast_playback_covered_only_part_of_each_frame() {
+        let mut s = AppState::default();
+        s.set_routine(vec![Segment {
+            command: Command::Twist(Twist::new(100.0, 0.0, 0.0)),
+            duration: 5.0,
+        }]);
+        s.set_tab(Tab::Routine);
+        s.set_playback_speed(10.0);
+        s.playback(Playback::Play);
+        // A frame of 0.1 s at 10x is a second of routine: 100 mm at 100 mm/s.
+        s.frame(0.1);
+        let x = s.world().selected().track.pose().x;
+        assert!((x - 100.0).abs() < 1e-6, "{x}");
     }
 }
