@@ -47,6 +47,10 @@ pub const MIN_DISTANCE: f64 = 80.0;
 pub const MAX_DISTANCE: f64 = 100_000.0;
 const MIN_PITCH: f64 = 0.05;
 const MAX_PITCH: f64 = 1.55;
+/// How much nearer one zoom step (a mouse-wheel notch) comes: a fixed fraction of the
+/// distance, so each notch looks the same at every distance and the whole floor to one
+/// module is about twenty notches.
+pub const ZOOM_STEP: f64 = 0.1;
 /// Vertical field of view of the orbit camera.
 const FOV_Y: f32 = 0.75;
 
@@ -103,6 +107,15 @@ impl Camera {
     pub fn zoom(&mut self, factor: f64) {
         if factor.is_finite() && factor > 0.0 {
             self.distance = (self.distance / factor).clamp(MIN_DISTANCE, MAX_DISTANCE);
+        }
+    }
+
+    /// Zooms by `steps` wheel notches (positive comes closer; fractions for a trackpad's
+    /// small scrolls), each `ZOOM_STEP` of the distance.
+    pub fn zoom_steps(&mut self, steps: f64) {
+        if steps.is_finite() {
+            // 200 steps span more than the whole range; more would overflow the factor.
+            self.zoom((1.0 - ZOOM_STEP).powf(-steps.clamp(-200.0, 200.0)));
         }
     }
 
@@ -282,6 +295,48 @@ mod tests {
         camera.zoom(f64::NAN);
         camera.look_at(DVec2::new(f64::NAN, 0.0));
         assert_eq!(camera, before);
+    }
+
+    /// Distances of a 16:9 orbit view framing a classroom's 6 m x 4 m floor, and framing one module.
+    fn floor_and_module_distances() -> (f64, f64) {
+        let aspect = 16.0 / 9.0;
+        let mut floor = Camera::default();
+        floor.frame(
+            DVec2::new(-3000.0, -2000.0),
+            DVec2::new(3000.0, 2000.0),
+            aspect,
+        );
+        let mut module = Camera::default();
+        module.frame(DVec2::new(-90.0, -90.0), DVec2::new(90.0, 90.0), aspect);
+        (floor.distance, module.distance)
+    }
+
+    #[test]
+    fn zoom_went_from_the_whole_floor_to_one_module_in_five_wheel_clicks() {
+        let (floor, module) = floor_and_module_distances();
+        let mut camera = Camera {
+            distance: floor,
+            ..Camera::default()
+        };
+        let mut clicks = 0;
+        while camera.distance > module && clicks < 1000 {
+            let before = camera.distance;
+            camera.zoom_steps(1.0);
+            // Each click is the same fraction of the distance it starts from.
+            assert!((camera.distance / before - (1.0 - ZOOM_STEP)).abs() < 1e-9);
+            clicks += 1;
+        }
+        assert!(
+            (15..=25).contains(&clicks),
+            "{clicks} clicks from {floor} mm to {module} mm"
+        );
+        // And back out the same way; the distance stays within its limits.
+        camera.zoom_steps(-1e6);
+        assert!((camera.distance - MAX_DISTANCE).abs() < 1e-9);
+        camera.zoom_steps(1e6);
+        assert!((camera.distance - MIN_DISTANCE).abs() < 1e-9);
+        camera.zoom_steps(f64::NAN);
+        assert!((camera.distance - MIN_DISTANCE).abs() < 1e-9);
     }
 
     #[test]

@@ -8,9 +8,10 @@ use omnimod_sim::Pose;
 use omnimod_sim::glam::{DQuat, DVec2, DVec3};
 
 use crate::mesh::Kind;
-use crate::paint::{Paint, colors};
-use crate::snapshot::{SceneSnapshot, TrailKind, TrailView, ZoneView};
-use crate::text::{Label, LabelKind, texts};
+use crate::paint::Paint;
+use crate::snapshot::SceneSnapshot;
+use crate::text::{Label, LabelKind};
+use crate::theme::SceneTheme;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
@@ -41,6 +42,9 @@ impl DrawList {
     }
 }
 
+mod docking;
+mod floor;
+mod goal;
 mod overlays;
 mod robot;
 
@@ -48,17 +52,15 @@ mod robot;
 pub const ARROW_SECONDS: f64 = 1.0;
 /// Arrows stop growing at this length (mm), so a fast robot's arrows stay on screen.
 const ARROW_MAX: f64 = 450.0;
-/// How far the oldest part of a trail fades towards the floor colour.
-const TRAIL_FADE: f32 = 0.75;
-
-pub(super) struct Builder {
+pub(super) struct Builder<'a> {
     origin: DVec3,
+    theme: &'a SceneTheme,
     /// The floor's unit vector towards the top of the view, for placing a label below a mark.
     up: DVec3,
     list: DrawList,
 }
 
-impl Builder {
+impl Builder<'_> {
     pub(super) fn push(
         &mut self,
         kind: Kind,
@@ -68,6 +70,12 @@ impl Builder {
         paint: Paint,
     ) {
         let local = at - self.origin;
+        // Markers are unlit; on a dark floor the theme lifts them (the parts keep their colours).
+        let paint = if paint.is_unlit() {
+            self.theme.mark(paint)
+        } else {
+            paint
+        };
         if !(local.is_finite() && rotation.is_finite() && scale.is_finite()) {
             return;
         }
@@ -107,6 +115,7 @@ impl Builder {
         }
         let dir = vector / len;
         let len = len.min(ARROW_MAX);
+        let paint = self.theme.mark(paint);
         let head = (len * 0.35).min(radius * 7.0);
         let shaft_end = from + dir * (len - head);
         self.beam(from, shaft_end, radius * 2.0, radius * 2.0, paint);
@@ -168,9 +177,20 @@ impl Builder {
     }
 }
 
-/// Builds the instances for `snapshot`, relative to `origin` (world mm); `right` is the
-/// view's right on the floor (a unit vector), so marks' labels go below them on screen.
+/// Builds the instances for `snapshot` in the usual theme, relative to `origin` (world
+/// mm); `right` is the view's right on the floor (a unit vector), so marks' labels go
+/// below them on screen.
 pub fn build(snapshot: &SceneSnapshot, origin: DVec3, right: DVec2) -> DrawList {
+    build_themed(snapshot, origin, right, &SceneTheme::default())
+}
+
+/// As `build`, with the marks in `theme`'s colours.
+pub fn build_themed(
+    snapshot: &SceneSnapshot,
+    origin: DVec3,
+    right: DVec2,
+    theme: &SceneTheme,
+) -> DrawList {
     let right = if right.is_finite() && right.length() > 0.5 {
         right.normalize()
     } else {
@@ -178,118 +198,27 @@ pub fn build(snapshot: &SceneSnapshot, origin: DVec3, right: DVec2) -> DrawList 
     };
     let mut b = Builder {
         origin,
+        theme,
         up: DVec3::new(-right.y, right.x, 0.0),
         list: DrawList::default(),
     };
-    floor_labels(&mut b);
+    floor::labels(&mut b);
     for trail in &snapshot.trails {
-        draw_trail(&mut b, trail, snapshot.time);
+        floor::trail(&mut b, trail, snapshot.time);
     }
     for zone in &snapshot.zones {
-        draw_zone(&mut b, zone);
+        docking::zone(&mut b, zone);
+    }
+    for guide in &snapshot.guides {
+        docking::guide(&mut b, guide);
+    }
+    if let Some(goal) = &snapshot.goal {
+        goal::draw(&mut b, goal);
     }
     for robot in &snapshot.robots {
         robot::draw(&mut b, robot, &snapshot.rollers, &snapshot.latch);
     }
     b.list
-}
-
-/// The capture zone: a box behind the socket as deep as the capture gap and as wide
-/// as twice the lateral tolerance, a funnel leading into it, and its state in words.
-fn draw_zone(b: &mut Builder, zone: &ZoneView) {
-    let paint = if zone.inside {
-        colors::capture_inside()
-    } else {
-        colors::capture_outside()
-    }
-    .unlit();
-    let along = DVec2::from_angle(zone.heading);
-    let across = along.perp();
-    let z = 1.8;
-    let at = |back: f64, side: f64| (zone.socket - along * back + across * side).extend(z);
-    let (d, w) = (zone.gap.max(1.0), zone.lateral.max(1.0));
-    for (a, c) in [
-        (at(0.0, w), at(d, w)),
-        (at(d, w), at(d, -w)),
-        (at(d, -w), at(0.0, -w)),
-        (at(0.0, -w), at(0.0, w)),
-    ] {
-        b.beam(a, c, 3.0, 0.8, paint);
-    }
-    // The funnel is drawn wider than the tolerance so it shows at a classroom's distance.
-    for side in [1.0, -1.0] {
-        b.dashed(
-            at(d, side * w),
-            at(d + 250.0, side * (w + 60.0)),
-            14.0,
-            2.5,
-            paint,
-        );
-    }
-    let text = if zone.inside {
-        texts::IN_CAPTURE
-    } else {
-        texts::CAPTURE
-    };
-    b.label(text, at(d + 200.0, -(w + 150.0)), LabelKind::Zone, paint);
-}
-
-fn floor_labels(b: &mut Builder) {
-    let ink = colors::ink();
-    let z = 0.8;
-    let (ox, oy) = (b.origin.x, b.origin.y);
-    // Metre labels within 5 m of the view, on both axes where they cross it.
-    for i in -5..=5 {
-        let x = (ox / 1000.0).round() * 1000.0 + f64::from(i) * 1000.0;
-        if x != 0.0 {
-            let label = texts::metres((x / 1000.0) as i64);
-            b.label(label, DVec3::new(x + 60.0, -60.0, z), LabelKind::Metre, ink);
-        }
-        let y = (oy / 1000.0).round() * 1000.0 + f64::from(i) * 1000.0;
-        if y != 0.0 {
-            let label = texts::metres((y / 1000.0) as i64);
-            b.label(label, DVec3::new(60.0, y + 60.0, z), LabelKind::Metre, ink);
-        }
-    }
-    b.label(
-        texts::X_AXIS,
-        DVec3::new(500.0, 60.0, z),
-        LabelKind::Axis,
-        colors::icr().unlit(),
-    );
-    b.label(
-        texts::Y_AXIS,
-        DVec3::new(60.0, 500.0, z),
-        LabelKind::Axis,
-        colors::wheel_velocity().unlit(),
-    );
-}
-
-fn draw_trail(b: &mut Builder, trail: &TrailView, now: f64) {
-    let (paint, width, z) = match trail.kind {
-        TrailKind::Reference => (colors::reference_trail(), 5.0, 1.4),
-        TrailKind::Module(ty) => (colors::module(ty), 3.0, 1.0),
-        TrailKind::Kinematic => (colors::kinematic_path(), 6.0, 1.6),
-        TrailKind::Contact => (colors::contact_path(), 6.0, 1.6),
-    };
-    let paint = paint.unlit();
-    let Some(&(t0, _)) = trail.points.first() else {
-        return;
-    };
-    let span = (now - t0).max(1e-9);
-    // A comparison's paths are a finished run: they do not fade.
-    let fades = matches!(trail.kind, TrailKind::Reference | TrailKind::Module(_));
-    for w in trail.points.windows(2) {
-        let (t, a) = w[0];
-        let (_, c) = w[1];
-        let age = if fades {
-            ((now - t) / span) as f32
-        } else {
-            0.0
-        };
-        let faded = paint.mix(colors::floor().unlit(), age * TRAIL_FADE);
-        b.beam(a.extend(z), c.extend(z), width, 0.8, faded);
-    }
 }
 
 /// Robot frame to world, as 3D points and rotations.
@@ -321,7 +250,8 @@ impl Frame {
 mod tests {
     use super::*;
     use crate::body;
-    use crate::snapshot::{RobotState, RobotView};
+    use crate::paint::colors;
+    use crate::snapshot::{RobotState, RobotView, ZoneView};
     use omnimod_sim::{Chain, ModuleType, Rollers, Twist, WheelPhases};
 
     fn robot(types: &[ModuleType], twist: Twist) -> RobotView {

@@ -29,6 +29,9 @@ struct FrameUniform {
     light: [f32; 4],
     grid: [f32; 4],
     background: [f32; 4],
+    floor: [f32; 4],
+    minor: [f32; 4],
+    major: [f32; 4],
 }
 
 /// What a frame cost: for the benchmark and the tests.
@@ -191,7 +194,7 @@ impl SceneRenderer {
         let Some((_, view)) = view_of(target, camera) else {
             return FrameStats::default();
         };
-        let list = draw::build(snapshot, view.origin, view.right);
+        let list = draw::build_themed(snapshot, view.origin, view.right, &self.theme);
         self.render_list(device, queue, target, camera, &list)
     }
 
@@ -310,6 +313,10 @@ impl SceneRenderer {
         let half = (camera.distance * 6.0).clamp(6000.0, 200_000.0) as f32;
         let light = omnimod_sim::glam::Vec3::new(-0.35, -0.55, 0.76).normalize();
         let bg = self.theme.background.linear();
+        let rgba = |p: crate::paint::Paint| {
+            let c = p.linear();
+            [c[0], c[1], c[2], 1.0]
+        };
         let uniform = FrameUniform {
             view_proj: view.view_proj.to_cols_array_2d(),
             eye: [view.eye.x, view.eye.y, view.eye.z, 0.0],
@@ -321,6 +328,9 @@ impl SceneRenderer {
                 half * 0.45,
             ],
             background: [bg[0], bg[1], bg[2], 1.0],
+            floor: rgba(self.theme.floor),
+            minor: rgba(self.theme.grid_minor),
+            major: rgba(self.theme.grid_major),
         };
         queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&uniform));
     }

@@ -14,6 +14,23 @@ impl Paint {
         }
     }
 
+    /// A colour given in linear light, as a shader computes it.
+    pub fn from_linear(r: f32, g: f32, b: f32) -> Self {
+        Self {
+            rgb: [r, g, b],
+            unlit: 0.0,
+        }
+    }
+
+    pub fn is_unlit(self) -> bool {
+        self.unlit > 0.5
+    }
+
+    /// Relative luminance (0 black to 1 white), for contrast.
+    pub fn luminance(self) -> f32 {
+        0.2126 * self.rgb[0] + 0.7152 * self.rgb[1] + 0.0722 * self.rgb[2]
+    }
+
     pub fn unlit(self) -> Self {
         Self { unlit: 1.0, ..self }
     }
@@ -116,6 +133,14 @@ pub mod colors {
     }
     pub fn contact_path() -> Paint {
         Paint::srgb(200, 70, 160)
+    }
+    /// An exercise's target: the ghost robot and its tolerances.
+    pub fn goal() -> Paint {
+        Paint::srgb(0, 125, 160)
+    }
+    /// A socket's axis while a module is steered into it.
+    pub fn guide() -> Paint {
+        Paint::srgb(60, 70, 200)
     }
     /// A capture zone: green when a dock would be accepted, amber while outside it.
     pub fn capture_inside() -> Paint {

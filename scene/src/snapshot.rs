@@ -21,6 +21,51 @@ pub struct SceneSnapshot {
     pub time: f64,
     /// Capture zones behind robots that another one is approaching.
     pub zones: Vec<ZoneView>,
+    /// The picked exercise's target: where the robot must end, and how closely.
+    pub goal: Option<GoalView>,
+    /// A socket's axis and how far an approaching module is off it, while one is close
+    /// behind or a dock was just refused.
+    pub guides: Vec<GuideView>,
+}
+
+/// An exercise's target pose with its tolerances.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GoalView {
+    /// The robot as it must end: its chain at the goal pose (only its outline is drawn, so
+    /// it is never mistaken for the real one).
+    pub ghost: RobotView,
+    /// How far R may end from the goal's position (mm); `None` when anywhere will do.
+    pub position: Option<f64>,
+    /// How far the heading may end from the goal's, either way (rad); `None` when any
+    /// heading will do, and then no ghost is drawn, as it would show a heading.
+    pub heading: Option<f64>,
+}
+
+/// The axis of a female socket and a male tip's offset from it: what a student
+/// steering a lone module into the socket has to line up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GuideView {
+    /// The front robot's female socket (world mm) and heading; the axis runs back from it.
+    pub socket: DVec2,
+    pub heading: f64,
+    /// The approaching male tip: sideways off the axis (mm, to its left positive) and
+    /// the distance still to go along it (mm), as `Floor::capture` measures them.
+    pub lateral: f64,
+    pub gap: f64,
+    /// The sideways offset capture accepts (mm): the offset shows green within it.
+    pub tolerance: f64,
+}
+
+impl GuideView {
+    /// The male tip (world mm).
+    pub fn tip(&self) -> DVec2 {
+        self.foot() + DVec2::from_angle(self.heading).perp() * self.lateral
+    }
+
+    /// The point of the axis beside the tip (world mm).
+    pub fn foot(&self) -> DVec2 {
+        self.socket - DVec2::from_angle(self.heading) * self.gap
+    }
 }
 
 /// Where a male connector must arrive to be captured by a female socket.

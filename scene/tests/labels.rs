@@ -14,7 +14,7 @@ use std::process::Command;
 use omnimod_scene::draw::{self, DrawList};
 use omnimod_scene::offscreen::{Headless, OffscreenTarget};
 use omnimod_scene::paint::Paint;
-use omnimod_scene::snapshot::{RobotState, RobotView, ZoneView};
+use omnimod_scene::snapshot::{GoalView, GuideView, RobotState, RobotView, ZoneView};
 use omnimod_scene::text::font::Font;
 use omnimod_scene::text::texts;
 use omnimod_scene::{
@@ -34,6 +34,7 @@ fn every_label() -> Vec<String> {
         ModuleType::II.name().to_owned(),
     ]);
     all.extend([-5, -1, 1, 3, 5, 10, -23, 46, 789].map(texts::metres));
+    all.extend([30.0, 4.5].map(texts::millimetres));
     all
 }
 
@@ -42,7 +43,11 @@ fn is_known(text: &str) -> bool {
         .strip_suffix('m')
         .and_then(|n| n.parse::<i64>().ok())
         .is_some_and(|n| texts::metres(n) == text);
-    metre || every_label().iter().any(|l| l == text)
+    let offset = text
+        .strip_suffix(" mm")
+        .and_then(|n| n.parse::<f64>().ok())
+        .is_some_and(|n| texts::millimetres(n) == text);
+    metre || offset || every_label().iter().any(|l| l == text)
 }
 
 fn lone(ty: ModuleType, pose: Pose, twist: Twist) -> RobotView {
@@ -102,9 +107,23 @@ fn every_label_the_scene_draws_has_a_glyph_for_each_character() {
         );
     }
     // The list is complete: scenes with every overlay draw no label outside it.
+    let mut guided = docking(false);
+    guided.guides.push(GuideView {
+        socket: DVec2::new(-67.0, 0.0),
+        heading: 0.0,
+        lateral: 4.5,
+        gap: 90.0,
+        tolerance: 6.0,
+    });
+    guided.goal = Some(GoalView {
+        ghost: lone(ModuleType::I, Pose::new(400.0, 0.0, 1.57), Twist::ZERO),
+        position: Some(20.0),
+        heading: Some(0.09),
+    });
     let scenes = [
         docking(false),
         docking(true),
+        guided,
         SceneSnapshot {
             robots: vec![lone(
                 ModuleType::II,

@@ -9,6 +9,10 @@ struct Frame {
     // xy: world position of the local origin, a whole number of metres; z: floor half-size; w: fade start (mm).
     grid: vec4<f32>,
     background: vec4<f32>,
+    // The theme's floor, 100 mm lines and metre lines (linear RGB).
+    floor: vec4<f32>,
+    minor: vec4<f32>,
+    major: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -56,9 +60,9 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let major = lines(in.local, 1000.0, 1.6);
     let world = in.local + frame.grid.xy;
     let axis = 1.0 - min(abs(world) / max(fwidth(world), vec2<f32>(1e-6)) / 2.2, vec2<f32>(1.0));
-    var color = vec3<f32>(0.93, 0.93, 0.90);
-    color = mix(color, vec3<f32>(0.72, 0.73, 0.72), max(minor.x, minor.y) * 0.8);
-    color = mix(color, vec3<f32>(0.45, 0.47, 0.48), max(major.x, major.y));
+    var color = frame.floor.rgb;
+    color = mix(color, frame.minor.rgb, max(minor.x, minor.y) * 0.8);
+    color = mix(color, frame.major.rgb, max(major.x, major.y));
     // x axis (y = 0) red, y axis (x = 0) green, as in the labels.
     color = mix(color, vec3<f32>(0.80, 0.18, 0.15), axis.y);
     color = mix(color, vec3<f32>(0.15, 0.60, 0.22), axis.x);

@@ -11,6 +11,10 @@ struct Frame {
     // xy: world position of the local origin, a whole number of metres; z: floor half-size; w: fade start (mm).
     grid: vec4<f32>,
     background: vec4<f32>,
+    // The theme's floor, 100 mm lines and metre lines (linear RGB).
+    floor: vec4<f32>,
+    minor: vec4<f32>,
+    major: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;

@@ -73,6 +73,7 @@ impl AppState {
             latch: params.latch,
             time: self.world.selected().track.time(),
             zones,
+            ..SceneSnapshot::default()
         }
     }
 }

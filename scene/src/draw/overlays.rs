@@ -10,7 +10,7 @@ use crate::paint::colors;
 use crate::snapshot::RobotView;
 use crate::text::{LabelKind, texts};
 
-pub(super) fn draw(b: &mut Builder, f: &Frame, robot: &RobotView) {
+pub(super) fn draw(b: &mut Builder<'_>, f: &Frame, robot: &RobotView) {
     let r = f.point(DVec3::new(0.0, 0.0, 0.0));
     let twist = robot.twist;
     let v_world = f.vector(DVec2::new(twist.vx, twist.vy));

@@ -11,7 +11,7 @@ use crate::paint::{Paint, colors};
 use crate::snapshot::{ModuleView, RobotView, WheelView};
 use crate::text::LabelKind;
 
-pub(super) fn draw(b: &mut Builder, robot: &RobotView, rollers: &Rollers, latch: &Latch) {
+pub(super) fn draw(b: &mut Builder<'_>, robot: &RobotView, rollers: &Rollers, latch: &Latch) {
     let f = Frame::new(robot.pose);
     for module in &robot.modules {
         draw_module(b, &f, module, latch);
@@ -22,11 +22,11 @@ pub(super) fn draw(b: &mut Builder, robot: &RobotView, rollers: &Rollers, latch:
     super::overlays::draw(b, &f, robot);
 }
 
-fn draw_module(b: &mut Builder, f: &Frame, m: &ModuleView, latch: &Latch) {
+fn draw_module(b: &mut Builder<'_>, f: &Frame, m: &ModuleView, latch: &Latch) {
     let ax = m.axle_x;
     let colour = colors::module(m.ty);
     let part =
-        |b: &mut Builder, kind: Kind, centre: DVec3, rot: DQuat, size: DVec3, paint: Paint| {
+        |b: &mut Builder<'_>, kind: Kind, centre: DVec3, rot: DQuat, size: DVec3, paint: Paint| {
             b.push(
                 kind,
                 f.point(centre + DVec3::X * ax),
@@ -113,7 +113,7 @@ fn draw_module(b: &mut Builder, f: &Frame, m: &ModuleView, latch: &Latch) {
 }
 
 /// The latch arm at its servo angle: pivot under the rear of the chassis, caster ball at its end.
-fn draw_latch(b: &mut Builder, f: &Frame, m: &ModuleView, latch: &Latch, colour: Paint) {
+fn draw_latch(b: &mut Builder<'_>, f: &Frame, m: &ModuleView, latch: &Latch, colour: Paint) {
     let ax = m.axle_x;
     let pivot = DVec3::new(ax + body::LATCH_PIVOT_X, 0.0, latch.pivot_height());
     let (back, dz) = latch.ball_offset(m.latch_angle);
@@ -166,7 +166,7 @@ fn draw_latch(b: &mut Builder, f: &Frame, m: &ModuleView, latch: &Latch, colour:
     );
 }
 
-fn draw_wheel(b: &mut Builder, f: &Frame, w: &WheelView, rollers: &Rollers) {
+fn draw_wheel(b: &mut Builder<'_>, f: &Frame, w: &WheelView, rollers: &Rollers) {
     let centre = DVec3::new(w.position.x, w.position.y, w.radius);
     // Spin about the body's +y axis: a positive speed rolls a left wheel forward and a right wheel backward.
     let spin = match w.side {

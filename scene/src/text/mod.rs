@@ -20,6 +20,10 @@ pub enum LabelKind {
     Module,
     /// A capture zone's state.
     Zone,
+    /// A docking guide's sideways offset, in mm.
+    Guide,
+    /// An exercise's target.
+    Goal,
     /// A lone module's free rotation point Q.
     Free,
     /// The instantaneous centre of rotation, or that it is at infinity.
@@ -35,7 +39,7 @@ impl LabelKind {
     pub fn points(self) -> f32 {
         match self {
             Self::Module | Self::Axis => 17.0,
-            Self::Zone | Self::Free | Self::Icr => 15.0,
+            Self::Zone | Self::Guide | Self::Goal | Self::Free | Self::Icr => 15.0,
             Self::Metre => 13.0,
         }
     }
@@ -53,8 +57,8 @@ pub struct Label {
     pub halo: Option<Paint>,
 }
 
-/// Every fixed text the scene draws; metre marks are `metres(n)` and module types
-/// `ModuleType::name`.
+/// Every fixed text the scene draws; metre marks are `metres(n)`, a guide's offset
+/// `millimetres(x)` and module types `ModuleType::name`.
 pub mod texts {
     pub const CAPTURE: &str = "CAPTURE";
     pub const IN_CAPTURE: &str = "IN CAPTURE";
@@ -63,7 +67,8 @@ pub mod texts {
     pub const Q_FREE: &str = "Q FREE";
     pub const X_AXIS: &str = "x";
     pub const Y_AXIS: &str = "y";
-    pub const FIXED: [&str; 7] = [
+    pub const GOAL: &str = "GOAL";
+    pub const FIXED: [&str; 8] = [
         CAPTURE,
         IN_CAPTURE,
         ICR,
@@ -71,11 +76,18 @@ pub mod texts {
         Q_FREE,
         X_AXIS,
         Y_AXIS,
+        GOAL,
     ];
 
     /// A metre mark: "-3m".
     pub fn metres(n: i64) -> String {
         format!("{n}m")
+    }
+
+    /// A guide's offset: "30 mm", to the nearest mm (a tenth would be lost at a
+    /// classroom's distance; the refusal message gives it).
+    pub fn millimetres(x: f64) -> String {
+        format!("{x:.0} mm")
     }
 }
 

@@ -96,7 +96,7 @@ pub fn snapshot_at(scenario: &Scenario, t: f64) -> Result<SceneSnapshot, ModelEr
         rollers,
         latch,
         time: sample.t,
-        zones: Vec::new(),
+        ..SceneSnapshot::default()
     })
 }
 
