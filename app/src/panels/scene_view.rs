@@ -159,16 +159,16 @@ impl SceneView {
     fn handle_input(&mut self, ui: &Ui, response: &egui::Response, rect: Rect) {
         let c = &mut self.camera;
         let height = f64::from(rect.height());
-        let (multi, scroll, zoom, shift) = ui.input(|i| {
+        let (multi, steps, pinch, shift) = ui.input(|i| {
             (
                 i.multi_touch(),
-                i.smooth_scroll_delta.y,
-                i.zoom_delta(),
+                wheel_steps(&i.events),
+                pinch(&i.events),
                 i.modifiers.shift,
             )
         });
         if let Some(touch) = multi {
-            // Two fingers: pinch zooms, moving them together pans.
+            // Two fingers: pinch zooms by the ratio of their spread, moving them together pans.
             c.zoom(f64::from(touch.zoom_delta));
             let d = touch.translation_delta;
             c.pan(f64::from(d.x), f64::from(d.y), height);
@@ -185,14 +185,46 @@ impl SceneView {
             }
         }
         if response.hovered() {
-            if scroll != 0.0 {
-                c.zoom((f64::from(scroll) * 0.0025).exp());
-            }
-            if multi.is_none() && (zoom - 1.0).abs() > f32::EPSILON {
-                c.zoom(f64::from(zoom));
+            c.zoom_steps(steps);
+            if multi.is_none() {
+                c.zoom(pinch);
             }
         }
     }
+}
+
+/// Points a browser scrolls for one mouse-wheel notch (about 100; the desktop's notch
+/// is a line): a notch is one zoom step however far it scrolls.
+const NOTCH_POINTS: f32 = 50.0;
+
+/// The frame's wheel scrolling in zoom steps (positive comes closer): a notch is one step,
+/// a trackpad's small scrolls a fraction of one. Read from the raw events, as egui's
+/// smoothed delta scales with the platform's notch size (on the web, several steps a notch).
+fn wheel_steps(events: &[egui::Event]) -> f64 {
+    events
+        .iter()
+        .map(|e| match e {
+            egui::Event::MouseWheel { unit, delta, .. } => {
+                let notches = match unit {
+                    egui::MouseWheelUnit::Point => delta.y / NOTCH_POINTS,
+                    egui::MouseWheelUnit::Line | egui::MouseWheelUnit::Page => delta.y,
+                };
+                f64::from(notches.clamp(-1.0, 1.0))
+            }
+            _ => 0.0,
+        })
+        .sum()
+}
+
+/// A trackpad's pinch this frame, as a zoom factor (1 for none).
+fn pinch(events: &[egui::Event]) -> f64 {
+    events
+        .iter()
+        .filter_map(|e| match e {
+            egui::Event::Zoom(f) if f.is_finite() && *f > 0.0 => Some(f64::from(*f)),
+            _ => None,
+        })
+        .product()
 }
 
 /// The scene's palette for the app's theme. The scene keeps its light look under the dark

@@ -1,6 +1,9 @@
 //! What the scene shows this frame, built from the state alone: the renderer reads it
 //! and never the state.
 
+mod goal;
+mod guide;
+
 use omnimod_scene::SceneSnapshot;
 use omnimod_scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, ZoneView};
 
@@ -8,7 +11,8 @@ use super::AppState;
 
 impl AppState {
     /// The scene at this moment: every robot (the selected one where the scrubber has
-    /// it), their trails, the comparison's paths and the capture zones.
+    /// it), their trails, the comparison's paths, the capture zones and docking guides,
+    /// and the picked exercise's target.
     pub fn snapshot(&self) -> SceneSnapshot {
         let params = self.world.params();
         let mut robots = Vec::new();
@@ -73,7 +77,8 @@ impl AppState {
             latch: params.latch,
             time: self.world.selected().track.time(),
             zones,
-            ..SceneSnapshot::default()
+            goal: self.goal_view(&params.rollers),
+            guides: guide::guides(&self.world),
         }
     }
 }
