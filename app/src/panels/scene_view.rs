@@ -229,7 +229,8 @@ fn pinch(events: &[egui::Event]) -> f64 {
 
 /// The scene's palette for the app's theme. The scene keeps its light look under the dark
 /// theme too (as it always had); the high-contrast theme, recognised by its black panels
-/// and forced text colour, turns every label white on black.
+/// and forced text colour, gives it a black floor with bright lines and marks, and every
+/// label white on black.
 fn scene_theme(visuals: &egui::Visuals) -> SceneTheme {
     let high_contrast =
         visuals.override_text_color.is_some() && visuals.panel_fill == egui::Color32::BLACK;
