@@ -361,14 +361,14 @@ fn the_presets_notice_stayed_in_the_exercise() {
     click(&mut h, "Routine");
     click(&mut h, "paper-3");
     assert!(
-        h.query_by_label_contains("Loaded the paper's routine paper-3")
+        h.query_by_label_contains("Opened the paper's routine paper-3")
             .is_some()
     );
     click(&mut h, "Exercises");
     click(&mut h, "Drive a lone module");
     click(&mut h, "Start");
     assert!(
-        h.query_by_label_contains("Loaded the paper's routine")
+        h.query_by_label_contains("Opened the paper's routine")
             .is_none()
     );
 }

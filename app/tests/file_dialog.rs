@@ -117,7 +117,8 @@ fn a_scenario_is_opened_saved_a_cancel_changes_nothing_and_a_bad_file_is_named()
         before,
         "a cancel changes nothing"
     );
-    assert_eq!(notice(&h), ("Saved saved.json.".to_owned(), false));
+    // The save's message went with the next action, and a cancel says nothing.
+    assert_eq!(h.state().state().notice(), None);
 
     menu(&mut h, "Open scenario…");
     let (text, error) = notice(&h);

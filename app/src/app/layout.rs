@@ -77,5 +77,6 @@ fn keys_held(ctx: &egui::Context) -> KeysHeld {
         right: i.key_down(egui::Key::D),
         turn_left: i.key_down(egui::Key::Q),
         turn_right: i.key_down(egui::Key::E),
+        fine: i.modifiers.shift,
     })
 }

@@ -15,6 +15,7 @@ impl OmnimodApp {
         let modules: Vec<&str> = body.robot.modules().iter().map(|m| m.name()).collect();
         let error = state.notice().filter(|n| n.error).map(|n| n.text.clone());
         let (exercise, exercise_progress) = exercise_summary(state);
+        let player = state.player();
         json!({
             "frame": self.frames,
             "modules": modules,
@@ -28,11 +29,40 @@ impl OmnimodApp {
             "backend": self.backend,
             "link": self.link(),
             "error": error,
+            "notice": state.notice().map(|n| n.text.clone()),
+            "playing": player.playing,
+            "time": player.time,
+            "captures": captures(state),
             "exercise": exercise,
             "exercise_progress": exercise_progress,
         })
         .to_string()
     }
+}
+
+/// Where the selected robot's male tip stands behind each other robot's socket, as the
+/// docking guide shows it: `{behind, lateral, gap, heading}` (robot number from 1, mm, deg).
+fn captures(state: &AppState) -> Value {
+    let floor = state.world().floor();
+    let robots = floor.robots();
+    let Some(me) = robots.get(state.world().selected) else {
+        return json!([]);
+    };
+    let list: Vec<Value> = robots
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.head() != me.head())
+        .filter_map(|(i, r)| {
+            let c = floor.capture(r.head(), me.head()).ok()?;
+            Some(json!({
+                "behind": i + 1,
+                "lateral": c.lateral,
+                "gap": c.gap,
+                "heading": c.heading,
+            }))
+        })
+        .collect();
+    json!(list)
 }
 
 /// The summary's part about exercises.

@@ -95,7 +95,9 @@ fn twist_controls(ui: &mut Ui, input: &mut DriveInput) {
             if ui.button("Stop").clicked() {
                 input.twist = Twist::ZERO;
             }
-            ui.small("Keys: W/S forward and back,\nA/D left and right, Q/E turn.");
+            ui.small(
+                "Keys: W/S forward and back,\nA/D left and right, Q/E turn;\nhold Shift to go slowly (docking).",
+            );
             ui.small("Drag the stick to drive.");
         });
     });

@@ -20,6 +20,9 @@ pub const WHEEL_RANGE: RangeInclusive<f64> = -12.0..=12.0;
 /// Keys drive at these speeds (mm/s, rad/s): brisk but inside the sliders.
 const KEY_SPEED: f64 = 120.0;
 const KEY_TURN: f64 = 0.6;
+/// With Shift held the keys drive this much slower: fine enough to put a lone module's
+/// male tip within the coupler's few millimetres of the socket's axis.
+const FINE: f64 = 0.2;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum InputMode {
@@ -96,10 +99,11 @@ impl DriveInput {
             || held.turn_right;
         if any {
             self.mode = InputMode::Twist;
+            let scale = if held.fine { FINE } else { 1.0 };
             self.twist = Twist::new(
-                KEY_SPEED * axis(held.forward, held.back),
-                KEY_SPEED * axis(held.left, held.right),
-                KEY_TURN * axis(held.turn_left, held.turn_right),
+                scale * KEY_SPEED * axis(held.forward, held.back),
+                scale * KEY_SPEED * axis(held.left, held.right),
+                scale * KEY_TURN * axis(held.turn_left, held.turn_right),
             );
             self.keys_active = true;
         } else if self.keys_active {
@@ -137,6 +141,8 @@ pub struct KeysHeld {
     pub right: bool,
     pub turn_left: bool,
     pub turn_right: bool,
+    /// Shift: drive slowly, for docking.
+    pub fine: bool,
 }
 
 /// The twist brought into the sliders' ranges, with non-numbers set to zero.
@@ -158,6 +164,21 @@ pub fn clamp_twist(t: Twist) -> Twist {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn docking_a_lone_module_by_keyboard_was_nearly_impossible() {
+        // One frame (0.1 s at most) of a key moved 12 mm or turned 3.4 deg, coarser than
+        // the coupler's 6 mm; Shift makes a frame's nudge 2.4 mm or 0.7 deg.
+        let mut input = DriveInput::default();
+        input.keys(KeysHeld {
+            forward: true,
+            turn_left: true,
+            fine: true,
+            ..KeysHeld::default()
+        });
+        assert_eq!(input.twist, Twist::new(FINE * KEY_SPEED, 0.0, FINE * KEY_TURN));
+        assert!(input.twist.vx * 0.1 < 3.0 && input.twist.omega.to_degrees() * 0.1 < 1.0);
+    }
 
     #[test]
     fn keys_drive_while_held_and_stop_when_released() {
