@@ -3,6 +3,7 @@
 // playwright-core), once on WebGL2 (SwiftShader) and once on WebGPU (SwiftShader's Vulkan).
 //
 //   node scripts/web-e2e.mjs [--backend webgl2|webgpu|all] [--dist DIR] [--out DIR] [--bench N] [--bench-contact N]
+//                            [--only walkthrough]
 //
 // --bench N runs no checks: it loads the page N times on each backend, each time in a fresh
 // profile (no HTTP cache, no service worker), and reports the time from navigation start to
@@ -35,6 +36,7 @@ import { inflateRawSync, inflateSync } from 'node:zlib';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { runWalkthrough } from './web-walkthrough.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -77,7 +79,7 @@ function parseArgs(argv) {
     const out = {};
     for (let i = 0; i < argv.length; i++) {
         const name = argv[i].replace(/^--/, '');
-        if (!['backend', 'dist', 'out', 'bench', 'bench-contact'].includes(name) || i + 1 >= argv.length) {
+        if (!['backend', 'dist', 'out', 'bench', 'bench-contact', 'only'].includes(name) || i + 1 >= argv.length) {
             console.error(`web-e2e: unknown or incomplete argument ${argv[i]}`);
             process.exit(2);
         }
@@ -830,6 +832,20 @@ function fmt(s) {
     return `${s.median} (${s.min}-${s.max})`;
 }
 
+// The first-use walk-through (scripts/web-walkthrough.mjs), on WebGL2: what school laptops have.
+async function walkThrough() {
+    const server = await startServer();
+    const browser = await launch(FLAGS.webgl2);
+    try {
+        await runWalkthrough({ browser, serverUrl: server.url, newContext, openPage, waitForState, readState, screenshot, check, must });
+    } catch (err) {
+        check(false, 'walk-through: ran to the end', err instanceof Abort ? err.message : String(err.stack ?? err));
+    } finally {
+        await browser.close();
+        await server.stop();
+    }
+}
+
 async function main() {
     if (!existsSync(join(DIST, 'index.html')) || !existsSync(join(DIST, 'pkg/omnimod_bg.wasm'))) {
         console.error(`web-e2e: ${DIST} has no built page; run scripts/web-build.sh first`);
@@ -869,11 +885,18 @@ async function main() {
         console.log(`bench.json in ${OUT}`);
         return;
     }
-    for (const backend of BACKENDS) {
-        await runBackend(backend);
+    if (args.only === 'walkthrough') {
+        await walkThrough();
+    } else {
+        for (const backend of BACKENDS) {
+            await runBackend(backend);
+        }
+        if (BACKENDS.includes('webgl2')) {
+            await walkThrough();
+        }
+        await runUpdate();
+        await runUnsupported();
     }
-    await runUpdate();
-    await runUnsupported();
     clearTimeout(timer);
     writeFileSync(join(OUT, 'timings.json'), `${JSON.stringify(timings, null, 2)}\n`);
     console.log(`\nscreenshots and timings.json in ${OUT}`);

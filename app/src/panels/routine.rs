@@ -195,30 +195,34 @@ fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize) {
             };
         }
         ui.label("for");
-        ui.add(
+        let duration = ui.add(
             DragValue::new(&mut segment.duration)
                 .range(0.1..=limits::SEGMENT_S)
                 .speed(0.1)
                 .suffix(" s"),
         );
+        named(&duration, format!("segment {} duration (s)", i + 1));
     });
     match &mut segment.command {
         Drive::Twist(t) => {
             ui.horizontal_wrapped(|ui| {
                 ui.label("vx");
-                ui.add(
+                let vx = ui.add(
                     DragValue::new(&mut t.vx)
                         .range(TWIST_SPEED_RANGE)
                         .speed(1.0),
                 );
+                named(&vx, format!("segment {} vx (mm/s)", i + 1));
                 ui.label("vy");
-                ui.add(
+                let vy = ui.add(
                     DragValue::new(&mut t.vy)
                         .range(TWIST_SPEED_RANGE)
                         .speed(1.0),
                 );
+                named(&vy, format!("segment {} vy (mm/s)", i + 1));
                 ui.label("ω");
-                ui.add(DragValue::new(&mut t.omega).range(OMEGA_RANGE).speed(0.01));
+                let omega = ui.add(DragValue::new(&mut t.omega).range(OMEGA_RANGE).speed(0.01));
+                named(&omega, format!("segment {} omega (rad/s)", i + 1));
             });
         }
         Drive::Wheels(w) => {
@@ -227,9 +231,16 @@ fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize) {
             ui.horizontal_wrapped(|ui| {
                 for (k, speed) in w.iter_mut().enumerate() {
                     ui.label(format!("{}:", k + 1));
-                    ui.add(DragValue::new(speed).range(WHEEL_RANGE).speed(0.05));
+                    let box_ = ui.add(DragValue::new(speed).range(WHEEL_RANGE).speed(0.05));
+                    named(&box_, format!("segment {} wheel {} (rad/s)", i + 1, k + 1));
                 }
             });
         }
     }
+}
+
+/// A number box's name for a screen reader (and the browser test): which segment and
+/// which quantity, since the row's short labels ("vx", "for") do not say.
+fn named(response: &egui::Response, name: String) {
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::SpinButton, true, &name));
 }

@@ -176,7 +176,10 @@ mod tests {
             fine: true,
             ..KeysHeld::default()
         });
-        assert_eq!(input.twist, Twist::new(FINE * KEY_SPEED, 0.0, FINE * KEY_TURN));
+        assert_eq!(
+            input.twist,
+            Twist::new(FINE * KEY_SPEED, 0.0, FINE * KEY_TURN)
+        );
         assert!(input.twist.vx * 0.1 < 3.0 && input.twist.omega.to_degrees() * 0.1 < 1.0);
     }
 

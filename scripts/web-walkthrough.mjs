@@ -1,0 +1,233 @@
+// A first-time student's walk-through of the page (issue 19), in headless Chromium on WebGL2:
+// build a pair from a lone module, put a second lone module on the floor and dock it behind
+// the pair by keyboard alone (W/S/Q/E, Shift to go slowly), play the paper's routine paper-3,
+// and solve the exercise "Drive a lone module" by typing its routine. Every step is done
+// with the mouse and keyboard on the canvas, at the controls' places: the page opened with
+// `?e2e` publishes each control's accessible name and rectangle (data-widgets), the names
+// a screen reader and the kittest tests use. Screenshots of each step are kept (walk-*.png).
+
+import { inflateRawSync } from 'node:zlib';
+
+// How often the keyboard controller looks before it gives up (each look is a key tap).
+const MAX_TAPS = 400;
+
+export async function runWalkthrough(h) {
+    const { browser, serverUrl, newContext, openPage, waitForState, readState, screenshot, check, must } = h;
+    console.log('\n--- walk-through (webgl2)');
+    const context = await newContext(browser);
+    const { page, record } = await openPage(context, 'walk-through');
+
+    // The page as a teacher's link for a lone module I opens it, with the controls' map on.
+    await page.goto(new URL('?e2e', serverUrl).href, { waitUntil: 'load' });
+    const first = await waitForState(page, record);
+    const scenario = JSON.parse(decodeLink(first.link));
+    scenario.chain = ['I'];
+    scenario.routine = [];
+    scenario.robots = [];
+    // A new document: a change of the fragment alone would not reload the page.
+    await page.goto('about:blank');
+    await page.goto(new URL(`?e2e#scenario=${encodeLink(JSON.stringify(scenario))}`, serverUrl).href, { waitUntil: 'load' });
+    const opened = await waitForState(page, record, { until: (s) => s.modules.join() === 'I' });
+    await page.waitForTimeout(1500);
+    const still = await readState(page);
+    check(
+        samePose(opened.pose, still.pose),
+        'walk-through: the link opens at rest (nothing drives the robot before the student does)',
+        `${JSON.stringify(opened.pose)} -> ${JSON.stringify(still.pose)}`,
+    );
+    await widgetsReady(page);
+    await screenshot(page, 'walk-0-opened');
+
+    // 1. Build a pair.
+    await click(page, 'Add II at rear');
+    const pair = await waitForState(page, record, { until: (s) => s.modules.join() === 'I,II', timeoutMs: 10_000 }).catch(() => null);
+    check(pair !== null && pair.rank === 3, 'walk-through: "Add II at rear" builds the holonomic pair I+II (rank 3)', JSON.stringify(pair?.modules));
+    await screenshot(page, 'walk-1-pair');
+
+    // 2. A lone module on the floor, docked behind the pair by keyboard.
+    await click(page, 'Lone I');
+    const lone = await waitForState(page, record, { until: (s) => s.robots === 2 && s.modules.join() === 'I', timeoutMs: 10_000 }).catch(() => null);
+    must(lone !== null, 'walk-through: "Lone I" puts a lone module on the floor, selected');
+    const docked = await dockByKeyboard(page, record, h);
+    check(docked.inCapture, 'walk-through: driving by keyboard brings the lone module into capture behind robot 1', docked.detail);
+    await screenshot(page, 'walk-2-capture');
+    if (docked.inCapture) {
+        await click(page, 'behind robot 1');
+        const locked = await waitForState(page, record, { until: (s) => s.robots === 1 && s.modules.length === 3, timeoutMs: 30_000 }).catch(() => null);
+        check(locked !== null, 'walk-through: "behind robot 1" docks it: one robot of three modules', JSON.stringify(await readState(page)));
+        const said = (await readState(page)).notice ?? '';
+        check(!/modules? \d/.test(said), 'walk-through: the messages name modules as the panel does (M1, M2, ...)', said);
+        await screenshot(page, 'walk-3-docked');
+    }
+
+    // 3. Play the paper's routine paper-3: it says what it replaced, and Undo is one click away.
+    await click(page, 'Routine');
+    await click(page, 'paper-3');
+    const loaded = await waitForState(page, record, { until: (s) => (s.notice ?? '').includes('paper-3'), timeoutMs: 10_000 }).catch(() => null);
+    check(loaded !== null && loaded.notice.includes('replaced'), 'walk-through: loading paper-3 says what it replaced', JSON.stringify(loaded?.notice));
+    check(loaded !== null && !loaded.playing && loaded.time === 0, 'walk-through: paper-3 opens paused at its start', JSON.stringify(loaded && { playing: loaded.playing, time: loaded.time }));
+    await click(page, 'Play');
+    const played = await waitForState(page, record, { until: (s) => s.time > 3, timeoutMs: 60_000 }).catch(() => null);
+    check(played !== null && !samePose(played.pose, loaded?.pose ?? [0, 0, 0]), 'walk-through: Play plays paper-3', JSON.stringify(played?.pose));
+    await screenshot(page, 'walk-4-paper-3');
+    await click(page, 'Pause');
+
+    // 4. Solve "Drive a lone module": two twist segments typed into the routine's boxes.
+    await click(page, 'Exercises');
+    await click(page, 'Drive a lone module');
+    await click(page, 'Start');
+    await waitForState(page, record, { until: (s) => s.exercise?.id === 'lone-drive' && s.exercise.started, timeoutMs: 10_000 }).catch(() => null);
+    await click(page, '+ Twist segment');
+    await click(page, '+ Twist segment');
+    await type(page, 'segment 1 vx (mm/s)', '100');
+    await type(page, 'segment 1 duration (s)', '4');
+    await type(page, 'segment 2 vx (mm/s)', '0');
+    await type(page, 'segment 2 omega (rad/s)', '0.5');
+    await type(page, 'segment 2 duration (s)', '3.1416');
+    await screenshot(page, 'walk-5-routine');
+    await click(page, 'Check');
+    const verdict = await waitForState(page, record, { until: (s) => s.exercise?.passed !== null && s.exercise?.passed !== undefined, timeoutMs: 60_000 }).catch(() => null);
+    check(verdict?.exercise?.passed === true, 'walk-through: the typed routine solves "Drive a lone module"', JSON.stringify(verdict?.exercise));
+    await screenshot(page, 'walk-6-solved');
+    check(record.pageErrors.length === 0, 'walk-through: no page errors', JSON.stringify(record.pageErrors));
+    await context.close();
+}
+
+// ---------------------------------------------------------------------------------------------
+// The controls' map
+
+async function widgets(page) {
+    const text = await page.evaluate(() => document.getElementById('omnimod_canvas')?.getAttribute('data-widgets'));
+    if (!text) return [];
+    return JSON.parse(text).map(([role, name, x, y, w, hgt, enabled]) => ({ role, name, x, y, w, h: hgt, enabled }));
+}
+
+async function widgetsReady(page) {
+    for (let i = 0; i < 100; i++) {
+        if ((await widgets(page)).length > 0) return;
+        await page.waitForTimeout(100);
+    }
+    throw new Error('the page published no map of its controls (data-widgets)');
+}
+
+// The control named `name`, once it is on screen and enabled (the topmost of several).
+async function find(page, name, timeoutMs = 15_000) {
+    const deadline = Date.now() + timeoutMs;
+    for (;;) {
+        const all = (await widgets(page)).filter((w) => w.name === name && w.enabled && w.w > 0 && w.h > 0);
+        const box = await page.locator('#omnimod_canvas').boundingBox();
+        const visible = all.filter((w) => w.y + w.h / 2 > 0 && w.y + w.h / 2 < box.height);
+        if (visible.length > 0) {
+            visible.sort((a, b) => a.y - b.y);
+            return { ...visible[0], box };
+        }
+        if (Date.now() > deadline) {
+            const names = (await widgets(page)).map((w) => w.name);
+            throw new Error(`no enabled control named ${JSON.stringify(name)} on screen; there are ${JSON.stringify(names)}`);
+        }
+        await page.waitForTimeout(100);
+    }
+}
+
+async function click(page, name) {
+    const w = await find(page, name);
+    await page.mouse.click(w.box.x + w.x + w.w / 2, w.box.y + w.y + w.h / 2);
+    await frames(page, 3);
+}
+
+// Clicks a number box, selects what it holds, types `text` and presses Enter.
+async function type(page, name, text) {
+    await click(page, name);
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type(text);
+    await page.keyboard.press('Enter');
+    await frames(page, 3);
+}
+
+async function frames(page, n) {
+    const start = (await readFrame(page)) ?? 0;
+    for (let i = 0; i < 100; i++) {
+        const f = await readFrame(page);
+        if (f !== null && f >= start + n) return;
+        await page.waitForTimeout(50);
+    }
+}
+
+async function readFrame(page) {
+    const text = await page.evaluate(() => document.getElementById('omnimod_canvas')?.getAttribute('data-state'));
+    try {
+        return JSON.parse(text).frame;
+    } catch {
+        return null;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Docking by keyboard, as a student following the docking guide does: back up behind the
+// pair, steer the male tip onto the socket's axis (aiming at a point ahead on the axis),
+// then creep in with Shift held until the coupler's tolerances are met.
+
+async function dockByKeyboard(page, record, h) {
+    await page.focus('#omnimod_canvas');
+    const limits = { lateral: 6, heading: 5, gap: 12 };
+    let last = null;
+    for (let tap = 0; tap < MAX_TAPS; tap++) {
+        const s = await h.readState(page);
+        const c = (s.captures ?? []).find((x) => x.behind === 1);
+        if (!c) {
+            return { inCapture: false, detail: `no capture measure in the state: ${JSON.stringify(s.captures)}` };
+        }
+        last = c;
+        if (Math.abs(c.lateral) <= limits.lateral * 0.8 && Math.abs(c.heading) <= limits.heading * 0.8 && c.gap >= 0 && c.gap <= limits.gap * 0.8) {
+            return { inCapture: true, detail: JSON.stringify(c) };
+        }
+        // Too close, too far off the axis or past the seat: back off along the heading.
+        const near = c.gap < 80;
+        if (c.gap < 0 || (near && (Math.abs(c.lateral) > limits.lateral * 0.8 || Math.abs(c.heading) > limits.heading * 0.8))) {
+            await tap_(page, ['s'], c.gap < -100 ? 400 : 250);
+            continue;
+        }
+        // Where to point: at a spot ahead on the axis, nearer as the tip closes in.
+        const lookahead = Math.max(60, Math.min(250, c.gap * 0.6));
+        const want = (Math.atan2(-c.lateral, lookahead) * 180) / Math.PI;
+        const error = want - c.heading;
+        const fine = c.gap < 250 || Math.abs(error) < 8;
+        if (Math.abs(error) > (near ? 1.5 : 3)) {
+            await tap_(page, [error > 0 ? 'q' : 'e'], Math.abs(error) > 20 ? 250 : 120, fine);
+        } else {
+            await tap_(page, ['w'], c.gap > 300 ? 400 : 150, fine);
+        }
+    }
+    return { inCapture: false, detail: `gave up after ${MAX_TAPS} taps at ${JSON.stringify(last)}` };
+}
+
+// Holds `keys` for about `ms` (at least two frames), with Shift if `fine`, then lets go
+// and waits a frame so the state has seen the robot stop.
+async function tap_(page, keys, ms, fine = false) {
+    if (fine) await page.keyboard.down('Shift');
+    for (const k of keys) await page.keyboard.down(k);
+    const start = await readFrame(page);
+    await page.waitForTimeout(ms);
+    for (let i = 0; i < 40 && (await readFrame(page)) < start + 2; i++) await page.waitForTimeout(25);
+    for (const k of keys) await page.keyboard.up(k);
+    if (fine) await page.keyboard.up('Shift');
+    await frames(page, 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+function samePose(a, b) {
+    return a.every((v, i) => Math.abs(v - b[i]) < 1e-6);
+}
+
+// A link's value: `z.` and the deflated file in base64url, or the file's base64url alone.
+function decodeLink(link) {
+    const text = link.slice('#scenario='.length);
+    const deflated = text.startsWith('z.');
+    const bytes = Buffer.from((deflated ? text.slice(2) : text).replace(/-/g, '+').replace(/_/g, '/'), 'base64');
+    return (deflated ? inflateRawSync(bytes) : bytes).toString('utf8');
+}
+
+function encodeLink(text) {
+    return Buffer.from(text, 'utf8').toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
