@@ -94,7 +94,8 @@ fn the_kinematic_front_module_does_not_move_while_docking() {
 #[test]
 fn a_docked_pair_strafes_and_a_lone_module_cannot() {
     for model in [Model::Kinematic, Model::Contact] {
-        let mut lone = pair(model, 5.0, 0.0, 0.0);
+        // Far enough from the other module that turning about Q does not swing its body into it.
+        let mut lone = pair(model, 60.0, 0.0, 0.0);
         lone.set_command(0, Command::Twist(Twist::new(0.0, 50.0, 0.0)))
             .expect("module 0");
         run(&mut lone, 1.0);

@@ -26,11 +26,14 @@ pub enum FloorEventKind {
     Separated,
     /// A robot could not follow its command (it stops).
     Command,
+    /// Two modules of different robots started to touch: `front` is the module that
+    /// ran into `rear`. Logged once per contact, when it starts.
+    Bumped,
 }
 
 impl FloorEventKind {
     /// Every kind, in declaration order.
-    pub const ALL: [Self; 7] = [
+    pub const ALL: [Self; 8] = [
         Self::Dock,
         Self::Undock,
         Self::AutoDock,
@@ -38,6 +41,7 @@ impl FloorEventKind {
         Self::Unlocked,
         Self::Separated,
         Self::Command,
+        Self::Bumped,
     ];
 
     /// The kind's name, as the CLI's JSON writes it (`dock`, `auto_dock`, ...).
@@ -51,6 +55,7 @@ impl FloorEventKind {
             Self::Unlocked => "unlocked",
             Self::Separated => "separated",
             Self::Command => "command",
+            Self::Bumped => "bumped",
         }
     }
 }
@@ -67,11 +72,14 @@ pub struct FloorEvent {
     /// When it happened (s).
     pub t: f64,
     /// A request (`Dock`, `Undock`, `AutoDock`), a stage reached (`Locked`, `Unlocked`,
-    /// `Separated`), or a command the robot could not follow (`Command`).
+    /// `Separated`), a command the robot could not follow (`Command`), or two robots
+    /// that started to touch (`Bumped`).
     pub kind: FloorEventKind,
-    /// The front module of the coupling (the robot's front module for `Command`).
+    /// The front module of the coupling (the robot's front module for `Command`, the
+    /// module that ran into the other for `Bumped`).
     pub front: usize,
-    /// The rear module of the coupling (the robot's front module for `Command`).
+    /// The rear module of the coupling (the robot's front module for `Command`, the
+    /// module run into for `Bumped`).
     pub rear: usize,
     /// Whether the request was accepted (always true for a stage reached).
     pub ok: bool,

@@ -1,8 +1,10 @@
 //! The kinematic model on the floor: each robot's R follows the twist its wheels
-//! produce (the paper's model), and its modules are placed rigidly around R.
+//! produce (the paper's model), and its modules are placed rigidly around R. A robot
+//! whose step would push its bodies into another robot's goes only as far as contact.
 
 use glam::DVec2;
 
+use super::collide::separation;
 use super::events::FloorEventKind;
 use super::{Floor, Stage};
 use crate::roller::WheelPhases;
@@ -10,6 +12,7 @@ use crate::twist::{Pose, Twist};
 
 impl Floor {
     pub(super) fn step_kinematic(&mut self, dt: f64) {
+        let mut bumpers = Vec::new();
         for i in 0..self.robots.len() {
             let command = self.command_of(i);
             let limit = self.params.motor_limit;
@@ -24,9 +27,23 @@ impl Floor {
                 }
             };
             let centring = self.centring(i);
+            let (mut twist, mut speeds) = (twist, speeds);
             let pose = match centring {
                 Some((from, to, s)) => lerp(from, to, s),
-                None => self.params.integrator.step(self.robots[i].pose, twist, dt),
+                None => {
+                    let from = self.robots[i].pose;
+                    let to = self.params.integrator.step(from, twist, dt);
+                    match self.contact_along(i, from, to) {
+                        None => to,
+                        Some((s, bump)) => {
+                            // Stopped at contact: the wheels turn only as far as it moved.
+                            bumpers.push(bump);
+                            twist = Twist::from_vec(twist.to_vec() * s);
+                            speeds.iter_mut().for_each(|w| *w *= s);
+                            lerp(from, to, s)
+                        }
+                    }
+                }
             };
             // While centring the pose moves without the wheels: the cone pushes it.
             let robot = &mut self.robots[i];
@@ -40,6 +57,69 @@ impl Floor {
             robot.wheel_speeds.clone_from(&speeds);
             self.place(i, dt);
         }
+        self.note_contacts(&bumpers);
+    }
+
+    /// Where along its step from `from` to `to` robot `i` first overlaps another
+    /// robot deeper than it already did: the fraction of the step it may take, and
+    /// which of its modules ran into which. `None` when the whole step is free.
+    fn contact_along(&self, i: usize, from: Pose, to: Pose) -> Option<(f64, (usize, usize))> {
+        let robot = &self.robots[i];
+        let offsets: Vec<(usize, DVec2)> = robot
+            .modules
+            .iter()
+            .enumerate()
+            .map(|(k, &m)| (m, DVec2::new(robot.chain().axle_x(k), 0.0)))
+            .collect();
+        let reach = (to.position() - from.position()).length()
+            + (to.theta - from.theta).abs() * robot.chain().axle_x(0).abs()
+            + 2.0 * self.body_radius();
+        let pairs: Vec<(usize, DVec2, usize)> = offsets
+            .iter()
+            .flat_map(|&(m, off)| {
+                let at = from.transform_point(off);
+                (0..self.modules.len())
+                    .filter(move |&o| (self.modules[o].pose.position() - at).length() <= reach)
+                    .filter(move |&o| self.solid_pair(m, o))
+                    .map(move |o| (m, off, o))
+            })
+            .collect();
+        if pairs.is_empty() {
+            return None;
+        }
+        // Each pair's overlap with the robot a fraction `s` along its step.
+        let depths = |s: f64| {
+            let pose = lerp(from, to, s);
+            pairs.iter().map(move |&(_, off, o)| {
+                let at = pose.transform_point(off);
+                let mine = self.body_at(Pose::new(at.x, at.y, pose.theta));
+                let theirs = self.body_at(self.modules[o].pose);
+                separation(&mine, &theirs).map_or(0.0, |s| (-s.distance).max(0.0))
+            })
+        };
+        // Bodies placed overlapping may part, but never sink deeper.
+        let allowed: Vec<f64> = depths(0.0).map(|d| d + 1e-9).collect();
+        let sunk = |s: f64| {
+            depths(s)
+                .zip(&allowed)
+                .zip(&pairs)
+                .filter(|((d, a), _)| d > a)
+                .max_by(|((d, a), _), ((e, b), _)| (d - *a).total_cmp(&(e - *b)))
+                .map(|(_, &(m, _, o))| (m, o))
+        };
+        let mut bump = sunk(1.0)?;
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            match sunk(mid) {
+                Some(b) => {
+                    hi = mid;
+                    bump = b;
+                }
+                None => lo = mid,
+            }
+        }
+        Some((lo, bump))
     }
 
     /// The rear robot of a coupling being centred: its path and how far along it is.

@@ -14,16 +14,20 @@
 //! | `docking` | the capture check and the stages a coupling goes through |
 //! | `autodock` | the controller that drives a robot into capture |
 //! | `step` | one step of the floor: the mechanism, then the chosen model |
-//! | `kinematic` | the kinematic model's step |
-//! | `contact` | the contact model's step and its banded solver |
+//! | `collide` | overlap of convex polygons by separating axes, and where they touch |
+//! | `solid` | the modules' bodies as solids: footprints, which pairs collide, `Bumped` |
+//! | `kinematic` | the kinematic model's step: a robot stops where it would overlap another |
+//! | `contact` | the contact model's step, its banded solver, and the bodies' contact forces |
 
 mod autodock;
+pub mod collide;
 mod contact;
 mod docking;
 mod events;
 mod kinematic;
 mod mechanism;
 pub mod params;
+mod solid;
 mod state;
 mod step;
 
@@ -87,6 +91,8 @@ pub struct Floor {
     autodocks: Vec<AutoDock>,
     events: Vec<FloorEvent>,
     dropped_events: usize,
+    /// Pairs of solid modules (lower number first) touching after the last step.
+    touching: Vec<(usize, usize)>,
     time: f64,
     /// The contact step's matrix, kept between steps so its memory is reused.
     solver: BandCholesky,

@@ -28,6 +28,11 @@ pub const FOOTPRINT_LENGTH: f64 = 143.5;
 /// Width of a module's footprint (mm).
 pub const FOOTPRINT_WIDTH: f64 = 176.0;
 
+/// The drawn chassis' half length over the pitch: 64 mm of 132.
+const BODY_LENGTH_RATIO: f64 = 64.0 / 132.0;
+/// Half a wheel's width with its side plates (mm): 176 mm across at the 66 mm half-track.
+const WHEEL_HALF_WIDTH: f64 = 22.0;
+
 /// Admissible rollers per wheel ([`Rollers::count`]).
 pub const ROLLER_COUNT: RangeInclusive<u32> = 4..=16;
 /// Admissible roller radius ([`Rollers::radius`], mm).
@@ -90,6 +95,22 @@ pub struct FloorParams {
 }
 
 impl FloorParams {
+    /// Half the length of a module's solid body, axle to front or rear face (mm): the
+    /// drawn chassis, 64 mm at the default 132 mm pitch. It scales with the pitch, so two
+    /// docked bodies always stand a little apart and the connectors (at half a pitch)
+    /// reach past the faces and meet in between.
+    #[must_use]
+    pub fn body_half_length(&self) -> f64 {
+        self.geometry.p * BODY_LENGTH_RATIO
+    }
+
+    /// Half the width of a module's solid body across its wheels (mm): the half-track
+    /// plus half a wheel, 88 mm by default.
+    #[must_use]
+    pub fn body_half_width(&self) -> f64 {
+        self.geometry.w + WHEEL_HALF_WIDTH
+    }
+
     /// Checks the geometry, the contact and docking parameters and the motor limit,
     /// naming the first value outside its range.
     pub fn validate(&self) -> Result<(), FloorError> {

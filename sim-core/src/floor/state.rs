@@ -146,6 +146,7 @@ impl Floor {
             autodocks: Vec::new(),
             events: Vec::new(),
             dropped_events: 0,
+            touching: Vec::new(),
             time: 0.0,
             solver: BandCholesky::zeros(0, 0),
         })

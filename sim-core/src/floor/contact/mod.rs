@@ -7,10 +7,17 @@
 //! joined modules, `(M + dt D + dt^2 K) u' = M u + dt f`. Positions then follow
 //! with the new velocities (semi-implicit Euler), so a 1 ms step is stable for any
 //! admissible stiffness. The parameters are in `floor/params.rs`.
+//!
+//! Bodies of different robots push each other apart with a stiff penalty spring and
+//! damper at each point where one reaches into the other (`push`). The spring goes
+//! into the same implicit system as everything else, the groups in touch solved
+//! together, so it is as stable as the couplings are and may be as stiff.
 
 mod band;
+mod push;
 
 pub(super) use band::BandCholesky;
+use push::BodyContact;
 
 use glam::DVec2;
 
@@ -25,7 +32,7 @@ use crate::twist::Twist;
 const DOF: usize = 5;
 /// Stiffness of a coupling while the cone centres it, relative to the locked pin.
 const CENTRING_STIFFNESS: f64 = 0.05;
-/// Damping ratio of the couplings.
+/// Damping ratio of the couplings (and of the bodies' contacts).
 const JOINT_DAMPING: f64 = 0.5;
 /// Height (mm) over which the caster's load fades as its arm lifts it off the floor.
 const CASTER_CLEARANCE: f64 = 1.0;
@@ -33,8 +40,10 @@ const CASTER_CLEARANCE: f64 = 1.0;
 impl Floor {
     pub(super) fn step_contact(&mut self, dt: f64) {
         self.command_wheels();
-        for group in self.joined_groups() {
-            self.step_group(&group, dt);
+        let groups = self.joined_groups();
+        let contacts = self.body_contacts(&groups);
+        for island in push::islands(&groups, &contacts) {
+            self.step_group(&island, &contacts, dt);
         }
         for i in 0..self.robots.len() {
             let modules = self.robots[i].modules.clone();
@@ -50,6 +59,7 @@ impl Floor {
             r.twist = twist;
             r.wheel_speeds = speeds;
         }
+        self.note_contacts(&[]);
     }
 
     /// Each robot's command as wheel speed set points for its modules' motors.
@@ -125,13 +135,16 @@ impl Floor {
             .collect()
     }
 
-    fn step_group(&mut self, group: &[usize], dt: f64) {
+    /// Steps modules solved together: joined groups one after another, and the
+    /// contacts between them.
+    fn step_group(&mut self, group: &[usize], contacts: &[BodyContact], dt: f64) {
         let c = self.params.contact;
         let g = self.params.geometry;
         let latch = self.params.latch;
         let rollers = self.params.rollers;
         let n = group.len() * DOF;
-        let bw = if group.len() > 1 { DOF + 2 } else { DOF - 1 };
+        let joints = if group.len() > 1 { DOF + 2 } else { DOF - 1 };
+        let bw = joints.max(push::bandwidth(group, contacts, DOF));
         let mut solver = std::mem::replace(&mut self.solver, BandCholesky::zeros(0, 0));
         solver.reset(n, bw);
         let mut u = vec![0.0; n];
@@ -200,6 +213,7 @@ impl Floor {
             }
         }
         self.add_joints(group, &mut solver, &mut rhs, dt);
+        self.add_pushes(group, contacts, &mut solver, &mut rhs, dt);
 
         if !solver.solve(&mut rhs) || rhs.iter().any(|v| !v.is_finite()) {
             // Cannot happen for admissible parameters (the matrix is positive definite);
@@ -228,7 +242,7 @@ impl Floor {
                 .links
                 .iter()
                 .map(|e| &e.link)
-                .find(|l| l.front == f && l.rear == r)
+                .find(|l| l.front == f && l.rear == r && l.stage.joined())
             else {
                 continue;
             };

@@ -1,0 +1,157 @@
+//! Bodies of different robots pushing each other: a penalty spring and damper along
+//! the separating axis at each point where one footprint reaches into the other.
+//!
+//! A penalty rather than a hard constraint row: the solver is one implicit linear
+//! system per step with no inequality handling, and a spring as stiff as a coupling's
+//! pin, taken implicitly like the pin, stays stable at any admissible step while the
+//! push a robot's wheels can give (a few newtons) sinks the bodies a fraction of a
+//! millimetre into each other. Contacts between bodies carry no friction.
+
+use glam::DVec2;
+
+use super::band::BandCholesky;
+use super::{DOF, JOINT_DAMPING};
+use crate::floor::Floor;
+use crate::floor::collide::contact_points;
+
+/// Normal stiffness of a body contact (N/mm): the couplings' default pin stiffness.
+const STIFFNESS: f64 = 50.0;
+
+/// One point where module `b`'s body reaches into module `a`'s.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct BodyContact {
+    a: usize,
+    b: usize,
+    point: DVec2,
+    /// Unit normal from `a` towards `b`.
+    normal: DVec2,
+    depth: f64,
+}
+
+impl Floor {
+    /// Every point where the bodies of two solid modules in different groups overlap.
+    pub(super) fn body_contacts(&self, groups: &[Vec<usize>]) -> Vec<BodyContact> {
+        let n = self.modules.len();
+        let mut group_of = vec![usize::MAX; n];
+        for (g, group) in groups.iter().enumerate() {
+            for &m in group {
+                group_of[m] = g;
+            }
+        }
+        let mut contacts = Vec::new();
+        for a in 0..n {
+            for b in a + 1..n {
+                if group_of[a] == group_of[b] {
+                    continue;
+                }
+                let Some(sep) = self.body_separation(a, b, 0.0) else {
+                    continue;
+                };
+                if sep.distance >= 0.0 || !self.solid_pair(a, b) {
+                    continue;
+                }
+                let (ba, bb) = (
+                    self.body_at(self.modules[a].pose),
+                    self.body_at(self.modules[b].pose),
+                );
+                contacts.extend(
+                    contact_points(&ba, &bb, &sep)
+                        .into_iter()
+                        .map(|p| BodyContact {
+                            a,
+                            b,
+                            point: p.point,
+                            normal: sep.normal,
+                            depth: p.depth,
+                        }),
+                );
+            }
+        }
+        contacts
+    }
+
+    /// The contacts' springs and dampers between modules of `group`.
+    pub(super) fn add_pushes(
+        &self,
+        group: &[usize],
+        contacts: &[BodyContact],
+        solver: &mut BandCholesky,
+        rhs: &mut [f64],
+        dt: f64,
+    ) {
+        let k = STIFFNESS * 1000.0;
+        let damping = 2.0 * JOINT_DAMPING * (k * self.params.contact.module_mass / 2.0).sqrt();
+        for c in contacts {
+            let (Some(ia), Some(ib)) = (
+                group.iter().position(|&m| m == c.a),
+                group.iter().position(|&m| m == c.b),
+            ) else {
+                continue;
+            };
+            let ra = c.point - self.modules[c.a].pose.position();
+            let rb = c.point - self.modules[c.b].pose.position();
+            let n = c.normal;
+            // The row gives the speed at which the two bodies part at the point.
+            let (ba, bb) = (ia * DOF, ib * DOF);
+            let row = [
+                (ba, -n.x),
+                (ba + 1, -n.y),
+                (ba + 2, -n.dot(ra.perp())),
+                (bb, n.x),
+                (bb + 1, n.y),
+                (bb + 2, n.dot(rb.perp())),
+            ];
+            solver.add_outer(&row, dt * (damping + dt * k));
+            for (i, v) in row {
+                rhs[i] += dt * k * c.depth * v;
+            }
+        }
+    }
+}
+
+/// Groups solved together: those in touch, joined into one list each, in group order.
+pub(super) fn islands(groups: &[Vec<usize>], contacts: &[BodyContact]) -> Vec<Vec<usize>> {
+    let mut group_of = std::collections::BTreeMap::new();
+    for (g, group) in groups.iter().enumerate() {
+        for &m in group {
+            group_of.insert(m, g);
+        }
+    }
+    let mut root: Vec<usize> = (0..groups.len()).collect();
+    fn find(root: &mut [usize], mut g: usize) -> usize {
+        while root[g] != g {
+            root[g] = root[root[g]];
+            g = root[g];
+        }
+        g
+    }
+    for c in contacts {
+        let (Some(&ga), Some(&gb)) = (group_of.get(&c.a), group_of.get(&c.b)) else {
+            continue;
+        };
+        let (ra, rb) = (find(&mut root, ga), find(&mut root, gb));
+        root[ra.max(rb)] = ra.min(rb);
+    }
+    let mut islands: Vec<(usize, Vec<usize>)> = Vec::new();
+    for (g, group) in groups.iter().enumerate() {
+        let r = find(&mut root, g);
+        match islands.iter_mut().find(|(id, _)| *id == r) {
+            Some((_, modules)) => modules.extend(group),
+            None => islands.push((r, group.clone())),
+        }
+    }
+    islands.into_iter().map(|(_, m)| m).collect()
+}
+
+/// The half-bandwidth the contacts need in a system of `group`'s modules.
+pub(super) fn bandwidth(group: &[usize], contacts: &[BodyContact], dof: usize) -> usize {
+    contacts
+        .iter()
+        .filter_map(|c| {
+            let ia = group.iter().position(|&m| m == c.a)?;
+            let ib = group.iter().position(|&m| m == c.b)?;
+            Some(ia.abs_diff(ib) * dof + 2)
+        })
+        .max()
+        .unwrap_or(0)
+}
