@@ -129,7 +129,9 @@ fn refusals_name_the_measure_and_its_limit_and_change_nothing() {
             5.0,
             0.0,
             8.5,
-            "the connectors are 8.5 mm apart sideways; at most 6 mm",
+            "the connectors are 8.5 mm apart sideways; at most 6 mm. A lone module cannot \
+             strafe: back up about 55 mm, turn 15 deg right towards the socket's axis, drive \
+             about 35 mm, turn 15 deg left, then drive in about 30 mm",
         ),
         (
             40.0,

@@ -4,6 +4,7 @@
 use glam::DVec2;
 use serde::Serialize;
 
+use super::advice::{Manoeuvre, advice};
 use super::params::DockingParams;
 use crate::twist::Pose;
 
@@ -31,13 +32,19 @@ pub enum DockRefusal {
         /// The tolerance (deg).
         max: f64,
     },
-    /// The connectors are too far apart sideways.
-    #[error("the connectors are {got:.1} mm apart sideways; at most {max} mm")]
+    /// The connectors are too far apart sideways. A dock request on the floor adds what
+    /// manoeuvre fixes it ([`Floor::lateral_manoeuvre`](super::Floor::lateral_manoeuvre)).
+    #[error(
+        "the connectors are {got:.1} mm apart sideways; at most {max} mm{}",
+        advice(.fix.as_ref())
+    )]
     Lateral {
         /// The offset (mm).
         got: f64,
         /// The tolerance (mm).
         max: f64,
+        /// What brings the male tip onto the socket's axis, where known.
+        fix: Option<Manoeuvre>,
     },
     /// The connectors are too far apart along the axis.
     #[error("the connectors are {got:.1} mm apart; at most {max} mm")]
@@ -102,6 +109,7 @@ pub fn check(c: &Capture, p: &DockingParams) -> Result<(), DockRefusal> {
         return Err(DockRefusal::Lateral {
             got: c.lateral.abs(),
             max: p.lateral,
+            fix: None,
         });
     }
     if c.gap > p.gap {

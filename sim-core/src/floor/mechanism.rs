@@ -3,13 +3,26 @@
 
 use glam::DVec2;
 
+use super::advice::{Body, Manoeuvre, turn_drive_turn};
 use super::autodock::{AutoDock, AutoDockPhase, Outcome};
 use super::docking::{Capture, DockRefusal, Link, Stage, check, measure};
 use super::events::FloorEventKind;
 use super::state::LinkEntry;
 use super::{Floor, Model};
 use crate::chain::MAX_MODULES;
-use crate::twist::Pose;
+use crate::twist::{Pose, Twist};
+
+/// The axis of a robot's rear (female) socket, along which a male connector docks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SocketAxis {
+    /// The socket's seat (world, mm): where the male tip stands once docked.
+    pub origin: DVec2,
+    /// Unit direction out of the socket, backwards from the robot: the side a docking
+    /// module comes from. A male tip at `tip` has the capture's `gap`
+    /// `direction.dot(tip - origin)` and `lateral` `(-direction).perp_dot(tip - origin)`
+    /// (to the front robot's left positive).
+    pub direction: DVec2,
+}
 
 impl Floor {
     /// The phase of the auto-dock driving the robot of module `m`, if one is.
@@ -32,6 +45,42 @@ impl Floor {
     pub fn capture(&self, front: usize, rear: usize) -> Result<Capture, DockRefusal> {
         let (f, r) = self.ends(front, rear)?;
         Ok(self.capture_of(f, r))
+    }
+
+    /// The axis of the rear socket of the robot of module `m` (its tail module's), for
+    /// drawing a docking guide; [`Floor::capture`] gives an approaching module's offset
+    /// from it.
+    #[must_use]
+    pub fn socket_axis(&self, m: usize) -> Option<SocketAxis> {
+        let tail = self.modules[self.robot_of(m)?.tail()].pose;
+        Some(SocketAxis {
+            origin: tail.transform_point(DVec2::new(-self.params.geometry.p / 2.0, 0.0)),
+            direction: -DVec2::from_angle(tail.theta),
+        })
+    }
+
+    /// What brings the male tip of the robot of `rear` onto the socket's axis of the
+    /// robot of `front`: a strafe for a robot that can, else a turn-drive-turn.
+    pub fn lateral_manoeuvre(&self, front: usize, rear: usize) -> Result<Manoeuvre, DockRefusal> {
+        let (f, r) = self.ends(front, rear)?;
+        let c = self.capture_of(f, r);
+        let rr = self.robot_of(r).ok_or(DockRefusal::NoModule(r))?;
+        let probe = Twist::new(0.0, 10.0, 0.0);
+        let strafes = rr
+            .kinematics
+            .achieved(probe, &self.params.motor_limit)
+            .is_ok_and(|(t, _)| (t.vy - probe.vy).abs() < 0.1 && t.omega.abs() < 1e-3);
+        if strafes {
+            return Ok(Manoeuvre::Strafe { left: -c.lateral });
+        }
+        Ok(turn_drive_turn(
+            &c,
+            Body {
+                half_pitch: self.params.geometry.p / 2.0,
+                half_length: self.params.body_half_length(),
+                half_width: self.params.body_half_width(),
+            },
+        ))
     }
 
     /// The capture of module `r`'s male connector behind module `f`'s female one.
@@ -89,7 +138,14 @@ impl Floor {
 
     fn try_dock(&mut self, front: usize, rear: usize) -> Result<(), DockRefusal> {
         let (f, r) = self.ends(front, rear)?;
-        check(&self.capture_of(f, r), &self.params.docking)?;
+        check(&self.capture_of(f, r), &self.params.docking).map_err(|e| match e {
+            DockRefusal::Lateral { got, max, .. } => DockRefusal::Lateral {
+                got,
+                max,
+                fix: self.lateral_manoeuvre(f, r).ok(),
+            },
+            other => other,
+        })?;
         let path = (self.model == Model::Kinematic).then(|| self.centring_path(f, r));
         self.links.push(LinkEntry {
             link: Link {

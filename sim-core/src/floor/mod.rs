@@ -12,6 +12,7 @@
 //! | `events` | what the mechanism did or refused: [`FloorEvent`] |
 //! | `mechanism` | docking and undocking: capture, the couplings' stages, the latch arms |
 //! | `docking` | the capture check and the stages a coupling goes through |
+//! | `advice` | the manoeuvre that fixes a sideways offset: strafe, or turn-drive-turn |
 //! | `autodock` | the controller that drives a robot into capture |
 //! | `step` | one step of the floor: the mechanism, then the chosen model |
 //! | `collide` | overlap of convex polygons by separating axes, and where they touch |
@@ -19,6 +20,7 @@
 //! | `kinematic` | the kinematic model's step: a robot stops where it would overlap another |
 //! | `contact` | the contact model's step, its banded solver, and the bodies' contact forces |
 
+mod advice;
 mod autodock;
 pub mod collide;
 mod contact;
@@ -31,9 +33,11 @@ mod solid;
 mod state;
 mod step;
 
+pub use advice::Manoeuvre;
 pub use autodock::AutoDockPhase;
 pub use docking::{Capture, DockRefusal, Link, Stage, check, measure};
 pub use events::{FloorEvent, FloorEventKind, MAX_EVENTS};
+pub use mechanism::SocketAxis;
 pub use params::{ContactParams, DockingParams, FloorParams, ParamError};
 pub use state::{ModuleState, Robot};
 
