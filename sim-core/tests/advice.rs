@@ -49,6 +49,7 @@ fn a_lone_module_refused_for_its_offset_is_told_a_manoeuvre_that_docks() {
         (5.0, 3.0, -25.0),
         (20.0, -4.0, 12.0),
         (80.0, 2.0, 60.0),
+        (30.0, -1.0, -300.0),
         // Turned so its corner is 1 mm from the front module's body.
         (4.0, 4.5, 7.0),
     ] {
@@ -105,6 +106,28 @@ fn a_lone_module_refused_for_its_offset_is_told_a_manoeuvre_that_docks() {
             "{text}: the manoeuvre ran into the front module"
         );
     }
+}
+
+#[test]
+fn the_advice_reads_as_a_sequence_of_moves_with_their_numbers() {
+    let mut f = floor_with(&[ModuleType::II], 5.0, 0.0, 40.0);
+    assert_eq!(
+        f.dock(0, 1).map_err(|e| e.to_string()),
+        Err(
+            "the connectors are 40.0 mm apart sideways; at most 6 mm. A lone module cannot \
+             strafe: back up about 175 mm, turn 15 deg right towards the socket's axis, drive \
+             about 155 mm, turn 15 deg left, then drive in about 30 mm"
+                .to_owned()
+        )
+    );
+    // The same advice on its own, for a guide drawn before any dock is asked.
+    let Ok(omnimod_sim::floor::Manoeuvre::TurnDriveTurn { turn, drive, .. }) =
+        f.lateral_manoeuvre(0, 1)
+    else {
+        panic!("no turn-drive-turn");
+    };
+    // 40 mm across at 15 deg is 40 / sin 15 deg of driving.
+    assert!((turn + 15.0).abs() < 1e-9 && (drive - 40.0 / 15f64.to_radians().sin()).abs() < 1e-9);
 }
 
 #[test]

@@ -14,8 +14,11 @@ use serde::Serialize;
 
 use super::docking::Capture;
 
-/// How far off the socket's axis the lone module heads while it drives across (deg).
-const CROSSING: f64 = 15.0;
+/// How far off the socket's axis the lone module heads while it drives across (deg):
+/// the slant that crosses its offset over `CROSSING_RUN` mm, within these bounds, so a
+/// small offset needs little backing up and a large one no very long drive.
+const CROSSING: (f64, f64) = (15.0, 45.0);
+const CROSSING_RUN: f64 = 150.0;
 /// Where the last turn leaves the male tip: this far behind the socket (mm).
 const DRIVE_IN: f64 = 30.0;
 /// Room kept between the bodies while the module turns on the spot (mm).
@@ -145,7 +148,10 @@ pub(super) fn turn_drive_turn(c: &Capture, body: Body) -> Manoeuvre {
         (back, drive_for(back), tip_behind(back))
     };
     let toward = if a0.y > 0.0 { -1.0 } else { 1.0 };
-    let mut psi = toward * CROSSING.to_radians();
+    let slant = (a0.y.abs() / CROSSING_RUN)
+        .atan()
+        .clamp(CROSSING.0.to_radians(), CROSSING.1.to_radians());
+    let mut psi = toward * slant;
     let (mut back, mut drive, mut drive_in) = plan(psi);
     if drive < 0.0 {
         // Backing up along its slant already carries it past the axis: cross the other way.
