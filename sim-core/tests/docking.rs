@@ -94,7 +94,8 @@ fn the_kinematic_front_module_does_not_move_while_docking() {
 #[test]
 fn a_docked_pair_strafes_and_a_lone_module_cannot() {
     for model in [Model::Kinematic, Model::Contact] {
-        let mut lone = pair(model, 5.0, 0.0, 0.0);
+        // Far enough from the other module that turning about Q does not swing its body into it.
+        let mut lone = pair(model, 60.0, 0.0, 0.0);
         lone.set_command(0, Command::Twist(Twist::new(0.0, 50.0, 0.0)))
             .expect("module 0");
         run(&mut lone, 1.0);
@@ -128,7 +129,9 @@ fn refusals_name_the_measure_and_its_limit_and_change_nothing() {
             5.0,
             0.0,
             8.5,
-            "the connectors are 8.5 mm apart sideways; at most 6 mm",
+            "the connectors are 8.5 mm apart sideways; at most 6 mm. A lone module cannot \
+             strafe: back up about 55 mm, turn 15 deg right towards the socket's axis, drive \
+             about 35 mm, turn 15 deg left, then drive in about 30 mm",
         ),
         (
             40.0,

@@ -12,24 +12,32 @@
 //! | `events` | what the mechanism did or refused: [`FloorEvent`] |
 //! | `mechanism` | docking and undocking: capture, the couplings' stages, the latch arms |
 //! | `docking` | the capture check and the stages a coupling goes through |
+//! | `advice` | the manoeuvre that fixes a sideways offset: strafe, or turn-drive-turn |
 //! | `autodock` | the controller that drives a robot into capture |
 //! | `step` | one step of the floor: the mechanism, then the chosen model |
-//! | `kinematic` | the kinematic model's step |
-//! | `contact` | the contact model's step and its banded solver |
+//! | `collide` | overlap of convex polygons by separating axes, and where they touch |
+//! | `solid` | the modules' bodies as solids: footprints, which pairs collide, `Bumped` |
+//! | `kinematic` | the kinematic model's step: a robot stops where it would overlap another |
+//! | `contact` | the contact model's step, its banded solver, and the bodies' contact forces |
 
+mod advice;
 mod autodock;
+pub mod collide;
 mod contact;
 mod docking;
 mod events;
 mod kinematic;
 mod mechanism;
 pub mod params;
+mod solid;
 mod state;
 mod step;
 
+pub use advice::Manoeuvre;
 pub use autodock::AutoDockPhase;
 pub use docking::{Capture, DockRefusal, Link, Stage, check, measure};
 pub use events::{FloorEvent, FloorEventKind, MAX_EVENTS};
+pub use mechanism::SocketAxis;
 pub use params::{ContactParams, DockingParams, FloorParams, ParamError};
 pub use state::{ModuleState, Robot};
 
@@ -87,6 +95,8 @@ pub struct Floor {
     autodocks: Vec<AutoDock>,
     events: Vec<FloorEvent>,
     dropped_events: usize,
+    /// Pairs of solid modules (lower number first) touching after the last step.
+    touching: Vec<(usize, usize)>,
     time: f64,
     /// The contact step's matrix, kept between steps so its memory is reused.
     solver: BandCholesky,
