@@ -284,3 +284,46 @@ fn base64_url(bytes: &[u8]) -> String {
     use base64::Engine as _;
     base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(bytes)
 }
+
+#[test]
+fn holding_w_drove_a_lone_module_through_the_chain() {
+    let mut h = harness(vec![I], 0.05);
+    let mut lesson = Scenario::preset(Preset::Paper2, 5.0);
+    lesson.chain =
+        omnimod_sim::Chain::new(vec![I], omnimod_sim::Geometry::default()).expect("a lone module");
+    lesson.routine.clear();
+    lesson.start_pose = Pose::new(-400.0, 0.0, 0.0);
+    lesson.floor.robots = vec![(
+        omnimod_sim::Chain::new(vec![I, II], omnimod_sim::Geometry::default()).expect("a pair"),
+        Pose::ORIGIN,
+    )];
+    h.state_mut()
+        .command(Command::LoadScenario(Box::new(lesson)));
+    h.run_steps(2);
+    h.key_down(egui::Key::W);
+    let mut xs = Vec::new();
+    for _ in 0..120 {
+        h.run_steps(1);
+        xs.push(pose(&h).x);
+    }
+    h.key_up(egui::Key::W);
+    h.run_steps(2);
+    // 6 s of W at 120 mm/s would carry it 720 mm, through the pair; it stops at contact.
+    let stop = xs[xs.len() - 1];
+    assert!(stop < -150.0 && stop > -300.0, "stopped at x = {stop}");
+    assert!(
+        (xs[xs.len() - 20] - stop).abs() < 1e-3,
+        "stays stopped while W is held"
+    );
+    assert_eq!(
+        notice_text(&h),
+        "M1 of robot 1 bumped into M2 of robot 2 and stopped: robots are solid. Back off, or steer round."
+    );
+    // Driving on does not unsay it; backing off does.
+    h.key_down(egui::Key::S);
+    h.run_steps(20);
+    h.key_up(egui::Key::S);
+    h.run_steps(2);
+    assert!(pose(&h).x < stop - 10.0);
+    assert_eq!(h.state().state().notice(), None);
+}

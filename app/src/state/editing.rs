@@ -5,13 +5,31 @@ use omnimod_sim::Scenario;
 use super::AppState;
 use super::chain_model::{ChainEdit, ChainModel, End};
 use super::history::{EditKind, Floorplan};
-use super::notice::Notice;
+use super::notice::{Lasts, Notice};
 use super::world::{Body, World, WorldEdit};
 
 impl AppState {
     /// The student did something: a message about an earlier action goes.
     pub fn acted(&mut self) {
-        self.notice = None;
+        // A bump's message stays while the bodies touch (driving on does not unsay it).
+        if self
+            .notice
+            .as_ref()
+            .is_some_and(|n| n.lasts == Lasts::NextAction)
+        {
+            self.notice = None;
+        }
+    }
+
+    /// The floor was rebuilt: module numbers in a lasting message may mean other modules.
+    pub(super) fn floor_rebuilt(&mut self) {
+        if self
+            .notice
+            .as_ref()
+            .is_some_and(|n| n.lasts != Lasts::NextAction)
+        {
+            self.notice = None;
+        }
     }
 
     /// What the floor is now, for the undo history.
@@ -45,6 +63,7 @@ impl AppState {
         let _ = world.set_params(plan.params);
         world.set_model(plan.model);
         self.world = world;
+        self.floor_rebuilt();
         self.player.routine = plan.routine;
         self.player.events = plan.events;
         self.player.start = plan.start;

@@ -272,6 +272,7 @@ impl AppState {
                 if let Some(label) = label {
                     self.remember(EditKind::Robots, label, before);
                 }
+                self.floor_rebuilt();
                 // The floor is the student's now, not the loaded scenario's.
                 self.loaded = None;
                 self.recording.clear();
@@ -363,6 +364,7 @@ impl AppState {
         let _ = world.set_params(params);
         world.set_model(scenario.floor.model);
         self.world = world;
+        self.floor_rebuilt();
         // A link or file opens at rest, paused at its routine's start.
         self.input.twist = omnimod_sim::Twist::ZERO;
         self.input.wheels.iter_mut().for_each(|w| *w = 0.0);

@@ -2,12 +2,15 @@
 //! the live drive input; both recorded for the plots and the scrubber. This is the one
 //! place the app advances the simulation.
 
-use omnimod_sim::floor::{FloorEvent, FloorEventKind};
+use omnimod_sim::floor::{FloorEvent, FloorEventKind, collide};
 use omnimod_sim::{Motion, Twist};
 
 use super::player::RunSample;
 use super::track::MAX_DT;
-use super::{AppState, Playback, Tab};
+use super::{AppState, Lasts, Notice, Playback, Tab};
+
+/// Two bodies this far apart (mm) no longer touch: the bump's message goes.
+const CONTACT_GONE_MM: f64 = 2.0;
 
 impl AppState {
     /// Advances the simulation by a frame of `dt` seconds: the drive input in the Drive
@@ -43,6 +46,7 @@ impl AppState {
             self.scrub = None;
         }
         self.motion = motion;
+        self.forget_ended_contact();
         // The checked attempt has played (or was stopped): its verdict shows.
         if self.exercises.is_checking() && !self.player.playing {
             self.exercises.settle();
@@ -197,7 +201,36 @@ impl AppState {
     fn tell_events(&mut self, happened: &[FloorEvent]) {
         if let Some(e) = happened.last() {
             let text = self.describe_event(e);
-            self.tell(text, !e.ok);
+            let notice = Notice::new(text, !e.ok);
+            self.notify(if e.kind == FloorEventKind::Bumped {
+                notice.lasting(Lasts::Contact {
+                    a: e.front,
+                    b: e.rear,
+                })
+            } else {
+                notice
+            });
+        }
+    }
+
+    /// A bump's message goes once the two bodies are apart again.
+    fn forget_ended_contact(&mut self) {
+        let Some(Notice {
+            lasts: Lasts::Contact { a, b },
+            ..
+        }) = self.notice
+        else {
+            return;
+        };
+        let floor = self.world.floor();
+        let apart = match (floor.footprint(a), floor.footprint(b)) {
+            (Some(fa), Some(fb)) => {
+                collide::separation(&fa, &fb).is_none_or(|s| s.distance > CONTACT_GONE_MM)
+            }
+            _ => true,
+        };
+        if apart {
+            self.notice = None;
         }
     }
 
@@ -222,6 +255,9 @@ impl AppState {
                 format!("Separated: {front} and {rear} are two robots now.")
             }
             (FloorEventKind::Command, _) => format!("The robot of {front} stopped: {m}."),
+            (FloorEventKind::Bumped, _) => format!(
+                "{front} bumped into {rear} and stopped: robots are solid. Back off, or steer round."
+            ),
         }
     }
 }
