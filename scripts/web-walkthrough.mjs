@@ -163,42 +163,81 @@ async function readFrame(page) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Docking by keyboard, as a student following the docking guide does: back up behind the
-// pair, steer the male tip onto the socket's axis (aiming at a point ahead on the axis),
-// then creep in with Shift held until the coupler's tolerances are met.
+// Docking by keyboard, as the refusal's advice and the docking guide tell a student: face the
+// pair's way and back up well behind it, turn 45 deg towards the socket's axis, drive until
+// the module's centre is on the axis, turn back, then creep in with Shift held, steering
+// the male tip onto the axis, until the coupler's tolerances are met.
+//
+// The state gives the tip's place in the socket's frame (gap to go, lateral offset, left
+// positive) and the heading difference; the tip is `reach` mm ahead of the module's centre,
+// measured from the tip's own move while the module turns on the spot.
 
 async function dockByKeyboard(page, record, h) {
     await page.focus('#omnimod_canvas');
     const limits = { lateral: 6, heading: 5, gap: 12 };
-    let last = null;
-    for (let tap = 0; tap < MAX_TAPS; tap++) {
-        const s = await h.readState(page);
-        const c = (s.captures ?? []).find((x) => x.behind === 1);
-        if (!c) {
-            return { inCapture: false, detail: `no capture measure in the state: ${JSON.stringify(s.captures)}` };
+    const capture = async () => ((await h.readState(page)).captures ?? []).find((x) => x.behind === 1);
+    const log = (what, c) => console.log(`  ..    ${what}: gap ${c.gap.toFixed(1)} mm, lateral ${c.lateral.toFixed(1)} mm, heading ${c.heading.toFixed(1)} deg`);
+    let taps = 0;
+    const turnTo = async (want, fine) => {
+        for (let c = await capture(); c && Math.abs(want - c.heading) > (fine ? 0.8 : 2) && taps < MAX_TAPS; c = await capture()) {
+            const error = want - c.heading;
+            await tap_(page, [error > 0 ? 'q' : 'e'], Math.abs(error) > 15 ? 300 : 100, fine || Math.abs(error) < 6);
+            taps++;
         }
-        last = c;
-        if (Math.abs(c.lateral) <= limits.lateral * 0.8 && Math.abs(c.heading) <= limits.heading * 0.8 && c.gap >= 0 && c.gap <= limits.gap * 0.8) {
+        return capture();
+    };
+    let c = await capture();
+    if (!c) return { inCapture: false, detail: 'no capture measure in the state' };
+    log('start', c);
+    // 1. Face the pair's way, and back up well behind it.
+    c = await turnTo(0, false);
+    while (c.gap < Math.abs(c.lateral) + 250 && taps < MAX_TAPS) {
+        await tap_(page, ['s'], 400);
+        taps++;
+        c = await capture();
+    }
+    log('behind', c);
+    // 2. Turn towards the axis; the tip's move gives its reach ahead of the centre.
+    const before = c;
+    const slant = c.lateral > 0 ? -45 : 45;
+    c = await turnTo(slant, false);
+    const turned = ((c.heading - before.heading) * Math.PI) / 180;
+    const moved = Math.hypot(c.gap - before.gap, c.lateral - before.lateral);
+    const reach = moved / Math.max(1e-3, 2 * Math.abs(Math.sin(turned / 2)));
+    console.log(`  ..    the male tip is ${reach.toFixed(0)} mm ahead of the centre`);
+    // 3. Drive until the centre is on the axis: the tip is then reach * sin(heading) off it.
+    const centreOff = (x) => x.lateral - reach * Math.sin((x.heading * Math.PI) / 180);
+    while (Math.abs(centreOff(c)) > 4 && taps < MAX_TAPS) {
+        await tap_(page, ['w'], Math.abs(centreOff(c)) > 60 ? 300 : 100, Math.abs(centreOff(c)) < 40);
+        taps++;
+        c = await capture();
+        if (Math.sign(centreOff(c)) !== Math.sign(centreOff(before)) && Math.abs(centreOff(c)) > 4) break;
+    }
+    log('on the axis', c);
+    // 4. Turn back, then 5. creep in, steering the tip onto the axis.
+    c = await turnTo(0, true);
+    log('turned back', c);
+    while (taps < MAX_TAPS) {
+        c = await capture();
+        if (Math.abs(c.lateral) <= limits.lateral * 0.7 && Math.abs(c.heading) <= limits.heading * 0.7 && Math.abs(c.gap) <= limits.gap * 0.8) {
+            log('in capture', c);
             return { inCapture: true, detail: JSON.stringify(c) };
         }
-        // Too close, too far off the axis or past the seat: back off along the heading.
-        const near = c.gap < 80;
-        if (c.gap < 0 || (near && (Math.abs(c.lateral) > limits.lateral * 0.8 || Math.abs(c.heading) > limits.heading * 0.8))) {
-            await tap_(page, ['s'], c.gap < -100 ? 400 : 250);
-            continue;
+        if (c.gap < -limits.gap * 0.8) {
+            return { inCapture: false, detail: `went past the seat: ${JSON.stringify(c)}` };
         }
-        // Where to point: at a spot ahead on the axis, nearer as the tip closes in.
-        const lookahead = Math.max(60, Math.min(250, c.gap * 0.6));
-        const want = (Math.atan2(-c.lateral, lookahead) * 180) / Math.PI;
-        const error = want - c.heading;
-        const fine = c.gap < 250 || Math.abs(error) < 8;
-        if (Math.abs(error) > (near ? 1.5 : 3)) {
-            await tap_(page, [error > 0 ? 'q' : 'e'], Math.abs(error) > 20 ? 250 : 120, fine);
+        const want = (Math.atan2(-c.lateral, Math.max(40, c.gap)) * 180) / Math.PI;
+        const limit = Math.max(limits.heading * 0.5, Math.min(20, Math.abs(want)));
+        const aim = Math.max(-limit, Math.min(limit, want));
+        if (Math.abs(aim - c.heading) > 0.8) {
+            await tap_(page, [aim > c.heading ? 'q' : 'e'], 60, true);
         } else {
-            await tap_(page, ['w'], c.gap > 300 ? 400 : 150, fine);
+            await tap_(page, ['w'], c.gap > 60 ? 200 : 60, true);
         }
+        taps++;
+        if (taps % 20 === 0) log(`creeping (${taps} taps)`, c);
     }
-    return { inCapture: false, detail: `gave up after ${MAX_TAPS} taps at ${JSON.stringify(last)}` };
+    return { inCapture: false, detail: `gave up after ${MAX_TAPS} taps at ${JSON.stringify(c)}` };
 }
 
 // Holds `keys` for about `ms` (at least two frames), with Shift if `fine`, then lets go
