@@ -11,7 +11,8 @@ use crate::state::AppState;
 use crate::state::chain_model::{ChainModel, LIMIT, wheel_label};
 use crate::state::drive::{DriveInput, InputMode, OMEGA_RANGE, TWIST_SPEED_RANGE, WHEEL_RANGE};
 use crate::widgets::format::{self, num};
-use crate::widgets::{joystick, palette};
+use crate::widgets::joystick;
+use crate::widgets::palette::Palette;
 
 /// Residual wheel speeds below this (rad/s) are rounding, not wheels fighting.
 const FIGHT: f64 = 1e-6;
@@ -52,7 +53,7 @@ fn show(ui: &mut Ui, robot: &ChainModel, input: &mut DriveInput) {
     let motion = match robot.command(&command, &input.limit()) {
         Ok(m) => m,
         Err(err) => {
-            ui.colored_label(palette::OVER_LIMIT, err.to_string());
+            ui.colored_label(Palette::current(ui.ctx()).over_limit, err.to_string());
             return;
         }
     };
@@ -126,7 +127,7 @@ fn saturation(ui: &mut Ui, motion: &Motion) {
     let scale = motion.saturation.scale;
     if scale < 1.0 - 1e-9 {
         ui.colored_label(
-            palette::OVER_LIMIT,
+            Palette::current(ui.ctx()).over_limit,
             format!(
                 "Motor limit: every wheel scaled to {} % so the fastest turns at {} rpm.",
                 num(scale * 100.0, 1),
@@ -135,7 +136,7 @@ fn saturation(ui: &mut Ui, motion: &Motion) {
         );
     } else if over > 0 {
         ui.colored_label(
-            palette::OVER_LIMIT,
+            Palette::current(ui.ctx()).over_limit,
             format!(
                 "{over} wheel{} over the {} rpm motor limit ({} rad/s, red): \
                  the real motors cannot turn that fast.",
@@ -166,14 +167,11 @@ fn wheel_table(ui: &mut Ui, robot: &ChainModel, motion: &Motion) {
                         .iter()
                         .zip(&motion.wheel_speeds)
                         .zip(&motion.saturation.over_limit);
+                    let over_limit = Palette::current(ui.ctx()).over_limit;
                     for ((wheel, speed), over) in rows {
                         let cell = |text: String| {
                             let text = RichText::new(text).monospace();
-                            if *over {
-                                text.color(palette::OVER_LIMIT)
-                            } else {
-                                text
-                            }
+                            if *over { text.color(over_limit) } else { text }
                         };
                         ui.label(cell(wheel_label(wheel, false)));
                         ui.label(cell(format::signed(*speed, 3)));

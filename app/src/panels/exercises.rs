@@ -1,7 +1,7 @@
 //! The Exercises tab: level choice, the level's exercises with their stars, and the
 //! picked one's task, routine or answer, Check / Try again / Show answer and hints.
 
-use egui::{Button, Color32, DragValue, RichText, Ui};
+use egui::{Button, DragValue, RichText, Ui};
 use omnimod_sim::exercise::{Goal, Question, Reach};
 use omnimod_sim::{Exercise, limits};
 
@@ -13,9 +13,7 @@ use crate::state::exercises::progress::ExerciseRecord;
 use crate::state::exercises::{Exercises, Feedback, Level, Pick};
 use crate::state::{AppState, ExerciseStep};
 use crate::widgets::format::num;
-use crate::widgets::palette;
-
-const PASSED: Color32 = Color32::from_rgb(40, 150, 70);
+use crate::widgets::palette::Palette;
 
 /// The Exercises tab: level choice, the level's exercises with their stars, and the
 /// picked one's task, routine or answer, Check / Try again / Show answer and hints.
@@ -333,7 +331,10 @@ fn feedback(ui: &mut Ui, x: &Exercises, e: &Exercise) {
     match x.feedback() {
         None => {}
         Some(Feedback::Unreadable(why)) => {
-            ui.colored_label(palette::OVER_LIMIT, format!("Your answer: {why}"));
+            ui.colored_label(
+                Palette::current(ui.ctx()).over_limit,
+                format!("Your answer: {why}"),
+            );
         }
         Some(Feedback::Checked {
             verdict,
@@ -348,13 +349,19 @@ fn feedback(ui: &mut Ui, x: &Exercises, e: &Exercise) {
                         n => format!("Passed: {n} stars"),
                     }
                 };
-                ui.colored_label(PASSED, RichText::new(text).strong());
+                ui.colored_label(
+                    Palette::current(ui.ctx()).passed,
+                    RichText::new(text).strong(),
+                );
                 if verdict.stars < 3 && !*answer_shown {
                     ui.label("A shorter routine earns more stars.");
                 }
                 ui.label(format!("Why it works: {}", e.explanation));
             } else {
-                ui.colored_label(palette::OVER_LIMIT, RichText::new("Not yet:").strong());
+                ui.colored_label(
+                    Palette::current(ui.ctx()).over_limit,
+                    RichText::new("Not yet:").strong(),
+                );
                 for reason in &verdict.reasons {
                     ui.label(format!("- {reason}"));
                 }

@@ -9,7 +9,7 @@ use crate::command::Command;
 use crate::state::AppState;
 use crate::state::chain_model::{ChainModel, wheel_label};
 use crate::widgets::format::{self, num};
-use crate::widgets::palette;
+use crate::widgets::palette::Palette;
 
 /// A turn whose centre lies closer to R than this (mm) counts as a turn on the spot.
 const ON_THE_SPOT: f64 = 0.5;
@@ -81,7 +81,9 @@ fn matrix(ui: &mut Ui, robot: &ChainModel) {
                     for (wheel, row) in robot.wheels().iter().zip(rows) {
                         let colour = modules
                             .get(wheel.module)
-                            .map_or(ui.visuals().text_color(), |ty| palette::module(*ty));
+                            .map_or(ui.visuals().text_color(), |ty| {
+                                Palette::current(ui.ctx()).module_text(*ty)
+                            });
                         ui.label(RichText::new(wheel_label(wheel, true)).color(colour));
                         for v in row.to_array() {
                             ui.monospace(format::signed(v, 4));

@@ -5,7 +5,8 @@ use egui::Ui;
 use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
-use crate::widgets::{palette, settings};
+use crate::widgets::palette::Palette;
+use crate::widgets::settings;
 
 #[derive(Debug, Default)]
 pub struct MenuPanel;
@@ -21,7 +22,7 @@ impl View for MenuPanel {
             });
             if let Some(notice) = state.notice() {
                 let colour = if notice.error {
-                    palette::OVER_LIMIT
+                    Palette::current(ui.ctx()).over_limit
                 } else {
                     ui.visuals().text_color()
                 };

@@ -1,6 +1,7 @@
 //! Putting the settings into effect in egui (theme, scale, touch targets), and the
 //! View menu that edits them.
 
+use super::palette::{self, Palette};
 use crate::state::settings::{SCALE_RANGE, Settings, Theme};
 
 /// Puts the settings into effect; out-of-range values are brought back into range.
@@ -13,6 +14,7 @@ pub fn apply(settings: Settings, ctx: &egui::Context) {
     if (ctx.zoom_factor() - scale).abs() > 1e-3 {
         ctx.set_zoom_factor(scale);
     }
+    palette::set_theme(ctx, theme);
     ctx.all_styles_mut(|style| {
         style.visuals = visuals(theme);
         let s = &mut style.spacing;
@@ -54,7 +56,20 @@ pub fn menu(ui: &mut egui::Ui, settings: Settings) -> Option<Settings> {
     (s != settings).then_some(s)
 }
 
-fn visuals(theme: Theme) -> egui::Visuals {
+/// egui's look for `theme`, its text in the palette's readable colours.
+pub fn visuals(theme: Theme) -> egui::Visuals {
+    let mut v = base_visuals(theme);
+    let p = Palette::of(theme);
+    v.panel_fill = p.panel;
+    v.widgets.noninteractive.fg_stroke.color = p.text;
+    v.weak_text_color = Some(p.weak);
+    v.hyperlink_color = p.link;
+    v.warn_fg_color = p.warning;
+    v.error_fg_color = p.over_limit;
+    v
+}
+
+fn base_visuals(theme: Theme) -> egui::Visuals {
     match theme {
         Theme::Dark => egui::Visuals::dark(),
         Theme::Light => egui::Visuals::light(),
@@ -80,5 +95,48 @@ fn visuals(theme: Theme) -> egui::Visuals {
             v.selection.bg_fill = egui::Color32::from_rgb(0, 90, 200);
             v
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn high_contrast_text_was_dim_on_black() {
+        for theme in [Theme::Dark, Theme::Light, Theme::HighContrast] {
+            let p = Palette::of(theme);
+            let v = visuals(theme);
+            let need = palette::required_contrast(theme);
+            // egui's own text colours, as the widgets read them, and the palette's.
+            let mut texts = vec![
+                ("egui text", v.text_color()),
+                ("egui weak", v.weak_text_color()),
+                ("egui strong", v.strong_text_color()),
+                ("egui warning", v.warn_fg_color),
+                ("egui error", v.error_fg_color),
+                ("egui link", v.hyperlink_color),
+            ];
+            texts.extend(p.texts());
+            for background in [v.panel_fill, v.window_fill] {
+                for (name, colour) in &texts {
+                    let ratio = palette::contrast(*colour, background);
+                    assert!(
+                        ratio >= need,
+                        "{theme:?}: {name} {colour:?} on {background:?} is {ratio:.2}:1, under {need}:1"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn contrast_follows_wcag() {
+        let ratio = palette::contrast(egui::Color32::BLACK, egui::Color32::WHITE);
+        assert!((ratio - 21.0).abs() < 0.01, "{ratio}");
+        assert!((palette::contrast(egui::Color32::RED, egui::Color32::RED) - 1.0).abs() < 1e-6);
+        // #767676 on white is the lightest grey that passes 4.5:1.
+        let grey = palette::contrast(egui::Color32::from_gray(0x76), egui::Color32::WHITE);
+        assert!((grey - 4.54).abs() < 0.01, "{grey}");
     }
 }
