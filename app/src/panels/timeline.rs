@@ -2,14 +2,20 @@
 //! and of the wheel speeds, with a line at the moment the scene shows.
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
 use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
-use crate::state::player::{Recording, RunSample};
+use crate::state::chain_model::{ChainModel, wheel_label};
+use crate::state::player::Recording;
+use crate::widgets::format;
+use crate::widgets::run_plot::{self, Series, Spec};
 
 const PLOT_HEIGHT: f32 = 150.0;
+/// Narrower than this (points) a plot's ticks and key crowd: the two plots stack.
+const MIN_PLOT_WIDTH: f32 = 280.0;
+/// Sixteen lines are already hard to tell apart; a long chain shows its first sixteen.
+const MAX_WHEEL_LINES: usize = 16;
 
 #[derive(Debug, Default)]
 pub struct TimelinePanel;
@@ -21,6 +27,7 @@ impl View for TimelinePanel {
         show(
             ui,
             recording,
+            state.robot(),
             state.scrub().unwrap_or_else(|| recording.end()),
         );
     }
@@ -48,61 +55,78 @@ fn scrubber(ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
     });
 }
 
-/// Shows both plots side by side; `cursor` is the time the scene shows (s).
-fn show(ui: &mut Ui, recording: &Recording, cursor: f64) {
-    ui.columns(2, |cols| {
-        pose(&mut cols[0], recording, cursor);
-        wheels(&mut cols[1], recording, cursor);
-    });
+/// Shows both plots, side by side where they fit; `cursor` is the time the scene shows (s).
+fn show(ui: &mut Ui, recording: &Recording, robot: &ChainModel, cursor: f64) {
+    if ui.available_width() >= 2.0 * MIN_PLOT_WIDTH {
+        ui.columns(2, |cols| {
+            pose(&mut cols[0], recording, cursor);
+            wheels(&mut cols[1], recording, robot, cursor);
+        });
+    } else {
+        pose(ui, recording, cursor);
+        ui.separator();
+        wheels(ui, recording, robot, cursor);
+    }
 }
 
 fn pose(ui: &mut Ui, recording: &Recording, cursor: f64) {
-    let records = recording.records();
-    // A fixed height: the bottom panel sizes itself to its contents, so a plot that
-    // filled the available height would grow it every frame.
-    let height = PLOT_HEIGHT;
-    ui.label("Pose of R (x, y in mm; θ in degrees ×10 to share the axis):");
-    Plot::new("pose_plot")
-        .height(height)
-        .legend(Legend::default())
-        .x_axis_label("t (s)")
-        .allow_scroll(false)
-        .show(ui, |plot| {
-            let series = |f: &dyn Fn(&RunSample) -> f64| {
-                PlotPoints::from_iter(records.iter().map(|r| [r.t, f(r)]))
-            };
-            plot.line(Line::new("x (mm)", series(&|r| r.pose.x)));
-            plot.line(Line::new("y (mm)", series(&|r| r.pose.y)));
-            plot.line(Line::new(
-                "θ (deg ×10)",
-                series(&|r| r.pose.theta.to_degrees() * 10.0),
-            ));
-            plot.vline(VLine::new("now", cursor));
-        });
+    ui.strong("Pose of R");
+    let mm = |v: f64| format!("{} mm", format::num(v, 0));
+    let series = [
+        Series {
+            name: "x".to_owned(),
+            value: Box::new(|r| Some(r.pose.x)),
+            text: mm,
+        },
+        Series {
+            name: "y".to_owned(),
+            value: Box::new(|r| Some(r.pose.y)),
+            text: mm,
+        },
+        Series {
+            // Tenths of a degree share the millimetres' axis; the read-out says degrees.
+            name: "θ".to_owned(),
+            value: Box::new(|r| Some(r.pose.theta.to_degrees() * 10.0)),
+            text: |v| format!("{}°", format::num(v / 10.0, 1)),
+        },
+    ];
+    let spec = Spec {
+        id: "pose_plot",
+        name: "Pose plot",
+        y_label: "x, y (mm); θ (0.1°)",
+        y_floor: 10.0,
+        // A fixed height: the bottom panel sizes itself to its contents, so a plot that
+        // filled the available height would grow it every frame.
+        height: PLOT_HEIGHT,
+    };
+    run_plot::show(ui, recording, cursor, &spec, &series);
 }
 
-fn wheels(ui: &mut Ui, recording: &Recording, cursor: f64) {
-    let records = recording.records();
-    // A fixed height: the bottom panel sizes itself to its contents, so a plot that
-    // filled the available height would grow it every frame.
-    let height = PLOT_HEIGHT;
-    ui.label("Wheel speeds (rad/s):");
-    let wheels = records.last().map_or(0, |r| r.wheel_speeds.len());
-    Plot::new("wheel_plot")
-        .height(height)
-        .legend(Legend::default())
-        .x_axis_label("t (s)")
-        .allow_scroll(false)
-        .show(ui, |plot| {
-            // Sixteen lines are already hard to tell apart; a long chain shows its first sixteen.
-            for k in 0..wheels.min(16) {
-                let points = PlotPoints::from_iter(
-                    records
-                        .iter()
-                        .filter_map(|r| r.wheel_speeds.get(k).map(|s| [r.t, *s])),
-                );
-                plot.line(Line::new(format!("wheel {}", k + 1), points));
-            }
-            plot.vline(VLine::new("now", cursor));
-        });
+fn wheels(ui: &mut Ui, recording: &Recording, robot: &ChainModel, cursor: f64) {
+    ui.strong("Wheel speeds");
+    let count = recording
+        .records()
+        .last()
+        .map_or(0, |r| r.wheel_speeds.len())
+        .min(MAX_WHEEL_LINES);
+    let series: Vec<Series<'_>> = (0..count)
+        .map(|k| Series {
+            // The tables' names; a recording of a longer chain than the one now on
+            // the floor numbers the wheels it cannot name.
+            name: robot
+                .wheels()
+                .get(k)
+                .map_or_else(|| format!("wheel {}", k + 1), |w| wheel_label(w, true)),
+            value: Box::new(move |r| r.wheel_speeds.get(k).copied()),
+            text: |v| format!("{} rad/s", format::num(v, 2)),
+        })
+        .collect();
+    let spec = Spec {
+        id: "wheel_plot",
+        name: "Wheel speed plot",
+        y_label: "wheel speed (rad/s)",
+        y_floor: 1.0,
+        height: PLOT_HEIGHT,
+    };
+    run_plot::show(ui, recording, cursor, &spec, &series);
 }

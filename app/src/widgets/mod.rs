@@ -1,7 +1,8 @@
-//! Small pieces the panels share: number formats, colours, the joystick, and the
-//! settings' effect on egui.
+//! Small pieces the panels share: number formats, colours, the joystick, the plots
+//! of a run, and the settings' effect on egui.
 
 pub mod format;
 pub mod joystick;
 pub mod palette;
+pub mod run_plot;
 pub mod settings;

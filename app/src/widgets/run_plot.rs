@@ -1,0 +1,241 @@
+//! A plot of a recorded run against time that keeps its data in view: a colour key
+//! above the data (it wraps, so a long chain's key grows upwards, never over the
+//! lines), labelled ticks with units on both axes, and a read-out line of every
+//! series' value, with units, where the pointer is.
+
+use egui::Ui;
+use egui_plot::{GridInput, GridMark, HoverPosition, Line, Plot, PlotPoints, VLine};
+
+use super::format;
+use super::palette::Palette;
+use crate::state::player::{Recording, RunSample};
+
+/// Tick labels closer than this (points) would fade out or be dropped by egui_plot.
+const Y_TICK_SPACING: f32 = 30.0;
+const X_TICK_SPACING: f32 = 80.0;
+/// egui_plot's default smallest grid spacing (points), which `GridInput::base_step_size` is in.
+const BASE_SPACING: f64 = 8.0;
+
+/// One line: its name in the key, how to read it from a sample, and how a plotted
+/// value reads with its unit ("3.2 rad/s").
+pub struct Series<'a> {
+    pub name: String,
+    pub value: Box<dyn Fn(&RunSample) -> Option<f64> + 'a>,
+    pub text: fn(f64) -> String,
+}
+
+impl std::fmt::Debug for Series<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Series")
+            .field("name", &self.name)
+            .finish_non_exhaustive()
+    }
+}
+
+/// What a plot shows besides its lines.
+#[derive(Debug)]
+pub struct Spec<'a> {
+    pub id: &'a str,
+    /// The accessible name ("Wheel speed plot").
+    pub name: &'a str,
+    pub y_label: &'a str,
+    /// The y axis spans at least ±this, so a run at rest still has ticks.
+    pub y_floor: f64,
+    pub height: f32,
+}
+
+/// Shows `series` of `recording` with a line at `cursor` (s).
+pub fn show(
+    ui: &mut Ui,
+    recording: &Recording,
+    cursor: f64,
+    spec: &Spec<'_>,
+    series: &[Series<'_>],
+) {
+    let palette = Palette::current(ui.ctx());
+    key(ui, palette, series);
+    let records = recording.records();
+    let names: Vec<(String, fn(f64) -> String)> =
+        series.iter().map(|s| (s.name.clone(), s.text)).collect();
+    let response = Plot::new(spec.id)
+        .height(spec.height)
+        .x_axis_label("t (s)")
+        .y_axis_label(spec.y_label)
+        .x_axis_formatter(|mark, _| tick(mark))
+        .y_axis_formatter(|mark, _| tick(mark))
+        .x_grid_spacer(|input| marks(input, X_TICK_SPACING))
+        .y_grid_spacer(|input| marks(input, Y_TICK_SPACING))
+        .include_y(-spec.y_floor)
+        .include_y(spec.y_floor)
+        .allow_scroll(false)
+        .label_formatter(move |pos| hover_label(pos, &names))
+        .show(ui, |plot| {
+            for (k, s) in series.iter().enumerate() {
+                let points = PlotPoints::from_iter(
+                    records
+                        .iter()
+                        .filter_map(|r| (s.value)(r).map(|v| [r.t, v])),
+                );
+                plot.line(Line::new(s.name.clone(), points).color(palette.series(k)));
+            }
+            plot.vline(VLine::new("now", cursor).color(palette.weak));
+        });
+    let hovered = response
+        .response
+        .hover_pos()
+        .map(|pos| response.transform.value_from_position(pos).x);
+    response
+        .response
+        .widget_info(|| egui::WidgetInfo::labeled(egui::accesskit::Role::Figure, true, spec.name));
+    readout(ui, recording, hovered, series);
+}
+
+/// The colour key: a swatch and the name of each series, wrapping onto more rows.
+fn key(ui: &mut Ui, palette: &Palette, series: &[Series<'_>]) {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 4.0;
+        for (k, s) in series.iter().enumerate() {
+            let size = egui::vec2(14.0, 3.0);
+            let (rect, _) = ui.allocate_exact_size(
+                egui::vec2(size.x, ui.text_style_height(&egui::TextStyle::Body)),
+                egui::Sense::hover(),
+            );
+            ui.painter().rect_filled(
+                egui::Rect::from_center_size(rect.center(), size),
+                1.0,
+                palette.series(k),
+            );
+            ui.label(&s.name);
+            ui.add_space(6.0);
+        }
+    });
+}
+
+/// "t = 1.25 s, M1 L = 3.2 rad/s, M1 R = …" at the hovered time, or a hint. Always
+/// one line at least, so hovering does not shift what lies below.
+fn readout(ui: &mut Ui, recording: &Recording, t: Option<f64>, series: &[Series<'_>]) {
+    let sample = t.and_then(|t| recording.at(t).map(|r| (t, r)));
+    let Some((t, sample)) = sample else {
+        ui.weak("Point at the plot to read its values.");
+        return;
+    };
+    let values: Vec<String> = series
+        .iter()
+        .filter_map(|s| (s.value)(sample).map(|v| format!("{} = {}", s.name, (s.text)(v))))
+        .collect();
+    ui.label(format!(
+        "t = {} s, {}",
+        format::num(t.max(0.0), 2),
+        values.join(", ")
+    ));
+}
+
+fn hover_label(pos: &HoverPosition<'_>, names: &[(String, fn(f64) -> String)]) -> Option<String> {
+    match pos {
+        HoverPosition::NearDataPoint {
+            plot_name,
+            position,
+            ..
+        } => {
+            let (_, text) = names.iter().find(|(n, _)| n == plot_name)?;
+            Some(format!(
+                "{plot_name} = {}\nt = {} s",
+                text(position.y),
+                format::num(position.x, 2)
+            ))
+        }
+        HoverPosition::Elsewhere { position } => {
+            Some(format!("t = {} s", format::num(position.x, 2)))
+        }
+    }
+}
+
+/// Grid marks a round step apart (1, 2 or 5 × 10ⁿ), the smallest step whose labels
+/// stand `spacing` points apart: egui_plot's own steps go up tenfold, which on a short
+/// plot of ±3 rad/s left only "0" labelled.
+fn marks(input: GridInput, spacing: f32) -> Vec<GridMark> {
+    let (min, max) = input.bounds;
+    let per_point = input.base_step_size / BASE_SPACING;
+    if !(per_point.is_finite() && per_point > 0.0 && max > min) {
+        return Vec::new();
+    }
+    let step = round_step(per_point * f64::from(spacing));
+    let first = (min / step).ceil() as i64;
+    let last = (max / step).floor() as i64;
+    // A bound of egui's own making never asks for this many; a bad one gets none.
+    if last - first > 1000 {
+        return Vec::new();
+    }
+    (first..=last)
+        .map(|i| GridMark {
+            value: i as f64 * step,
+            step_size: step,
+        })
+        .collect()
+}
+
+/// The smallest of 1, 2, 5 × 10ⁿ at least `at_least`.
+fn round_step(at_least: f64) -> f64 {
+    let decade = 10f64.powf(at_least.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|s| *s >= at_least * (1.0 - 1e-9))
+        .unwrap_or(10.0 * decade)
+}
+
+/// A tick's number with as many decimals as its step needs, never "-0".
+fn tick(mark: GridMark) -> String {
+    let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 6.0) as usize;
+    format::num(mark.value, decimals)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_are_round_and_big_enough() {
+        assert_eq!(round_step(1.9), 2.0);
+        assert_eq!(round_step(2.0), 2.0);
+        assert_eq!(round_step(0.031), 0.05);
+        assert_eq!(round_step(6.0), 10.0);
+        assert_eq!(round_step(450.0), 500.0);
+    }
+
+    #[test]
+    fn a_short_wheel_plot_gets_three_labelled_ticks() {
+        // ±3.3 rad/s over 110 points: egui_plot's own steps labelled only 0.
+        let per_point = 6.6 / 110.0;
+        let marks = marks(
+            GridInput {
+                bounds: (-3.3, 3.3),
+                base_step_size: per_point * BASE_SPACING,
+            },
+            Y_TICK_SPACING,
+        );
+        let labels: Vec<String> = marks.iter().map(|m| tick(*m)).collect();
+        assert_eq!(labels, ["-2", "0", "2"]);
+    }
+
+    #[test]
+    fn bad_bounds_give_no_marks() {
+        for (bounds, base) in [
+            ((0.0, 1.0), 0.0),
+            ((1.0, 0.0), 0.1),
+            ((0.0, f64::NAN), 0.1),
+            ((-1e300, 1e300), 1e-300),
+        ] {
+            assert!(
+                marks(
+                    GridInput {
+                        bounds,
+                        base_step_size: base
+                    },
+                    30.0
+                )
+                .is_empty()
+            );
+        }
+    }
+}
