@@ -9,6 +9,7 @@ use crate::command::Command;
 use crate::state::drive::{OMEGA_RANGE, TWIST_SPEED_RANGE, WHEEL_RANGE};
 use crate::state::player::{PLAYBACK_SPEEDS, Player};
 use crate::state::{AppState, Playback};
+use crate::widgets::format;
 
 /// The Routine tab: the paper's presets, the comparison, the playback controls and the table.
 #[derive(Debug, Default)]
@@ -99,16 +100,20 @@ pub fn controls(ui: &mut Ui, player: &Player, commands: &mut Vec<Command>) {
             commands.push(Command::SetPlaybackSpeed(speed));
         }
     });
-    ui.label(format!(
-        "t = {:.2} s of {:.2} s{}",
-        player.time,
-        player.duration(),
-        match player.command_at(player.time) {
-            Some((i, _)) => format!(", segment {}", i + 1),
-            None if player.finished() && !player.routine.is_empty() => ", finished".to_owned(),
-            None => String::new(),
-        }
-    ));
+    if player.routine.is_empty() {
+        ui.label("t = 0.00 s: the routine is empty; add a segment below (+ Twist segment) or pick a preset.");
+    } else {
+        ui.label(format!(
+            "t = {} s of {} s{}",
+            format::num(player.time, 2),
+            format::num(player.duration(), 2),
+            match player.command_at(player.time) {
+                Some((i, _)) => format!(", segment {}", i + 1),
+                None if player.finished() => ", finished".to_owned(),
+                None => String::new(),
+            }
+        ));
+    }
 }
 
 /// The table of segments, edited in a copy pushed back when it changes.

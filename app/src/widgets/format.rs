@@ -52,4 +52,14 @@ mod tests {
         assert_eq!(signed(-1e-17, 2), "+0.00");
         assert_eq!(tuple(&[0.0, -0.0, 1.0], 1), "(0.0, 0.0, 1.0)");
     }
+
+    #[test]
+    fn an_empty_routine_lasted_minus_zero_seconds() {
+        // The length of no segments: a sum of nothing is -0.0.
+        let none: f64 = std::iter::empty::<f64>().sum();
+        assert_eq!(format!("{none:.2}"), "-0.00");
+        assert_eq!(num(none, 2), "0.00");
+        assert_eq!(num(-0.004, 2), "0.00");
+        assert_eq!(num(-0.005, 2), "-0.01");
+    }
 }
