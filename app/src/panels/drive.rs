@@ -79,9 +79,11 @@ fn twist_controls(ui: &mut Ui, input: &mut DriveInput) {
             ("ω (rad/s)", &mut twist.omega, OMEGA_RANGE, 0.01),
         ];
         for (name, value, range, speed) in rows {
-            ui.label(name);
-            ui.add(Slider::new(value, range.clone()).show_value(false));
-            ui.add(DragValue::new(value).range(range).speed(speed));
+            let label = ui.label(name);
+            ui.add(Slider::new(value, range.clone()).show_value(false))
+                .labelled_by(label.id);
+            ui.add(DragValue::new(value).range(range).speed(speed))
+                .labelled_by(label.id);
             ui.end_row();
         }
     });
@@ -110,9 +112,11 @@ fn wheel_controls(ui: &mut Ui, robot: &ChainModel, input: &mut DriveInput) {
                 .num_columns(3)
                 .show(ui, |ui| {
                     for (wheel, speed) in robot.wheels().iter().zip(&mut input.wheels) {
-                        ui.label(wheel_label(wheel, false));
-                        ui.add(Slider::new(speed, WHEEL_RANGE).show_value(false));
-                        ui.add(DragValue::new(speed).range(WHEEL_RANGE).speed(0.05));
+                        let label = ui.label(wheel_label(wheel, false));
+                        ui.add(Slider::new(speed, WHEEL_RANGE).show_value(false))
+                            .labelled_by(label.id);
+                        ui.add(DragValue::new(speed).range(WHEEL_RANGE).speed(0.05))
+                            .labelled_by(label.id);
                         ui.end_row();
                     }
                 });

@@ -13,7 +13,7 @@ use crate::widgets::run_plot::{self, Series, Spec};
 
 const PLOT_HEIGHT: f32 = 150.0;
 /// Narrower than this (points) a plot's ticks and key crowd: the two plots stack.
-const MIN_PLOT_WIDTH: f32 = 280.0;
+const MIN_PLOT_WIDTH: f32 = 240.0;
 /// Sixteen lines are already hard to tell apart; a long chain shows its first sixteen.
 const MAX_WHEEL_LINES: usize = 16;
 
@@ -36,14 +36,16 @@ impl View for TimelinePanel {
 fn scrubber(ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
     let end = state.recording().end();
     ui.horizontal(|ui| {
-        ui.label("Recorded run:");
+        let label = ui.label("Recorded run:");
         let mut t = state.scrub().unwrap_or(end);
-        let slider = ui.add_enabled(
-            end > 0.0,
-            egui::Slider::new(&mut t, 0.0..=end.max(1e-3))
-                .suffix(" s")
-                .fixed_decimals(2),
-        );
+        let slider = ui
+            .add_enabled(
+                end > 0.0,
+                egui::Slider::new(&mut t, 0.0..=end.max(1e-3))
+                    .suffix(" s")
+                    .fixed_decimals(2),
+            )
+            .labelled_by(label.id);
         // Only the student's hand scrubs: the slider also reports a change when the run grows.
         let touched = slider.dragged() || slider.clicked() || slider.has_focus();
         if slider.changed() && touched {
@@ -70,7 +72,7 @@ fn show(ui: &mut Ui, recording: &Recording, robot: &ChainModel, cursor: f64) {
 }
 
 fn pose(ui: &mut Ui, recording: &Recording, cursor: f64) {
-    ui.strong("Pose of R");
+    ui.strong("Pose of R (x, y in mm; θ in tenths of a degree)");
     let mm = |v: f64| format!("{} mm", format::num(v, 0));
     let series = [
         Series {
@@ -93,7 +95,7 @@ fn pose(ui: &mut Ui, recording: &Recording, cursor: f64) {
     let spec = Spec {
         id: "pose_plot",
         name: "Pose plot",
-        y_label: "x, y (mm); θ (0.1°)",
+        y_label: "mm, 0.1°",
         y_floor: 10.0,
         // A fixed height: the bottom panel sizes itself to its contents, so a plot that
         // filled the available height would grow it every frame.

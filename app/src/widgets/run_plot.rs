@@ -160,12 +160,12 @@ fn marks(input: GridInput, spacing: f32) -> Vec<GridMark> {
         return Vec::new();
     }
     let step = round_step(per_point * f64::from(spacing));
-    let first = (min / step).ceil() as i64;
-    let last = (max / step).floor() as i64;
+    let (first, last) = ((min / step).ceil(), (max / step).floor());
     // A bound of egui's own making never asks for this many; a bad one gets none.
-    if last - first > 1000 {
+    if (last - first).is_nan() || last - first > 1000.0 {
         return Vec::new();
     }
+    let (first, last) = (first as i64, last as i64);
     (first..=last)
         .map(|i| GridMark {
             value: i as f64 * step,
