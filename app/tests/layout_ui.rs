@@ -40,7 +40,7 @@ impl Default for Setup {
     }
 }
 
-/// A window of `size` physical pixels at the app's UI scale: egui_kittest holds the
+/// A window of `size` physical pixels at the app's UI scale: `egui_kittest` holds the
 /// window's size in points, so it gets `size / scale` points, which the zoom factor the
 /// app sets paints at `size` pixels, as the browser does.
 fn harness(setup: Setup) -> Harness<'static, OmnimodApp> {
@@ -70,7 +70,7 @@ fn screen(h: &Harness<'_, OmnimodApp>) -> egui::Rect {
     h.ctx.content_rect()
 }
 
-/// Keeps a frame under target/layout_ui/ to look at.
+/// Keeps a frame under `target/layout_ui/` to look at.
 fn keep_png(h: &mut Harness<'_, OmnimodApp>, name: &str) {
     let image = h.render().expect("a frame");
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/layout_ui");
@@ -82,15 +82,16 @@ fn keep_png(h: &mut Harness<'_, OmnimodApp>, name: &str) {
 
 #[test]
 fn ui_scale_squeezed_the_scene_and_stacked_reset_pose_letter_by_letter() {
+    // The window in pixels, the UI scale, and the name of a PNG to keep of it.
     let cases = [
-        ([1366.0, 768.0], 1.0),
-        ([1366.0, 768.0], 1.45),
-        ([1366.0, 768.0], 1.85),
-        ([1024.0, 600.0], 1.0),
-        ([1024.0, 600.0], 1.45),
-        ([1920.0, 1080.0], 2.5),
+        ([1366.0, 768.0], 1.0, None),
+        ([1366.0, 768.0], 1.45, Some("layout_1366x768_at_1.45")),
+        ([1366.0, 768.0], 1.85, Some("layout_1366x768_at_1.85")),
+        ([1024.0, 600.0], 1.0, Some("layout_1024x600_at_1.0")),
+        ([1024.0, 600.0], 1.45, None),
+        ([1920.0, 1080.0], 2.5, None),
     ];
-    for (size, scale) in cases {
+    for (size, scale, png) in cases {
         let mut h = harness(Setup {
             size,
             scale,
@@ -123,8 +124,8 @@ fn ui_scale_squeezed_the_scene_and_stacked_reset_pose_letter_by_letter() {
             screen.contains_rect(plot) && plot.height() > 60.0,
             "{what}: the wheel plot {plot:?} is cut off from {screen:?}"
         );
-        if size[0] == 1366.0 && scale > 1.0 {
-            keep_png(&mut h, &format!("layout_1366x768_at_{scale}"));
+        if let Some(name) = png {
+            keep_png(&mut h, name);
         }
     }
 }
@@ -285,6 +286,7 @@ fn hovering_a_plot_showed_crosshairs_but_no_values() {
         readout.starts_with("t = ") && readout.contains(" s") && readout.contains("rad/s"),
         "{readout}"
     );
+    keep_png(&mut h, "plots_hover_readout");
     let pose = h.get_by_label("Pose plot").rect();
     h.hover_at(pose.center());
     h.run_steps(2);

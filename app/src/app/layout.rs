@@ -24,7 +24,8 @@ const SIDE_MIN: f32 = 240.0;
 const SIDE_DEFAULT: f32 = 360.0;
 /// Below this height the plots are too short to read: they go into the side panel.
 const PLOTS_MIN: f32 = 140.0;
-const PLOTS_DEFAULT: f32 = 260.0;
+/// Room for the scrubber, a plot's key, the plot and its read-out at 1x.
+const PLOTS_DEFAULT: f32 = 300.0;
 /// The central panel's frame (8 points each side) and the panels' resize handles.
 const CENTRAL_MARGIN: f32 = 20.0;
 /// Taller than any panel's contents (points).

@@ -10,18 +10,23 @@ use super::format;
 use super::palette::Palette;
 use crate::state::player::{Recording, RunSample};
 
-/// Tick labels closer than this (points) would fade out or be dropped by egui_plot.
+/// Tick labels closer than this (points) would fade out or be dropped by `egui_plot`.
 const Y_TICK_SPACING: f32 = 30.0;
 const X_TICK_SPACING: f32 = 80.0;
-/// egui_plot's default smallest grid spacing (points), which `GridInput::base_step_size` is in.
+/// `egui_plot`'s default smallest grid spacing (points), which `GridInput::base_step_size` is in.
 const BASE_SPACING: f64 = 8.0;
+
+/// Reads a series' value from a sample.
+pub type Reader<'a> = Box<dyn Fn(&RunSample) -> Option<f64> + 'a>;
+/// Writes a plotted value with its unit ("3.2 rad/s").
+pub type Unit = fn(f64) -> String;
 
 /// One line: its name in the key, how to read it from a sample, and how a plotted
 /// value reads with its unit ("3.2 rad/s").
 pub struct Series<'a> {
     pub name: String,
-    pub value: Box<dyn Fn(&RunSample) -> Option<f64> + 'a>,
-    pub text: fn(f64) -> String,
+    pub value: Reader<'a>,
+    pub text: Unit,
 }
 
 impl std::fmt::Debug for Series<'_> {
@@ -55,16 +60,15 @@ pub fn show(
     let palette = Palette::current(ui.ctx());
     key(ui, palette, series);
     let records = recording.records();
-    let names: Vec<(String, fn(f64) -> String)> =
-        series.iter().map(|s| (s.name.clone(), s.text)).collect();
+    let names: Vec<(String, Unit)> = series.iter().map(|s| (s.name.clone(), s.text)).collect();
     let response = Plot::new(spec.id)
         .height(spec.height)
         .x_axis_label("t (s)")
         .y_axis_label(spec.y_label)
         .x_axis_formatter(|mark, _| tick(mark))
         .y_axis_formatter(|mark, _| tick(mark))
-        .x_grid_spacer(|input| marks(input, X_TICK_SPACING))
-        .y_grid_spacer(|input| marks(input, Y_TICK_SPACING))
+        .x_grid_spacer(|input| marks(&input, X_TICK_SPACING))
+        .y_grid_spacer(|input| marks(&input, Y_TICK_SPACING))
         .include_y(-spec.y_floor)
         .include_y(spec.y_floor)
         .allow_scroll(false)
@@ -93,20 +97,16 @@ pub fn show(
 /// The colour key: a swatch and the name of each series, wrapping onto more rows.
 fn key(ui: &mut Ui, palette: &Palette, series: &[Series<'_>]) {
     ui.horizontal_wrapped(|ui| {
-        ui.spacing_mut().item_spacing.x = 4.0;
         for (k, s) in series.iter().enumerate() {
-            let size = egui::vec2(14.0, 3.0);
-            let (rect, _) = ui.allocate_exact_size(
-                egui::vec2(size.x, ui.text_style_height(&egui::TextStyle::Body)),
-                egui::Sense::hover(),
-            );
-            ui.painter().rect_filled(
-                egui::Rect::from_center_size(rect.center(), size),
-                1.0,
-                palette.series(k),
-            );
-            ui.label(&s.name);
-            ui.add_space(6.0);
+            // A swatch and its name wrap together.
+            ui.horizontal(|ui| {
+                ui.spacing_mut().item_spacing.x = 4.0;
+                let row = ui.text_style_height(&egui::TextStyle::Body);
+                let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, row), egui::Sense::hover());
+                let swatch = egui::Rect::from_center_size(rect.center(), egui::vec2(14.0, 3.0));
+                ui.painter().rect_filled(swatch, 1.0, palette.series(k));
+                ui.label(&s.name);
+            });
         }
     });
 }
@@ -130,7 +130,7 @@ fn readout(ui: &mut Ui, recording: &Recording, t: Option<f64>, series: &[Series<
     ));
 }
 
-fn hover_label(pos: &HoverPosition<'_>, names: &[(String, fn(f64) -> String)]) -> Option<String> {
+fn hover_label(pos: &HoverPosition<'_>, names: &[(String, Unit)]) -> Option<String> {
     match pos {
         HoverPosition::NearDataPoint {
             plot_name,
@@ -151,9 +151,9 @@ fn hover_label(pos: &HoverPosition<'_>, names: &[(String, fn(f64) -> String)]) -
 }
 
 /// Grid marks a round step apart (1, 2 or 5 × 10ⁿ), the smallest step whose labels
-/// stand `spacing` points apart: egui_plot's own steps go up tenfold, which on a short
+/// stand `spacing` points apart: `egui_plot`'s own steps go up tenfold, which on a short
 /// plot of ±3 rad/s left only "0" labelled.
-fn marks(input: GridInput, spacing: f32) -> Vec<GridMark> {
+fn marks(input: &GridInput, spacing: f32) -> Vec<GridMark> {
     let (min, max) = input.bounds;
     let per_point = input.base_step_size / BASE_SPACING;
     if !(per_point.is_finite() && per_point > 0.0 && max > min) {
@@ -196,11 +196,16 @@ mod tests {
 
     #[test]
     fn steps_are_round_and_big_enough() {
-        assert_eq!(round_step(1.9), 2.0);
-        assert_eq!(round_step(2.0), 2.0);
-        assert_eq!(round_step(0.031), 0.05);
-        assert_eq!(round_step(6.0), 10.0);
-        assert_eq!(round_step(450.0), 500.0);
+        for (at_least, step) in [
+            (1.9, 2.0),
+            (2.0, 2.0),
+            (0.031, 0.05),
+            (6.0, 10.0),
+            (450.0, 500.0),
+        ] {
+            let got = round_step(at_least);
+            assert!((got - step).abs() < 1e-12, "{at_least}: {got}");
+        }
     }
 
     #[test]
@@ -208,7 +213,7 @@ mod tests {
         // ±3.3 rad/s over 110 points: egui_plot's own steps labelled only 0.
         let per_point = 6.6 / 110.0;
         let marks = marks(
-            GridInput {
+            &GridInput {
                 bounds: (-3.3, 3.3),
                 base_step_size: per_point * BASE_SPACING,
             },
@@ -228,7 +233,7 @@ mod tests {
         ] {
             assert!(
                 marks(
-                    GridInput {
+                    &GridInput {
                         bounds,
                         base_step_size: base
                     },
