@@ -127,8 +127,11 @@ impl OmnimodApp {
                 .default_size(PLOTS_DEFAULT.min(max))
                 .size_range(PLOTS_MIN..=max)
                 .show(ui, |ui| {
+                    // Not shrunk to its contents: the panel keeps its size while a read-out
+                    // grows and shrinks under the pointer.
                     egui::ScrollArea::vertical()
                         .id_salt("plots_scroll")
+                        .auto_shrink([false, false])
                         .show(ui, |ui| panels.timeline.ui(ui, state, commands));
                 });
         }
