@@ -378,3 +378,26 @@ fn high_contrast_keeps_the_layout() {
     assert!(scene.width() >= MIN_SCENE.x && scene.height() >= MIN_SCENE.y);
     keep_png(&mut h, "layout_high_contrast_at_1.85");
 }
+
+#[test]
+fn the_comparisons_legends_covered_its_paths() {
+    let mut h = harness(Setup {
+        modules: vec![ModuleType::I, ModuleType::II],
+        tab: Tab::Routine,
+        ..Setup::default()
+    });
+    h.get_by_label("paper-2").click();
+    h.run_steps(2);
+    h.get_by_label("Compare kinematic and contact models")
+        .click();
+    h.run_steps(4);
+    for plot in ["Path of R plot", "theta plot", "x plot", "y plot"] {
+        let plot = h.get_by_label(plot).rect();
+        for run in ["kinematic", "contact"] {
+            let keyed = h.query_all_by_label(run).any(|n| keys(n.rect(), plot));
+            assert!(keyed, "{run} in a key above {plot:?}");
+            let over = h.query_all_by_label(run).any(|n| plot.intersects(n.rect()));
+            assert!(!over, "{run}'s name lies on the data of {plot:?}");
+        }
+    }
+}

@@ -2,7 +2,7 @@
 //! RMSE of the two models next to the paper's, and both runs plotted over each other.
 
 use egui::{Color32, Ui};
-use egui_plot::{Legend, Line, Plot, PlotPoints};
+use egui_plot::{HoverPosition, Line, Plot, PlotPoints};
 use omnimod_sim::Rmse;
 
 use super::view::View;
@@ -10,6 +10,7 @@ use crate::command::Command;
 use crate::state::AppState;
 use crate::state::comparison::{ComparisonView, Point, paper_rmse};
 use crate::widgets::format::num;
+use crate::widgets::run_plot;
 
 const PLOT_HEIGHT: f32 = 150.0;
 const KINEMATIC: Color32 = Color32::from_rgb(60, 150, 90);
@@ -60,13 +61,13 @@ fn show(ui: &mut Ui, view: &ComparisonView) {
     ui.add_space(6.0);
     ui.columns(2, |cols| {
         xy(&mut cols[0], view);
-        against_time(&mut cols[1], view, "compare_theta", "theta (deg)", |p| {
+        against_time(&mut cols[1], view, "compare_theta", ("theta", "deg"), |p| {
             p.theta.to_degrees()
         });
     });
     ui.columns(2, |cols| {
-        against_time(&mut cols[0], view, "compare_x", "x (mm)", |p| p.x);
-        against_time(&mut cols[1], view, "compare_y", "y (mm)", |p| p.y);
+        against_time(&mut cols[0], view, "compare_x", ("x", "mm"), |p| p.x);
+        against_time(&mut cols[1], view, "compare_y", ("y", "mm"), |p| p.y);
     });
 }
 
@@ -96,35 +97,76 @@ fn table(ui: &mut Ui, view: &ComparisonView) {
 
 fn xy(ui: &mut Ui, view: &ComparisonView) {
     ui.label("Path of R (mm):");
-    Plot::new("compare_xy")
+    key(ui, view);
+    run_plot::with_ticks(Plot::new("compare_xy"))
         .height(PLOT_HEIGHT)
         .data_aspect(1.0)
-        .legend(Legend::default())
         .x_axis_label("x (mm)")
         .y_axis_label("y (mm)")
+        .label_formatter(|pos| Some(hover(pos, ("x", "mm"), ("y", "mm"))))
         .allow_scroll(false)
         .show(ui, |plot| {
             for (name, colour, points) in runs(view) {
                 let xy = PlotPoints::from_iter(points.iter().map(|p| [p.x, p.y]));
                 plot.line(Line::new(name, xy).color(colour));
             }
-        });
+        })
+        .response
+        .widget_info(|| run_plot::named("Path of R plot"));
 }
 
-fn against_time(ui: &mut Ui, view: &ComparisonView, id: &str, label: &str, f: fn(&Point) -> f64) {
+/// `y` (a name and its unit) of both runs against time.
+fn against_time(
+    ui: &mut Ui,
+    view: &ComparisonView,
+    id: &str,
+    y: (&'static str, &'static str),
+    f: fn(&Point) -> f64,
+) {
+    let label = format!("{} ({})", y.0, y.1);
     ui.label(format!("{label} against time:"));
-    Plot::new(id)
+    key(ui, view);
+    run_plot::with_ticks(Plot::new(id))
         .height(PLOT_HEIGHT)
-        .legend(Legend::default())
         .x_axis_label("t (s)")
         .y_axis_label(label)
+        .label_formatter(move |pos| Some(hover(pos, ("t", "s"), y)))
         .allow_scroll(false)
         .show(ui, |plot| {
             for (name, colour, points) in runs(view) {
                 let series = PlotPoints::from_iter(points.iter().map(|p| [p.t, f(p)]));
                 plot.line(Line::new(name, series).color(colour));
             }
-        });
+        })
+        .response
+        .widget_info(|| run_plot::named(&format!("{} plot", y.0)));
+}
+
+/// The runs' colours above a plot, off its data.
+fn key(ui: &mut Ui, view: &ComparisonView) {
+    let entries = runs(view).map(|(name, colour, _)| (name, colour));
+    run_plot::key_row(ui, &entries);
+}
+
+/// "contact: t = 1.25 s, x = 120.0 mm" at the pointer.
+fn hover(pos: &HoverPosition<'_>, x: (&str, &str), y: (&str, &str)) -> String {
+    let (run, p) = match pos {
+        HoverPosition::NearDataPoint {
+            plot_name,
+            position,
+            ..
+        } => (format!("{plot_name}: "), position),
+        HoverPosition::Elsewhere { position } => (String::new(), position),
+    };
+    format!(
+        "{run}{} = {} {}, {} = {} {}",
+        x.0,
+        num(p.x, 2),
+        x.1,
+        y.0,
+        num(p.y, 1),
+        y.1
+    )
 }
 
 fn runs(view: &ComparisonView) -> [(&'static str, Color32, &[Point]); 2] {

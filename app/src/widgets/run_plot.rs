@@ -3,7 +3,7 @@
 //! lines), labelled ticks with units on both axes, and a read-out line of every
 //! series' value, with units, where the pointer is.
 
-use egui::Ui;
+use egui::{Color32, Ui};
 use egui_plot::{GridInput, GridMark, HoverPosition, Line, Plot, PlotPoints, VLine};
 
 use super::format;
@@ -61,14 +61,10 @@ pub fn show(
     key(ui, palette, series);
     let records = recording.records();
     let names: Vec<(String, Unit)> = series.iter().map(|s| (s.name.clone(), s.text)).collect();
-    let response = Plot::new(spec.id)
+    let response = with_ticks(Plot::new(spec.id))
         .height(spec.height)
         .x_axis_label("t (s)")
         .y_axis_label(spec.y_label)
-        .x_axis_formatter(|mark, _| tick(mark))
-        .y_axis_formatter(|mark, _| tick(mark))
-        .x_grid_spacer(|input| marks(&input, X_TICK_SPACING))
-        .y_grid_spacer(|input| marks(&input, Y_TICK_SPACING))
         .include_y(-spec.y_floor)
         .include_y(spec.y_floor)
         .allow_scroll(false)
@@ -88,24 +84,45 @@ pub fn show(
         .response
         .hover_pos()
         .map(|pos| response.transform.value_from_position(pos).x);
-    response
-        .response
-        .widget_info(|| egui::WidgetInfo::labeled(egui::accesskit::Role::Figure, true, spec.name));
+    response.response.widget_info(|| named(spec.name));
     readout(ui, recording, hovered, series);
 }
 
-/// The colour key: a swatch and the name of each series, wrapping onto more rows.
+/// What a screen reader (and a test) calls a plot.
+pub fn named(name: &str) -> egui::WidgetInfo {
+    egui::WidgetInfo::labeled(egui::accesskit::Role::Figure, true, name)
+}
+
+/// Round, labelled ticks on both axes of `plot`, never "-0" (see [`marks`]).
+pub fn with_ticks(plot: Plot<'_>) -> Plot<'_> {
+    plot.x_axis_formatter(|mark, _| tick(mark))
+        .y_axis_formatter(|mark, _| tick(mark))
+        .x_grid_spacer(|input| marks(&input, X_TICK_SPACING))
+        .y_grid_spacer(|input| marks(&input, Y_TICK_SPACING))
+}
+
 fn key(ui: &mut Ui, palette: &Palette, series: &[Series<'_>]) {
+    let entries: Vec<(&str, Color32)> = series
+        .iter()
+        .enumerate()
+        .map(|(k, s)| (s.name.as_str(), palette.series(k)))
+        .collect();
+    key_row(ui, &entries);
+}
+
+/// A colour key above a plot, off its data: a swatch and a name per line, wrapping
+/// onto more rows as a long chain needs.
+pub fn key_row(ui: &mut Ui, entries: &[(&str, Color32)]) {
     ui.horizontal_wrapped(|ui| {
-        for (k, s) in series.iter().enumerate() {
+        for (name, colour) in entries {
             // A swatch and its name wrap together.
             ui.horizontal(|ui| {
                 ui.spacing_mut().item_spacing.x = 4.0;
                 let row = ui.text_style_height(&egui::TextStyle::Body);
                 let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, row), egui::Sense::hover());
                 let swatch = egui::Rect::from_center_size(rect.center(), egui::vec2(14.0, 3.0));
-                ui.painter().rect_filled(swatch, 1.0, palette.series(k));
-                ui.label(&s.name);
+                ui.painter().rect_filled(swatch, 1.0, *colour);
+                ui.label(*name);
             });
         }
     });
