@@ -279,9 +279,10 @@ fn hovering_a_plot_showed_crosshairs_but_no_values() {
     h.hover_at(plot.center());
     h.run_steps(2);
     let readout = h
-        .query_by_label_contains("M1 L = ")
+        .query_all_by_label_contains("M1 L = ")
         .map(|n| text_of(&n))
-        .expect("a read-out of the wheel speeds");
+        .find(|text| text.contains("M3 R = "))
+        .expect("a read-out of every wheel's speed");
     assert!(
         readout.starts_with("t = ") && readout.contains(" s") && readout.contains("rad/s"),
         "{readout}"
@@ -293,8 +294,8 @@ fn hovering_a_plot_showed_crosshairs_but_no_values() {
     let readout = h
         .query_all_by_label_contains("x = ")
         .map(|n| text_of(&n))
-        .find(|text| text.starts_with("t = "))
-        .expect("a read-out of the pose");
+        .find(|text| text.starts_with("t = ") && text.contains("θ = "))
+        .expect("a read-out of the whole pose");
     let text = readout;
     assert!(text.contains(" mm") && text.contains('°'), "{text}");
 }

@@ -156,9 +156,9 @@ fn hover_label(pos: &HoverPosition<'_>, names: &[(String, Unit)]) -> Option<Stri
         } => {
             let (_, text) = names.iter().find(|(n, _)| n == plot_name)?;
             Some(format!(
-                "{plot_name} = {}\nt = {} s",
-                text(position.y),
-                format::num(position.x, 2)
+                "t = {} s, {plot_name} = {}",
+                format::num(position.x, 2),
+                text(position.y)
             ))
         }
         HoverPosition::Elsewhere { position } => {
@@ -238,6 +238,29 @@ mod tests {
         );
         let labels: Vec<String> = marks.iter().map(|m| tick(*m)).collect();
         assert_eq!(labels, ["-2", "0", "2"]);
+    }
+
+    #[test]
+    fn the_pointers_label_names_the_line_with_units() {
+        let names: Vec<(String, Unit)> = vec![("M1 L".to_owned(), |v| {
+            format!("{} rad/s", format::num(v, 2))
+        })];
+        let near = HoverPosition::NearDataPoint {
+            plot_name: "M1 L",
+            position: egui_plot::PlotPoint::new(1.25, 3.2),
+            index: 0,
+        };
+        assert_eq!(
+            hover_label(&near, &names).as_deref(),
+            Some("t = 1.25 s, M1 L = 3.20 rad/s")
+        );
+        let elsewhere = HoverPosition::Elsewhere {
+            position: egui_plot::PlotPoint::new(-0.001, 0.0),
+        };
+        assert_eq!(
+            hover_label(&elsewhere, &names).as_deref(),
+            Some("t = 0.00 s")
+        );
     }
 
     #[test]
