@@ -5,7 +5,8 @@ use egui::Ui;
 use super::view::View;
 use crate::command::Command;
 use crate::state::{AppState, Notice};
-use crate::widgets::{palette, settings};
+use crate::widgets::palette::Palette;
+use crate::widgets::settings;
 
 #[derive(Debug, Default)]
 pub struct MenuPanel {
@@ -36,7 +37,7 @@ impl View for MenuPanel {
 impl MenuPanel {
     fn notice(&mut self, ui: &mut Ui, notice: &Notice, commands: &mut Vec<Command>) {
         let colour = if notice.error {
-            palette::OVER_LIMIT
+            Palette::current(ui.ctx()).over_limit
         } else {
             ui.visuals().text_color()
         };

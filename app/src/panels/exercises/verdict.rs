@@ -1,16 +1,14 @@
 //! Under Check: "checking" while the attempt plays, then the checker's verdict with
 //! its reasons; and the hints, one at a time.
 
-use egui::{Color32, RichText, Ui};
+use egui::{RichText, Ui};
 use omnimod_sim::Exercise;
 
 use crate::command::Command;
 use crate::state::ExerciseStep;
 use crate::state::exercises::{Exercises, Feedback};
 use crate::widgets::format::num;
-use crate::widgets::palette;
-
-const PASSED: Color32 = Color32::from_rgb(40, 150, 70);
+use crate::widgets::palette::Palette;
 
 /// `speed`: how fast the checked attempt plays.
 pub(super) fn feedback(
@@ -42,7 +40,10 @@ pub(super) fn feedback(
     match x.feedback() {
         None => {}
         Some(Feedback::Unreadable(why)) => {
-            ui.colored_label(palette::OVER_LIMIT, format!("Your answer: {why}"));
+            ui.colored_label(
+                Palette::current(ui.ctx()).over_limit,
+                format!("Your answer: {why}"),
+            );
         }
         Some(Feedback::Checked {
             verdict,
@@ -57,13 +58,19 @@ pub(super) fn feedback(
                         n => format!("Passed: {n} stars"),
                     }
                 };
-                ui.colored_label(PASSED, RichText::new(text).strong());
+                ui.colored_label(
+                    Palette::current(ui.ctx()).passed,
+                    RichText::new(text).strong(),
+                );
                 if verdict.stars < 3 && !*answer_shown {
                     ui.label("A shorter routine earns more stars.");
                 }
                 ui.label(format!("Why it works: {}", e.explanation));
             } else {
-                ui.colored_label(palette::OVER_LIMIT, RichText::new("Not yet:").strong());
+                ui.colored_label(
+                    Palette::current(ui.ctx()).over_limit,
+                    RichText::new("Not yet:").strong(),
+                );
                 for reason in &verdict.reasons {
                     ui.label(format!("- {reason}"));
                 }
