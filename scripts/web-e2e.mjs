@@ -487,8 +487,8 @@ async function runBackend(backend) {
         check(notBlank(before.stats), `${backend}: the canvas is not blank (${before.path})`, JSON.stringify(before.stats));
         console.log(`  ${before.stats.colours} colours, grey standard deviation ${before.stats.greyStdDev.toFixed(3)}`);
 
-        // 3. Holding W drives forward. The default twist may already move the robot, so the
-        // same second without a key is the baseline; "forward" is along the robot's heading
+        // 3. Holding W drives forward. The same second without a key is the baseline (the page
+        // opens at rest, so it must not move); "forward" is along the robot's heading
         // (x in the robot frame), which is world x while the heading is near 0.
         await page.focus('#omnimod_canvas');
         const idle0 = await readState(page);
@@ -515,6 +515,11 @@ async function runBackend(backend) {
             `  ${(share * 100).toFixed(2)} % of pixels changed; pose ${fmtPose(idle1.pose)} -> ${fmtPose(held.pose)} with W ` +
                 `(${driven.toFixed(1)} mm forward; ${baseline.toFixed(1)} mm in the second before, without a key); ` +
                 `frames ${idle1.frame} -> ${held.frame}`,
+        );
+        check(
+            idle0.pose.every((v, i) => Math.abs(v - idle1.pose[i]) < 1e-6),
+            `${backend}: the page opens at rest (the robot does not drive itself)`,
+            `${fmtPose(idle0.pose)} -> ${fmtPose(idle1.pose)}`,
         );
         check(held.frame > idle1.frame, `${backend}: the app draws while W is held`, `frame ${idle1.frame} -> ${held.frame}`);
         check(held.pose[0] > idle1.pose[0] + 1, `${backend}: holding W drives forward: pose x grows`, `${fmtPose(idle1.pose)} -> ${fmtPose(held.pose)}`);

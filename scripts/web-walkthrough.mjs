@@ -121,6 +121,14 @@ async function find(page, name, timeoutMs = 15_000) {
             visible.sort((a, b) => a.y - b.y);
             return { ...visible[0], box };
         }
+        if (all.length > 0) {
+            // Below (or above) the fold: scroll its panel with the wheel, as a student does.
+            const w = all[0];
+            await page.mouse.move(box.x + w.x + Math.min(w.w / 2, 20), box.y + box.height / 2);
+            await page.mouse.wheel(0, Math.max(-400, Math.min(400, w.y + w.h / 2 - box.height / 2)));
+            await frames(page, 2);
+            continue;
+        }
         if (Date.now() > deadline) {
             const names = (await widgets(page)).map((w) => w.name);
             throw new Error(`no enabled control named ${JSON.stringify(name)} on screen; there are ${JSON.stringify(names)}`);
@@ -132,7 +140,7 @@ async function find(page, name, timeoutMs = 15_000) {
 async function click(page, name) {
     const w = await find(page, name);
     await page.mouse.click(w.box.x + w.x + w.w / 2, w.box.y + w.y + w.h / 2);
-    await frames(page, 3);
+    await frames(page, 2);
 }
 
 // Clicks a number box, selects what it holds, types `text` and presses Enter.
@@ -141,12 +149,13 @@ async function type(page, name, text) {
     await page.keyboard.press('Control+A');
     await page.keyboard.type(text);
     await page.keyboard.press('Enter');
-    await frames(page, 3);
+    await frames(page, 2);
 }
 
-async function frames(page, n) {
+// Waits for `n` more frames, or `timeoutMs`: an app at rest draws only on input.
+async function frames(page, n, timeoutMs = 1500) {
     const start = (await readFrame(page)) ?? 0;
-    for (let i = 0; i < 100; i++) {
+    for (let i = 0; i < timeoutMs / 50; i++) {
         const f = await readFrame(page);
         if (f !== null && f >= start + n) return;
         await page.waitForTimeout(50);
@@ -226,13 +235,15 @@ async function dockByKeyboard(page, record, h) {
         if (c.gap < -limits.gap * 0.8) {
             return { inCapture: false, detail: `went past the seat: ${JSON.stringify(c)}` };
         }
-        const want = (Math.atan2(-c.lateral, Math.max(40, c.gap)) * 180) / Math.PI;
-        const limit = Math.max(limits.heading * 0.5, Math.min(20, Math.abs(want)));
-        const aim = Math.max(-limit, Math.min(limit, want));
+        // Straight on while the tip is well inside the tolerance; otherwise aim at a spot
+        // 150 mm ahead on the axis (a nearer one makes the tip swing across it).
+        const want = Math.abs(c.lateral) <= limits.lateral * 0.4 ? 0 : (Math.atan2(-c.lateral, Math.max(150, c.gap)) * 180) / Math.PI;
+        const aim = Math.max(-limits.heading * 0.5, Math.min(limits.heading * 0.5, want));
         if (Math.abs(aim - c.heading) > 0.8) {
             await tap_(page, [aim > c.heading ? 'q' : 'e'], 60, true);
         } else {
-            await tap_(page, ['w'], c.gap > 60 ? 200 : 60, true);
+            // Briskly while far, slowly (Shift) for the last few centimetres.
+            await tap_(page, ['w'], c.gap > 80 ? 150 : 60, c.gap <= 80);
         }
         taps++;
         if (taps % 20 === 0) log(`creeping (${taps} taps)`, c);
@@ -248,9 +259,12 @@ async function tap_(page, keys, ms, fine = false) {
     const start = await readFrame(page);
     await page.waitForTimeout(ms);
     for (let i = 0; i < 40 && (await readFrame(page)) < start + 2; i++) await page.waitForTimeout(25);
+    const held = await readFrame(page);
     for (const k of keys) await page.keyboard.up(k);
     if (fine) await page.keyboard.up('Shift');
-    await frames(page, 2);
+    // The key's release is input: at least one frame follows it, and the robot stops there.
+    for (let i = 0; i < 40 && (await readFrame(page)) <= held; i++) await page.waitForTimeout(25);
+    await page.waitForTimeout(30);
 }
 
 // ---------------------------------------------------------------------------------------------

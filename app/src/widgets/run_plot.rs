@@ -13,6 +13,10 @@ use crate::state::player::{Recording, RunSample};
 /// Tick labels closer than this (points) would fade out or be dropped by `egui_plot`.
 const Y_TICK_SPACING: f32 = 30.0;
 const X_TICK_SPACING: f32 = 80.0;
+/// The closest `egui_plot` still shows a y label (points; it fades them out at 20).
+const Y_TICK_SPACING_MIN: f32 = 22.0;
+/// A plot gets at least this many labelled ticks where the closest spacing allows it.
+const MIN_TICKS: usize = 3;
 /// `egui_plot`'s default smallest grid spacing (points), which `GridInput::base_step_size` is in.
 const BASE_SPACING: f64 = 8.0;
 
@@ -177,6 +181,23 @@ fn marks(input: &GridInput, spacing: f32) -> Vec<GridMark> {
         return Vec::new();
     }
     let step = round_step(per_point * f64::from(spacing));
+    let wide = marks_of(min, max, step);
+    // A short plot (a squeezed panel): closer labels, as long as egui_plot still shows
+    // them, rather than "0" alone.
+    if wide.len() < MIN_TICKS && spacing > Y_TICK_SPACING_MIN {
+        let close = marks_of(
+            min,
+            max,
+            round_step(per_point * f64::from(Y_TICK_SPACING_MIN)),
+        );
+        if close.len() > wide.len() {
+            return close;
+        }
+    }
+    wide
+}
+
+fn marks_of(min: f64, max: f64, step: f64) -> Vec<GridMark> {
     let (first, last) = ((min / step).ceil(), (max / step).floor());
     // A bound of egui's own making never asks for this many; a bad one gets none.
     if (last - first).is_nan() || last - first > 1000.0 {
@@ -238,6 +259,26 @@ mod tests {
         );
         let labels: Vec<String> = marks.iter().map(|m| tick(*m)).collect();
         assert_eq!(labels, ["-2", "0", "2"]);
+    }
+
+    #[test]
+    fn a_squeezed_wheel_plot_showed_only_zero() {
+        // ±4.6 rad/s over 130 points (the walk-through's page at 1280 x 800): a 30-point
+        // spacing needs a step of 5, which labels 0 alone.
+        let per_point = 9.2 / 130.0;
+        let marks = marks(
+            &GridInput {
+                bounds: (-4.6, 4.6),
+                base_step_size: per_point * BASE_SPACING,
+            },
+            Y_TICK_SPACING,
+        );
+        let labels: Vec<String> = marks.iter().map(|m| tick(*m)).collect();
+        assert_eq!(labels, ["-4", "-2", "0", "2", "4"]);
+        assert!(
+            2.0 / per_point >= f64::from(Y_TICK_SPACING_MIN),
+            "still shown"
+        );
     }
 
     #[test]
