@@ -80,8 +80,8 @@ fn actionable(role: Role) -> bool {
     )
 }
 
-#[cfg(test)]
 #[allow(clippy::unwrap_used)]
+#[cfg(test)]
 mod tests {
     use super::*;
 

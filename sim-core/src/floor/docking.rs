@@ -4,7 +4,7 @@
 use glam::DVec2;
 use serde::Serialize;
 
-use super::advice::{Manoeuvre, advice};
+use super::manoeuvre::{Manoeuvre, advice};
 use super::params::DockingParams;
 use crate::twist::Pose;
 

@@ -3,10 +3,11 @@
 
 use glam::DVec2;
 
-use super::advice::{Body, Manoeuvre, turn_drive_turn};
+use super::advice::{Body, turn_drive_turn};
 use super::autodock::{AutoDock, AutoDockPhase, Outcome};
 use super::docking::{Capture, DockRefusal, Link, Stage, check, measure};
 use super::events::FloorEventKind;
+use super::manoeuvre::Manoeuvre;
 use super::state::LinkEntry;
 use super::{Floor, Model};
 use crate::chain::MAX_MODULES;

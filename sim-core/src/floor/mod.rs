@@ -27,16 +27,17 @@ mod contact;
 mod docking;
 mod events;
 mod kinematic;
+mod manoeuvre;
 mod mechanism;
 pub mod params;
 mod solid;
 mod state;
 mod step;
 
-pub use advice::Manoeuvre;
 pub use autodock::AutoDockPhase;
 pub use docking::{Capture, DockRefusal, Link, Stage, check, measure};
 pub use events::{FloorEvent, FloorEventKind, MAX_EVENTS};
+pub use manoeuvre::Manoeuvre;
 pub use mechanism::SocketAxis;
 pub use params::{ContactParams, DockingParams, FloorParams, ParamError};
 pub use state::{ModuleState, Robot};
