@@ -206,7 +206,7 @@ fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize) {
                 .speed(0.1)
                 .suffix(" s"),
         );
-        named(&duration, format!("segment {} duration (s)", i + 1));
+        named(&duration, &format!("segment {} duration (s)", i + 1));
     });
     match &mut segment.command {
         Drive::Twist(t) => {
@@ -217,17 +217,17 @@ fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize) {
                         .range(TWIST_SPEED_RANGE)
                         .speed(1.0),
                 );
-                named(&vx, format!("segment {} vx (mm/s)", i + 1));
+                named(&vx, &format!("segment {} vx (mm/s)", i + 1));
                 ui.label("vy");
                 let vy = ui.add(
                     DragValue::new(&mut t.vy)
                         .range(TWIST_SPEED_RANGE)
                         .speed(1.0),
                 );
-                named(&vy, format!("segment {} vy (mm/s)", i + 1));
+                named(&vy, &format!("segment {} vy (mm/s)", i + 1));
                 ui.label("ω");
                 let omega = ui.add(DragValue::new(&mut t.omega).range(OMEGA_RANGE).speed(0.01));
-                named(&omega, format!("segment {} omega (rad/s)", i + 1));
+                named(&omega, &format!("segment {} omega (rad/s)", i + 1));
             });
         }
         Drive::Wheels(w) => {
@@ -237,7 +237,7 @@ fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize) {
                 for (k, speed) in w.iter_mut().enumerate() {
                     ui.label(format!("{}:", k + 1));
                     let box_ = ui.add(DragValue::new(speed).range(WHEEL_RANGE).speed(0.05));
-                    named(&box_, format!("segment {} wheel {} (rad/s)", i + 1, k + 1));
+                    named(&box_, &format!("segment {} wheel {} (rad/s)", i + 1, k + 1));
                 }
             });
         }
@@ -246,6 +246,6 @@ fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize) {
 
 /// A number box's name for a screen reader (and the browser test): which segment and
 /// which quantity, since the row's short labels ("vx", "for") do not say.
-fn named(response: &egui::Response, name: String) {
-    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::SpinButton, true, &name));
+fn named(response: &egui::Response, name: &str) {
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::SpinButton, true, name));
 }
