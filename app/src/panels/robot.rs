@@ -1,13 +1,14 @@
 //! The "Robot" section: the robots on the floor, the selected one's chain front
 //! to rear, a palette of modules to drag onto its connectors, and docking.
 
-use egui::{Button, Color32, Frame, RichText, Stroke, Ui};
+use egui::{Button, Frame, RichText, Stroke, Ui};
 use omnimod_sim::{MAX_MODULES, ModuleType};
 
 use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
 use crate::state::chain_model::{ChainEdit, End};
+use crate::state::settings::Theme;
 use crate::state::world::{MAX_ROBOTS, World, WorldEdit};
 use crate::widgets::palette;
 
@@ -38,14 +39,11 @@ impl View for RobotPanel {
     }
 }
 
-fn chip(ty: ModuleType) -> Button<'static> {
-    Button::new(
-        RichText::new(format!("Module {ty}"))
-            .strong()
-            .color(Color32::WHITE),
-    )
-    .fill(palette::module(ty))
-    .min_size(egui::vec2(76.0, 28.0))
+fn chip(ty: ModuleType, theme: Theme) -> Button<'static> {
+    let (fill, ink) = palette::module_chip(ty, theme);
+    Button::new(RichText::new(format!("Module {ty}")).strong().color(ink))
+        .fill(fill)
+        .min_size(egui::vec2(76.0, 28.0))
 }
 
 fn robots(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
@@ -71,7 +69,7 @@ fn palette_row(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
     ui.horizontal(|ui| {
         for ty in [ModuleType::I, ModuleType::II] {
             let id = egui::Id::unique(("palette", ty.name()));
-            ui.dnd_drag_source(id, ty, |ui| ui.add(chip(ty)));
+            ui.dnd_drag_source(id, ty, |ui| ui.add(chip(ty, palette::theme(ui.ctx()))));
         }
     });
     let room = world.bodies.len() < MAX_ROBOTS;
@@ -108,11 +106,12 @@ fn chain(ui: &mut Ui, world: &World, module: &mut usize, edit: &mut Option<World
             } else {
                 Stroke::NONE
             };
-            let text = RichText::new(ty.name()).strong().color(Color32::WHITE);
+            let (fill, ink) = palette::module_chip(*ty, palette::theme(ui.ctx()));
+            let text = RichText::new(ty.name()).strong().color(ink);
             let button = ui
                 .add(
                     Button::new(text)
-                        .fill(palette::module(*ty))
+                        .fill(fill)
                         .stroke(outline)
                         .min_size(egui::vec2(32.0, 28.0)),
                 )

@@ -16,6 +16,27 @@ pub fn module(ty: ModuleType) -> Color32 {
     }
 }
 
+/// A module type's chip in the robot panel: its fill, lighter in the high-contrast
+/// theme so that dark ink on it reaches 7:1, and the ink (black or white, whichever
+/// reads better on it).
+pub fn module_chip(ty: ModuleType, theme: Theme) -> (Color32, Color32) {
+    let fill = match (theme, ty) {
+        (Theme::HighContrast, ModuleType::I) => Color32::from_rgb(125, 175, 240),
+        (Theme::HighContrast, ModuleType::II) => Color32::from_rgb(245, 170, 80),
+        _ => module(ty),
+    };
+    (fill, ink_on(fill))
+}
+
+/// Black or white, whichever contrasts more with `fill`.
+pub fn ink_on(fill: Color32) -> Color32 {
+    if contrast(Color32::BLACK, fill) >= contrast(Color32::WHITE, fill) {
+        Color32::BLACK
+    } else {
+        Color32::WHITE
+    }
+}
+
 /// One theme's colours. Every field but `panel` is a text colour read on `panel`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Palette {

@@ -103,6 +103,21 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_module_chips_white_text_was_dim_on_orange() {
+        // White on the orange fill was 2.6:1, on the blue 4.0:1.
+        for theme in [Theme::Dark, Theme::Light, Theme::HighContrast] {
+            for ty in [omnimod_sim::ModuleType::I, omnimod_sim::ModuleType::II] {
+                let (fill, ink) = palette::module_chip(ty, theme);
+                let ratio = palette::contrast(ink, fill);
+                assert!(
+                    ratio >= palette::required_contrast(theme),
+                    "{theme:?} {ty}: {ratio:.2}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn high_contrast_text_was_dim_on_black() {
         for theme in [Theme::Dark, Theme::Light, Theme::HighContrast] {
             let p = Palette::of(theme);
