@@ -13,7 +13,8 @@ use crate::state::player::{Recording, RunSample};
 /// Tick labels closer than this (points) would fade out or be dropped by `egui_plot`.
 const Y_TICK_SPACING: f32 = 30.0;
 const X_TICK_SPACING: f32 = 80.0;
-/// The closest `egui_plot` still shows a y label (points; it fades them out at 20).
+/// The closest `egui_plot` still shows a y label (points; it fades them out at 20; an x
+/// label, wider, it hides below 60, so x keeps its spacing).
 const Y_TICK_SPACING_MIN: f32 = 22.0;
 /// A plot gets at least this many labelled ticks where the closest spacing allows it.
 const MIN_TICKS: usize = 3;
@@ -101,8 +102,8 @@ pub fn named(name: &str) -> egui::WidgetInfo {
 pub fn with_ticks(plot: Plot<'_>) -> Plot<'_> {
     plot.x_axis_formatter(|mark, _| tick(mark))
         .y_axis_formatter(|mark, _| tick(mark))
-        .x_grid_spacer(|input| marks(&input, X_TICK_SPACING))
-        .y_grid_spacer(|input| marks(&input, Y_TICK_SPACING))
+        .x_grid_spacer(|input| marks(&input, X_TICK_SPACING, X_TICK_SPACING))
+        .y_grid_spacer(|input| marks(&input, Y_TICK_SPACING, Y_TICK_SPACING_MIN))
 }
 
 fn key(ui: &mut Ui, palette: &Palette, series: &[Series<'_>]) {
@@ -174,7 +175,7 @@ fn hover_label(pos: &HoverPosition<'_>, names: &[(String, Unit)]) -> Option<Stri
 /// Grid marks a round step apart (1, 2 or 5 × 10ⁿ), the smallest step whose labels
 /// stand `spacing` points apart: `egui_plot`'s own steps go up tenfold, which on a short
 /// plot of ±3 rad/s left only "0" labelled.
-fn marks(input: &GridInput, spacing: f32) -> Vec<GridMark> {
+fn marks(input: &GridInput, spacing: f32, closest: f32) -> Vec<GridMark> {
     let (min, max) = input.bounds;
     let per_point = input.base_step_size / BASE_SPACING;
     if !(per_point.is_finite() && per_point > 0.0 && max > min) {
@@ -184,12 +185,8 @@ fn marks(input: &GridInput, spacing: f32) -> Vec<GridMark> {
     let wide = marks_of(min, max, step);
     // A short plot (a squeezed panel): closer labels, as long as egui_plot still shows
     // them, rather than "0" alone.
-    if wide.len() < MIN_TICKS && spacing > Y_TICK_SPACING_MIN {
-        let close = marks_of(
-            min,
-            max,
-            round_step(per_point * f64::from(Y_TICK_SPACING_MIN)),
-        );
+    if wide.len() < MIN_TICKS && spacing > closest {
+        let close = marks_of(min, max, round_step(per_point * f64::from(closest)));
         if close.len() > wide.len() {
             return close;
         }
@@ -256,6 +253,7 @@ mod tests {
                 base_step_size: per_point * BASE_SPACING,
             },
             Y_TICK_SPACING,
+            Y_TICK_SPACING_MIN,
         );
         let labels: Vec<String> = marks.iter().map(|m| tick(*m)).collect();
         assert_eq!(labels, ["-2", "0", "2"]);
@@ -272,6 +270,7 @@ mod tests {
                 base_step_size: per_point * BASE_SPACING,
             },
             Y_TICK_SPACING,
+            Y_TICK_SPACING_MIN,
         );
         let labels: Vec<String> = marks.iter().map(|m| tick(*m)).collect();
         assert_eq!(labels, ["-4", "-2", "0", "2", "4"]);
@@ -279,6 +278,19 @@ mod tests {
             2.0 / per_point >= f64::from(Y_TICK_SPACING_MIN),
             "still shown"
         );
+    }
+
+    #[test]
+    fn a_short_run_lost_its_time_labels() {
+        // 3.3 s over 200 points: two labels 120 points apart, not seven egui_plot hides.
+        let per_point = 3.3 / 200.0;
+        let input = GridInput {
+            bounds: (0.0, 3.3),
+            base_step_size: per_point * BASE_SPACING,
+        };
+        let marks = marks(&input, X_TICK_SPACING, X_TICK_SPACING);
+        let labels: Vec<String> = marks.iter().map(|m| tick(*m)).collect();
+        assert_eq!(labels, ["0", "2"]);
     }
 
     #[test]
@@ -318,7 +330,8 @@ mod tests {
                         bounds,
                         base_step_size: base
                     },
-                    30.0
+                    30.0,
+                    22.0
                 )
                 .is_empty()
             );
