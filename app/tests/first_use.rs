@@ -8,28 +8,22 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use omnimod::app::OmnimodApp;
 use omnimod::command::Command;
-use omnimod::io::saved::Restored;
 use omnimod::io::share;
-use omnimod::state::chain_model::ChainModel;
-use omnimod::state::world::{World, WorldEdit};
+use omnimod::state::world::WorldEdit;
 use omnimod::state::{Playback, Tab};
 use omnimod_sim::{ModuleType, Pose, Preset, Scenario};
 
 use ModuleType::{I, II};
 
+mod support;
+
 fn harness(modules: Vec<ModuleType>, dt: f32) -> Harness<'static, OmnimodApp> {
-    let robot = ChainModel::new(modules).expect("a chain");
-    let restored = Restored {
-        world: World::new(robot, Pose::ORIGIN),
-        ..Restored::default()
-    };
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 800.0])
-        .with_step_dt(dt)
-        .wgpu()
-        .build_eframe(move |_cc| OmnimodApp::from_restored(restored, None));
-    harness.run_steps(3);
-    harness
+    support::harness(support::Setup {
+        modules,
+        size: [1280.0, 800.0],
+        dt,
+        ..support::Setup::default()
+    })
 }
 
 fn pose(h: &Harness<'_, OmnimodApp>) -> Pose {

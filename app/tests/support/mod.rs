@@ -24,6 +24,8 @@ pub struct Setup {
     pub pose: Pose,
     pub twist: Twist,
     pub tab: Tab,
+    /// How long each frame lasts (s).
+    pub dt: f32,
 }
 
 impl Default for Setup {
@@ -35,6 +37,7 @@ impl Default for Setup {
             pose: Pose::ORIGIN,
             twist: Twist::new(0.0, 0.0, 0.0),
             tab: Tab::Drive,
+            dt: 0.1,
         }
     }
 }
@@ -58,7 +61,7 @@ pub fn harness(setup: Setup) -> Harness<'static, OmnimodApp> {
     };
     let mut harness = Harness::builder()
         .with_size(egui::Vec2::from(setup.size) / setup.scale)
-        .with_step_dt(0.1)
+        .with_step_dt(setup.dt)
         .wgpu()
         .build_eframe(move |_cc| OmnimodApp::from_restored(restored, None));
     harness.run_steps(4);
