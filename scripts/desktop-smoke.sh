@@ -34,22 +34,32 @@ export DISPLAY=$display
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 # A throw-away persistence directory, so a developer's saved state is not used or changed.
 export HOME="$(mktemp -d)"
-timeout 300 "$bin" --frames 240 >"$out/app.log" 2>&1 &
-app=$!
-
 shot="$out/desktop.png"
-for _ in $(seq 300); do
-    if xwininfo -name Omnimod >/dev/null 2>&1; then break; fi
-    kill -0 $app 2>/dev/null || break
-    sleep 0.2
-done
-sleep 3
-import -window root "$shot"
-
-status=0
-wait $app || status=$?
+# One run of the app: it opens its window, draws 240 frames and quits; the screenshot is
+# taken while it runs.
+run_app() {
+    timeout 300 "$bin" --frames 240 >"$out/app.log" 2>&1 &
+    app=$!
+    for _ in $(seq 300); do
+        if xwininfo -name Omnimod >/dev/null 2>&1; then break; fi
+        kill -0 $app 2>/dev/null || break
+        sleep 0.2
+    done
+    sleep 3
+    import -window root "$shot"
+    status=0
+    wait $app || status=$?
+}
+run_app
+if [ $status -ne 0 ] && grep -q "could not open the window" "$out/app.log"; then
+    # Seen once on a loaded machine (the X connection refused while Xvfb answered):
+    # say so, and try once more on the same server; a second failure fails.
+    echo "the app could not reach the X server on $display (Xvfb alive: $(kill -0 $xvfb 2>/dev/null && echo yes || echo no)); once more"
+    cat "$out/app.log"
+    run_app
+fi
 if [ $status -ne 0 ]; then
-    echo "the app exited with $status"; cat "$out/app.log"; exit 1
+    echo "the app exited with $status"; cat "$out/app.log"; cat "$out/xvfb.log"; exit 1
 fi
 # A rendered UI has text, panels and a scene: far from one flat colour.
 spread=$(convert "$shot" -colorspace Gray -format '%[fx:standard_deviation]' info:)

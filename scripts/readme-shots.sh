@@ -45,7 +45,7 @@ shot() {
 shot desktop-routine 6 --preset paper-2 --play
 shot desktop-exercises 4 --exercises parallel-park,couple-and-strafe,place-icr
 shot desktop-compare 8 --preset paper-2 --compare
-for pair in webgl2:web-webgl2 walk-3-docked:web-walkthrough-docked walk-6-solved:web-walkthrough-solved; do
+for pair in webgl2-after-w:web-webgl2 walk-3-docked:web-walkthrough-docked walk-6-solved:web-walkthrough-solved; do
     from="$web/${pair%%:*}.png"
     if [ -f "$from" ]; then
         cp "$from" "docs/${pair##*:}.png"

@@ -44,6 +44,27 @@ fn an_eight_wheel_key_ran_past_the_plot() {
 }
 
 #[test]
+fn a_six_wheel_key_pushed_the_wheel_plot_under_the_jacobian() {
+    // The walk-through's window: a chain of three docked in the browser at 1280 x 800.
+    let mut h = harness(Setup {
+        size: [1280.0, 800.0],
+        twist: Twist::new(60.0, 0.0, 0.4),
+        ..Setup::default()
+    });
+    h.run_steps(10);
+    let plot = h.get_by_label("Wheel speed plot").rect();
+    let jacobian = h.get_by_label("Jacobian").rect();
+    assert!(
+        plot.right() <= jacobian.left(),
+        "the plot {plot:?} runs under the Jacobian panel at {jacobian:?}"
+    );
+    for name in ["M1 L", "M3 R"] {
+        let keyed = h.query_all_by_label(name).any(|n| keys(n.rect(), plot));
+        assert!(keyed, "{name} in the key above the plot");
+    }
+}
+
+#[test]
 fn hovering_a_plot_showed_crosshairs_but_no_values() {
     let mut h = driven(1.0);
     let plot = h.get_by_label("Wheel speed plot").rect();

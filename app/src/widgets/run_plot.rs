@@ -119,19 +119,35 @@ fn key(ui: &mut Ui, palette: &Palette, series: &[Series<'_>]) {
 /// onto more rows as a long chain needs.
 pub fn key_row(ui: &mut Ui, entries: &[(&str, Color32)]) {
     ui.horizontal_wrapped(|ui| {
+        let text = ui.visuals().text_color();
+        let font = egui::TextStyle::Body.resolve(ui.style());
+        let row = ui.text_style_height(&egui::TextStyle::Body);
         for (name, colour) in entries {
-            // A swatch and its name wrap together.
-            ui.horizontal(|ui| {
-                ui.spacing_mut().item_spacing.x = 4.0;
-                let row = ui.text_style_height(&egui::TextStyle::Body);
-                let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, row), egui::Sense::hover());
-                let swatch = egui::Rect::from_center_size(rect.center(), egui::vec2(14.0, 3.0));
-                ui.painter().rect_filled(swatch, 1.0, *colour);
-                ui.label(*name);
-            });
+            // A swatch and its name are one widget of a known size, so the row wraps
+            // before an entry instead of running past the plot (a nested layout's size
+            // is known only after it is laid out, too late to wrap).
+            let galley = ui
+                .painter()
+                .layout_no_wrap((*name).to_owned(), font.clone(), text);
+            let size = egui::vec2(SWATCH + 4.0 + galley.size().x, row);
+            let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
+            let swatch = egui::Rect::from_center_size(
+                egui::pos2(rect.left() + SWATCH / 2.0, rect.center().y),
+                egui::vec2(SWATCH, 3.0),
+            );
+            ui.painter().rect_filled(swatch, 1.0, *colour);
+            let at = egui::pos2(
+                rect.left() + SWATCH + 4.0,
+                rect.center().y - galley.size().y / 2.0,
+            );
+            ui.painter().galley(at, galley, text);
+            response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, *name));
         }
     });
 }
+
+/// A key entry's colour swatch (points wide).
+const SWATCH: f32 = 14.0;
 
 /// "t = 1.25 s, M1 L = 3.2 rad/s, M1 R = …" at the hovered time, or a hint. Always
 /// one line at least, so hovering does not shift what lies below.
