@@ -74,11 +74,14 @@ impl Floor {
         let reach = (to.position() - from.position()).length()
             + (to.theta - from.theta).abs() * robot.chain().axle_x(0).abs()
             + 2.0 * self.body_radius();
+        let owner = self.owners();
+        let owner = &owner;
         let pairs: Vec<(usize, DVec2, usize)> = offsets
             .iter()
             .flat_map(|&(m, off)| {
                 let at = from.transform_point(off);
                 (0..self.modules.len())
+                    .filter(move |&o| owner.get(o) != Some(&i))
                     .filter(move |&o| (self.modules[o].pose.position() - at).length() <= reach)
                     .filter(move |&o| self.solid_pair(m, o))
                     .map(move |o| (m, off, o))

@@ -53,6 +53,20 @@ impl Floor {
         a != b && !coupled && !same
     }
 
+    /// Each module's robot (its index in `robots`), to tell a chain's own modules apart
+    /// from another robot's without a search per pair.
+    pub(super) fn owners(&self) -> Vec<usize> {
+        let mut owner = vec![usize::MAX; self.modules.len()];
+        for (i, r) in self.robots.iter().enumerate() {
+            for &m in &r.modules {
+                if let Some(o) = owner.get_mut(m) {
+                    *o = i;
+                }
+            }
+        }
+        owner
+    }
+
     /// How modules `a` and `b` stand apart, when close enough to matter.
     pub(super) fn body_separation(&self, a: usize, b: usize, reach: f64) -> Option<Separation> {
         let (pa, pb) = (self.modules[a].pose, self.modules[b].pose);
@@ -67,9 +81,14 @@ impl Floor {
     /// into whom; otherwise the module moving faster towards the other bumped.
     pub(super) fn note_contacts(&mut self, bumpers: &[(usize, usize)]) {
         let n = self.modules.len();
+        let owner = self.owners();
         let mut touching = Vec::new();
         for a in 0..n {
             for b in a + 1..n {
+                // A chain's own modules sit 4 mm apart: no need to measure them.
+                if owner[a] == owner[b] {
+                    continue;
+                }
                 let Some(s) = self.body_separation(a, b, TOUCH) else {
                     continue;
                 };
