@@ -5,6 +5,7 @@ use serde::Serialize;
 
 use crate::error::ModelError;
 use crate::floor::{Floor, FloorError, FloorEvent, FloorParams, Model};
+use crate::routine::Command;
 use crate::run::{Sample, step_count};
 use crate::scenario::{Action, Scenario};
 use crate::twist::{Pose, Twist};
@@ -150,6 +151,24 @@ impl<'a> Runner<'a> {
         };
         self.floor.step(end - t);
         true
+    }
+
+    /// The step it runs at (s).
+    #[must_use]
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Tells the robot of module 0 `command` from now on, past the routine's end: a
+    /// check stops the wheels this way and lets the robot come to rest.
+    pub fn command(&mut self, command: Command) {
+        // Refused only when module 0 is not on the floor, which a floor always has.
+        let _ = self.floor.set_command(0, command);
+    }
+
+    /// Steps the floor `dt` on, after the routine.
+    pub fn step_by(&mut self, dt: f64) {
+        self.floor.step(dt);
     }
 
     fn segment_start(&self) -> f64 {

@@ -46,3 +46,19 @@ mod tests {
         assert_eq!(one_line_within("abc", 3), "abc");
     }
 }
+
+/// A number as a person writes it: at most three decimals, no trailing zeros
+/// (`2`, `0.5`, `3.142`), and `inf` or `NaN` as they are.
+#[must_use]
+pub fn short_number(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_owned()
+    } else {
+        s.to_owned()
+    }
+}

@@ -242,7 +242,7 @@ fn target(r: &Reach) -> String {
 }
 
 fn allowed(e: &Exercise) -> String {
-    let a = e.allowed;
+    let a = &e.allowed;
     let kinds = match (a.twist, a.wheels) {
         (true, true) => "twist or wheel-speed segments",
         (true, false) => "twist segments only",
@@ -301,6 +301,10 @@ fn answer_hint(q: &Question) -> &'static str {
         }
         Question::Icr { .. } => "vx, vy, omega",
         Question::NotHolonomic { .. } => "module types: II, I, ...",
+        Question::Choice { .. } => "the number of your choice",
+        Question::TopSpeed { .. } | Question::SingularPitch { .. } => "a number",
+        Question::Constraint { .. } => "a, b, c",
+        Question::IcrOfWheels { .. } | Question::Odometry { .. } => "x, y",
     }
 }
 

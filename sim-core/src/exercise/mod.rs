@@ -8,9 +8,18 @@
 
 mod builtin;
 mod check;
+mod judge;
+mod rules;
+mod stars;
+mod validate;
+mod variant;
 
 pub use builtin::{BUILTIN, builtin, builtins};
-pub use check::{Verdict, check};
+pub use check::{REST_HOLD_S, SETTLE_S, Verdict, check};
+pub use stars::{STARS_RULE, stars};
+pub use variant::{Param, VARIANTS, variant_of};
+
+use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -61,6 +70,18 @@ pub struct Exercise {
     /// Plausible wrong attempts: each must fail (tested), and they show teachers what the checker says.
     #[serde(default)]
     pub wrong: Vec<Attempt>,
+    /// The numbers that differ between students' variants: each has the value the
+    /// exercise as written uses, and a range or a list the variants draw from.
+    /// Anywhere in the file, `{"param": NAME}` (optionally with `"scale"` and
+    /// `"offset"`) stands for the value, and `{NAME}` in a text prints it.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub params: BTreeMap<String, Param>,
+    /// Which variant this is: 0 for the exercise as written, 1 to `VARIANTS` for a student's.
+    #[serde(skip)]
+    pub variant: u32,
+    /// The file as written, before its parameters were filled in (for variants and saving).
+    #[serde(skip)]
+    template: Option<Value>,
 }
 
 /// The scene the student starts from: a scenario file's floor, without a routine.
@@ -77,18 +98,30 @@ pub struct Start {
     pub floor: Value,
 }
 
-/// What the student may use.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// What the student may use. The checker refuses an attempt that uses anything
+/// else, and the app hides what `hide` names while the exercise is open.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Allowed {
     /// Whether routine segments may command a twist.
     pub twist: bool,
     /// Whether routine segments may command wheel speeds.
     pub wheels: bool,
-    /// Whether the attempt may hold docking events.
+    /// Whether the attempt may hold couple and uncouple events.
     pub docking: bool,
+    /// Whether the attempt may hold auto-dock events (only where the exercise is
+    /// about auto-docking: otherwise the mechanism would do the student's work).
+    pub auto_dock: bool,
     /// Most routine segments.
     pub max_segments: usize,
+    /// The longest routine the checker simulates (s); by default
+    /// `TIME_LIMIT_FACTOR` times the reference solution's, and at least
+    /// `TIME_LIMIT_MIN_S`. A longer attempt is refused before it runs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_limit: Option<f64>,
+    /// What the app hides while the exercise is open, because it shows the answer.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub hide: Vec<Panel>,
 }
 
 impl Default for Allowed {
@@ -97,7 +130,55 @@ impl Default for Allowed {
             twist: true,
             wheels: true,
             docking: false,
+            auto_dock: false,
             max_segments: 10,
+            time_limit: None,
+            hide: Vec::new(),
+        }
+    }
+}
+
+/// A default time limit is this many times the reference solution's duration...
+pub const TIME_LIMIT_FACTOR: f64 = 3.0;
+/// ...and at least this long (s).
+pub const TIME_LIMIT_MIN_S: f64 = 10.0;
+
+/// A part of the app that gives an answer away, which an exercise may hide.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Panel {
+    /// The Jacobian panel's rank, singular values, null spaces and the words on mobility
+    /// (J's entries stay).
+    Mobility,
+    /// The whole Jacobian panel, J's entries too.
+    Jacobian,
+    /// The Drive tab's list of wheel speeds, and the twist they achieve.
+    WheelSpeeds,
+    /// The scene's marker of the instantaneous centre of rotation and of Q.
+    Icr,
+    /// The comparison panel's RMSE table.
+    Comparison,
+}
+
+impl Panel {
+    /// Every panel, in the order the rules list them.
+    pub const ALL: [Self; 5] = [
+        Self::Mobility,
+        Self::Jacobian,
+        Self::WheelSpeeds,
+        Self::Icr,
+        Self::Comparison,
+    ];
+
+    /// What is hidden, in the words the exercise panel uses.
+    #[must_use]
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Mobility => "the Jacobian panel's rank, null spaces and mobility",
+            Self::Jacobian => "the Jacobian panel",
+            Self::WheelSpeeds => "the Drive tab's wheel-speed list",
+            Self::Icr => "the ICR marker",
+            Self::Comparison => "the comparison's RMSE table",
         }
     }
 }
@@ -131,6 +212,17 @@ pub struct Reach {
     /// The robot of module 0 must end with this many modules (docked).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub modules: Option<usize>,
+    /// At rest means slower than this (mm/s, at any point of the robot within
+    /// 100 mm of R) for `REST_HOLD_S`: the pose is judged only then.
+    #[serde(default = "default_rest_speed")]
+    pub rest_speed: f64,
+}
+
+/// The speed under which a robot is at rest unless the exercise says otherwise (mm/s).
+pub const REST_SPEED: f64 = 2.0;
+
+fn default_rest_speed() -> f64 {
+    REST_SPEED
 }
 
 /// A question about the model. Each names what the answer is.
@@ -193,6 +285,70 @@ pub enum Question {
         /// Relative tolerance (a fraction of the right answer).
         tolerance: f64,
     },
+    /// Pick one of several answers (the number of the choice, from 1). Each wrong
+    /// choice is a known misconception with its own feedback. A variant shuffles them.
+    Choice {
+        /// The choices, as the student reads them.
+        choices: Vec<Choice>,
+    },
+    /// The top speed (mm/s) of `chain` moving in `direction_deg` (robot frame, from
+    /// x towards y) without turning, with motors of `max_rpm`: within 2 %.
+    TopSpeed {
+        /// The chain asked about, front to rear.
+        chain: Vec<ModuleType>,
+        /// The direction of travel (deg).
+        direction_deg: f64,
+        /// The motors' top speed (rpm).
+        #[serde(default = "default_rpm")]
+        max_rpm: f64,
+    },
+    /// The no-lateral-slip constraint of a lone module at heading `heading_deg`, as a
+    /// row `a` of the Pfaffian form `a . (dx/dt, dy/dt, dtheta/dt) = 0` in the world
+    /// frame (three numbers: any scale and sign, within 2 deg).
+    Constraint {
+        /// The module's heading (deg).
+        heading_deg: f64,
+    },
+    /// Where the instantaneous centre of rotation of `chain` is (robot frame, mm, two
+    /// numbers) when its wheels turn at `wheels` (rad/s, the Jacobian's order).
+    IcrOfWheels {
+        /// The chain asked about, front to rear.
+        chain: Vec<ModuleType>,
+        /// The wheel speeds (rad/s).
+        wheels: Vec<f64>,
+        /// Tolerance on the centre (mm).
+        tolerance: f64,
+    },
+    /// The pitch p (mm) at which `chain` (with half-track `w`) loses rank: within 1 %.
+    SingularPitch {
+        /// The chain asked about, front to rear.
+        chain: Vec<ModuleType>,
+        /// The half-track (mm).
+        w: f64,
+    },
+    /// The pose the wheel encoders give (odometry: x and y in mm, two numbers) after
+    /// `routine` runs on the exercise's floor, within 2 % of the distance or 3 mm.
+    Odometry {
+        /// The routine the student runs, segments as in a scenario file.
+        routine: Vec<Value>,
+    },
+}
+
+fn default_rpm() -> f64 {
+    30.0
+}
+
+/// One choice of a `Choice` question.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Choice {
+    /// The choice as the student reads it.
+    pub text: String,
+    /// Whether this is the right answer (exactly one is).
+    #[serde(default)]
+    pub right: bool,
+    /// What the checker says when this is picked: for a wrong one, the misconception it shows.
+    pub feedback: String,
 }
 
 /// What a student hands in.
@@ -249,8 +405,9 @@ fn parse<T: serde::de::DeserializeOwned>(text: &str, what: &str) -> Result<T, Sc
 }
 
 impl Exercise {
-    /// Parses and checks an exercise file: its version, sizes, that its start is a
-    /// valid scene and that its own solution is a valid attempt.
+    /// Parses and checks an exercise file: its version, sizes, its parameters, that
+    /// its start is a valid scene and that its own solution is a valid attempt. The
+    /// exercise returned is the one as written (variant 0).
     pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
         #[derive(Deserialize)]
         struct VersionOnly {
@@ -266,84 +423,85 @@ impl Exercise {
                 ),
             ));
         }
-        let e: Self = parse(text, "file")?;
+        let template: Value = parse(text, "file")?;
+        Self::from_template(template, 0)
+    }
+
+    /// The exercise `template` makes with variant `variant`'s parameters.
+    fn from_template(template: Value, variant: u32) -> Result<Self, ScenarioError> {
+        let filled = variant::fill(&template, variant)?;
+        let mut e: Self =
+            serde_path_to_error::deserialize(filled).map_err(|e| ScenarioError::Syntax {
+                path: crate::scenario::error_path(&e.path().to_string()),
+                message: crate::text::one_line(&e.into_inner().to_string()),
+            })?;
+        e.variant = variant;
+        if !e.params.is_empty() {
+            e.template = Some(template);
+        }
         e.validate()?;
         Ok(e)
     }
 
-    /// The exercise as a pretty-printed file that `Exercise::from_json` reads back.
+    /// Variant `k` of this exercise (0: as written; 1 to `VARIANTS`: a student's).
+    /// An exercise without parameters has one variant: itself.
+    pub fn variant(&self, k: u32) -> Result<Self, ScenarioError> {
+        match &self.template {
+            Some(t) if k != self.variant => Self::from_template(t.clone(), k.min(VARIANTS)),
+            _ => Ok(self.clone()),
+        }
+    }
+
+    /// The variant the student called `name` works on: the same name always gives
+    /// the same one; an empty name, the exercise as written.
+    pub fn for_student(&self, name: &str) -> Result<Self, ScenarioError> {
+        if self.params.is_empty() {
+            return Ok(self.clone());
+        }
+        self.variant(variant_of(name, &self.id))
+    }
+
+    /// Whether students get different numbers.
+    #[must_use]
+    pub fn has_variants(&self) -> bool {
+        !self.params.is_empty()
+    }
+
+    /// The exercise as a pretty-printed file that `Exercise::from_json` reads back:
+    /// the file as written, parameters and all.
     #[must_use]
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).unwrap_or_default()
+        match &self.template {
+            Some(t) => serde_json::to_string_pretty(t).unwrap_or_default(),
+            None => serde_json::to_string_pretty(self).unwrap_or_default(),
+        }
     }
 
-    fn validate(&self) -> Result<(), ScenarioError> {
-        let id_ok = !self.id.is_empty()
-            && self.id.len() <= 64
-            && self
-                .id
-                .chars()
-                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-');
-        if !id_ok {
-            return Err(invalid(
-                "id",
-                "must be 1 to 64 characters of a-z, 0-9 and -",
-            ));
-        }
-        if !(1..=9).contains(&self.level) {
-            return Err(invalid(
-                "level",
-                format!("must be 1 to 9, got {}", self.level),
-            ));
-        }
-        for (field, text) in [
-            ("title", &self.title),
-            ("concept", &self.concept),
-            ("task", &self.task),
-            ("explanation", &self.explanation),
-        ] {
-            if text.trim().is_empty() || text.len() > MAX_TEXT {
-                return Err(invalid(
-                    field,
-                    format!("must be 1 to {MAX_TEXT} characters"),
-                ));
-            }
-        }
-        if self.hints.len() > MAX_HINTS || self.hints.iter().any(|h| h.len() > MAX_TEXT) {
-            return Err(invalid(
-                "hints",
-                format!("at most {MAX_HINTS} hints of at most {MAX_TEXT} characters"),
-            ));
-        }
-        if self.wrong.len() > MAX_HINTS {
-            return Err(invalid(
-                "wrong",
-                format!("at most {MAX_HINTS} wrong attempts"),
-            ));
-        }
-        if self.allowed.max_segments > limits::SEGMENTS {
-            return Err(invalid(
-                "allowed.max_segments",
-                format!("at most {}", limits::SEGMENTS),
-            ));
-        }
-        // The start must be a scene the floor can hold.
-        self.scenario(&Attempt::default()).map_err(|e| match e {
-            ScenarioError::Invalid { field, problem } => invalid(format!("start.{field}"), problem),
-            other => other,
-        })?;
-        check::validate_goal(self)?;
-        self.scenario(&self.solution).map_err(|e| match e {
-            ScenarioError::Invalid { field, problem } => {
-                invalid(format!("solution.{field}"), problem)
-            }
-            other => other,
-        })?;
-        Ok(())
+    /// The longest routine the checker simulates (s).
+    #[must_use]
+    pub fn time_limit(&self) -> f64 {
+        self.allowed.time_limit.unwrap_or_else(|| {
+            let reference: f64 = self
+                .solution
+                .routine
+                .iter()
+                .filter_map(|s| s.get("duration")?.as_f64())
+                .sum();
+            (TIME_LIMIT_FACTOR * reference).max(TIME_LIMIT_MIN_S)
+        })
     }
 
-    /// The scenario an attempt makes of this exercise's start.
+    /// The scenario an attempt makes of this exercise's start. The prototype's motor
+    /// limit holds unless the exercise states its own.
     pub fn scenario(&self, attempt: &Attempt) -> Result<crate::Scenario, ScenarioError> {
+        self.scenario_with(&attempt.routine, &attempt.events)
+    }
+
+    fn scenario_with(
+        &self,
+        routine: &[Value],
+        events: &[Value],
+    ) -> Result<crate::Scenario, ScenarioError> {
         let mut v = match &self.start.floor {
             Value::Object(m) => Value::Object(m.clone()),
             Value::Null => Value::Object(serde_json::Map::new()),
@@ -357,12 +515,23 @@ impl Exercise {
                 ));
             }
         }
+        if v.get("motor_limit").is_none() {
+            v["motor_limit"] = serde_json::json!({"max_rpm": PROTOTYPE_RPM, "enforce": true});
+        }
         v["version"] = Value::from(crate::scenario::SCENARIO_VERSION);
         v["chain"] = serde_json::to_value(&self.start.chain).unwrap_or(Value::Null);
         v["start_pose"] = serde_json::to_value(self.start.pose).unwrap_or(Value::Null);
-        v["routine"] = Value::Array(attempt.routine.clone());
-        v["events"] = Value::Array(attempt.events.clone());
+        v["routine"] = Value::Array(routine.to_vec());
+        v["events"] = Value::Array(events.to_vec());
         crate::Scenario::from_json(&v.to_string())
+    }
+
+    /// The scene the exercise starts from, with a question's routine to run if it has one.
+    pub fn start_scenario(&self) -> Result<crate::Scenario, ScenarioError> {
+        match &self.goal {
+            Goal::Question(Question::Odometry { routine }) => self.scenario_with(routine, &[]),
+            _ => self.scenario(&Attempt::default()),
+        }
     }
 
     /// The model the attempt is simulated in.
@@ -371,7 +540,17 @@ impl Exercise {
         self.scenario(&Attempt::default())
             .map_or(Model::Kinematic, |s| s.floor.model)
     }
+
+    /// What the student may use and how the attempt is judged, one sentence each,
+    /// as the exercise panel and `exercise show` state them.
+    #[must_use]
+    pub fn rules(&self) -> Vec<String> {
+        rules::rules(self)
+    }
 }
+
+/// The prototype's motors: 30 rpm (with 27.3 mm wheels, about 86 mm/s).
+pub const PROTOTYPE_RPM: f64 = 30.0;
 
 impl Attempt {
     /// Parses a student's attempt file (`{"routine": [...], "events": [...], "answer": ...}`).

@@ -175,6 +175,7 @@ impl Floor {
                 *rate = contact.roller_rate;
                 state.wheel_speed[side] = speed;
                 state.wheel_command[side] = speed;
+                state.encoder[side] += dt * speed;
                 state.axle_slip[side] = contact.axle_slip;
             }
             phases.advance(&state.wheel_speed, &rates, dt);

@@ -28,6 +28,9 @@ pub struct ModuleState {
     pub wheel_command: [f64; 2],
     /// Wheel angles (rad, wrapped to one turn, left then right).
     pub wheel_angle: [f64; 2],
+    /// What the wheel encoders read: the angle each wheel has turned since the
+    /// start (rad, not wrapped), left then right, in the wheel-speed convention.
+    pub encoder: [f64; 2],
     /// Angles of the ground rollers about their axles (rad, wrapped).
     pub roller_angle: [f64; 2],
     /// The ground rollers' spin rates (rad/s).
@@ -47,6 +50,7 @@ impl ModuleState {
             wheel_speed: [0.0; 2],
             wheel_command: [0.0; 2],
             wheel_angle: [0.0; 2],
+            encoder: [0.0; 2],
             roller_angle: [0.0; 2],
             roller_rate: [0.0; 2],
             axle_slip: [0.0; 2],
@@ -226,6 +230,21 @@ impl Floor {
     #[must_use]
     pub fn robot_of(&self, m: usize) -> Option<&Robot> {
         self.robots.iter().find(|r| r.modules.contains(&m))
+    }
+
+    /// The wheel encoders of the robot of module `m` (rad turned since the start, not
+    /// wrapped), in its Jacobian's wheel order; empty if there is no such module.
+    #[must_use]
+    pub fn encoders(&self, m: usize) -> Vec<f64> {
+        self.robot_of(m)
+            .map(|r| {
+                r.modules
+                    .iter()
+                    .filter_map(|&k| self.modules.get(k))
+                    .flat_map(|s| s.encoder)
+                    .collect()
+            })
+            .unwrap_or_default()
     }
 
     /// Tells the robot of module `m` what to do from now on.

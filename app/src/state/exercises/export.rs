@@ -1,7 +1,7 @@
 //! "Export as exercise": the current scene and routine become an exercise whose
 //! goal is to reach where the routine ends, with the routine as its solution.
 
-use omnimod_sim::exercise::{Allowed, EXERCISE_VERSION, Goal, Reach, Start};
+use omnimod_sim::exercise::{Allowed, EXERCISE_VERSION, Goal, REST_SPEED, Reach, Start};
 use omnimod_sim::{Attempt, Exercise, Scenario, limits, run_floor};
 use serde_json::Value;
 
@@ -29,50 +29,48 @@ pub fn exercise(scenario: &Scenario, title: &str) -> Result<Exercise, String> {
         routine: scenario.routine.iter().map(attempt::segment_json).collect(),
         ..Attempt::default()
     };
-    let exercise = Exercise {
-        version: EXERCISE_VERSION,
-        id: id_of(title),
-        level: 1,
-        title: title.to_owned(),
-        concept:
-            "Plan a routine: predict where a sequence of twists and wheel speeds takes the robot."
-                .to_owned(),
-        task: format!(
+    let start = Start {
+        chain: scenario.chain.modules().to_vec(),
+        pose: scenario.start_pose,
+        floor: floor_of(scenario)?,
+    };
+    let allowed = Allowed {
+        max_segments: (2 * n).clamp(10, limits::SEGMENTS),
+        ..Allowed::default()
+    };
+    let goal = Goal::Reach(Reach {
+        pose: run.end_pose,
+        position: POSITION_MM,
+        heading_deg: HEADING_DEG,
+        keep_heading_deg: None,
+        time_limit: None,
+        modules: None,
+        rest_speed: REST_SPEED,
+    });
+    let exercise = serde_json::json!({
+        "version": EXERCISE_VERSION,
+        "id": id_of(title),
+        "level": 1,
+        "title": title,
+        "concept": "Plan a routine: predict where a sequence of twists and wheel speeds takes the robot.",
+        "task": format!(
             "{TASK}: within {POSITION_MM} mm and {HEADING_DEG} deg of the target pose (x = {:.0} mm, y = {:.0} mm, heading {:.0} deg).",
             run.end_pose.x,
             run.end_pose.y,
             run.end_pose.theta.to_degrees()
         ),
-        start: Start {
-            chain: scenario.chain.modules().to_vec(),
-            pose: scenario.start_pose,
-            floor: floor_of(scenario)?,
-        },
-        allowed: Allowed {
-            twist: true,
-            wheels: true,
-            docking: false,
-            max_segments: (2 * n).clamp(10, limits::SEGMENTS),
-        },
-        goal: Goal::Reach(Reach {
-            pose: run.end_pose,
-            position: POSITION_MM,
-            heading_deg: HEADING_DEG,
-            keep_heading_deg: None,
-            time_limit: None,
-            modules: None,
-        }),
-        hints: Vec::new(),
-        explanation: format!(
+        "start": start,
+        "allowed": allowed,
+        "goal": goal,
+        "explanation": format!(
             "The routine this exercise was made from has {n} segment{} and lasts {:.1} s.",
             if n == 1 { "" } else { "s" },
             scenario.duration()
         ),
-        solution,
-        wrong: Vec::new(),
-    };
+        "solution": solution,
+    });
     // Through the file's own reader: what is exported is exactly what will load.
-    Exercise::from_json(&exercise.to_json()).map_err(|e| format!("cannot export: {e}"))
+    Exercise::from_json(&exercise.to_string()).map_err(|e| format!("cannot export: {e}"))
 }
 
 /// The scenario's fields an exercise keeps in `start.floor`: all but those the exercise sets.

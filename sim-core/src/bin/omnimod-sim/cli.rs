@@ -155,6 +155,27 @@ pub enum ExerciseCmd {
         /// The attempt: a JSON file with "routine", "events" and "answer".
         #[arg(long, value_name = "FILE")]
         attempt: PathBuf,
+        /// Check against this student's variant (without it: the exercise as written).
+        #[arg(long, value_name = "NAME")]
+        student: Option<String>,
+    },
+    /// Prints the reference attempt (the answer key) as JSON, the shape `--attempt` takes.
+    Solution {
+        /// A built-in exercise's id, or an exercise file.
+        #[arg(value_name = "FILE_OR_ID")]
+        exercise: PathBuf,
+        /// This student's variant (without it: the exercise as written).
+        #[arg(long, value_name = "NAME")]
+        student: Option<String>,
+    },
+    /// Prints the exercise as a student sees it: task, rules and hints of their variant.
+    Show {
+        /// A built-in exercise's id, or an exercise file.
+        #[arg(value_name = "FILE_OR_ID")]
+        exercise: PathBuf,
+        /// This student's variant (without it: the exercise as written).
+        #[arg(long, value_name = "NAME")]
+        student: Option<String>,
     },
 }
 

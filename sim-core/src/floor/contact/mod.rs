@@ -315,6 +315,7 @@ impl Floor {
                 s.roller_rate[side] = -slip.dot(axis.perp()) / rollers.radius;
                 s.wheel_angle[side] =
                     (s.wheel_angle[side] + dt * s.wheel_speed[side]).rem_euclid(tau);
+                s.encoder[side] += dt * s.wheel_speed[side];
                 s.roller_angle[side] =
                     (s.roller_angle[side] + dt * s.roller_rate[side]).rem_euclid(tau);
             }
