@@ -1,57 +1,318 @@
-//! Every built-in exercise: its reference solution passes, its plausible wrong attempts
-//! fail with reasons, and files and attempts that are wrong are refused by name.
+//! Every built-in exercise: its reference solution passes for every student's
+//! variant, its plausible wrong attempts fail with reasons, and the ways a student
+//! could get the stars without the thinking are closed, each by a test named after it.
 #![allow(clippy::expect_used, clippy::unwrap_used)]
 
-use omnimod_sim::exercise::{BUILTIN, builtin, builtins, check};
+use omnimod_sim::exercise::{
+    BUILTIN, Goal, Question, VARIANTS, builtin, builtins, check, variant_of,
+};
 use omnimod_sim::{Attempt, Exercise};
 
+/// Twenty names of a class, as students type them.
+pub const CLASS: [&str; 20] = [
+    "Ana Lopez",
+    "Bruno",
+    "carla m.",
+    "Diego Hernández",
+    "Elena",
+    "Fer",
+    "Gabriel Ruiz",
+    "Hugo",
+    "Isabel Torres",
+    "Jorge",
+    "Karla",
+    "Luis Ángel",
+    "María José",
+    "Nico",
+    "Olga",
+    "Pablo",
+    "Quique",
+    "Rosa",
+    "Sofía Peña",
+    "Tomás",
+];
+
 #[test]
-fn every_builtin_parses_and_there_are_at_least_twelve_in_levels() {
+fn there_are_at_least_22_builtins_in_three_levels_each_with_hints_and_two_wrong_attempts() {
     for (id, text) in BUILTIN {
         let e = Exercise::from_json(text).unwrap_or_else(|err| panic!("{id}: {err}"));
         assert_eq!(&e.id, id);
         assert!(!e.hints.is_empty(), "{id} has hints");
-        assert!(!e.wrong.is_empty(), "{id} has a wrong attempt");
+        assert!(
+            e.wrong.len() >= 2,
+            "{id} has {} wrong attempts",
+            e.wrong.len()
+        );
     }
     let all = builtins();
-    assert!(all.len() >= 12, "{}", all.len());
+    assert!(all.len() >= 22, "{}", all.len());
     let levels: std::collections::BTreeSet<_> = all.iter().map(|e| e.level).collect();
     assert_eq!(levels.into_iter().collect::<Vec<_>>(), [1, 2, 3]);
+    // Only where the concept has one answer for everyone is there no variant.
+    let fixed: Vec<&str> = all
+        .iter()
+        .filter(|e| !e.has_variants())
+        .map(|e| e.id.as_str())
+        .collect();
+    assert_eq!(fixed, ["order-matters"]);
 }
 
 #[test]
-fn every_reference_solution_passes_and_every_wrong_attempt_fails_with_a_reason() {
-    for e in builtins() {
-        let v = check(&e, &e.solution);
-        assert!(v.passed, "{}: the reference fails: {:?}", e.id, v.reasons);
-        assert_eq!(v.stars, 3, "{}", e.id);
-        assert!(v.reasons.is_empty());
-        for (i, wrong) in e.wrong.iter().enumerate() {
-            let v = check(&e, wrong);
-            assert!(!v.passed, "{}: wrong attempt {i} passes", e.id);
-            assert!(!v.reasons.is_empty(), "{}: no reason given", e.id);
-            assert_eq!(v.stars, 0);
+fn every_reference_passes_for_twenty_students_and_every_wrong_attempt_fails_with_a_reason() {
+    for written in builtins() {
+        let mut seen = std::collections::BTreeSet::new();
+        for name in CLASS.iter().copied().chain([""]) {
+            let e = written
+                .for_student(name)
+                .unwrap_or_else(|err| panic!("{} for {name}: {err}", written.id));
+            seen.insert(e.variant);
+            let v = check(&e, &e.solution);
+            assert!(
+                v.passed,
+                "{} for {name} (variant {}): the reference fails: {:?}",
+                e.id, e.variant, v.reasons
+            );
+            assert_eq!(v.stars, 3, "{}", e.id);
+            for (i, wrong) in e.wrong.iter().enumerate() {
+                let v = check(&e, wrong);
+                assert!(!v.passed, "{} for {name}: wrong attempt {i} passes", e.id);
+                assert!(!v.reasons.is_empty(), "{}: no reason given", e.id);
+                assert_eq!(v.stars, 0);
+            }
+        }
+        if written.has_variants() {
+            assert!(
+                seen.len() >= 10,
+                "{}: only {} variants among 21 students",
+                written.id,
+                seen.len()
+            );
         }
     }
 }
 
 #[test]
-fn a_reach_verdict_says_where_the_robot_ended() {
-    let e = builtin("lone-drive").expect("built in");
+fn the_same_name_always_gets_the_same_variant_whatever_its_case_and_spacing() {
+    let e = builtin("lone-drive").unwrap();
+    let a = e.for_student("Ana Lopez").unwrap();
+    let b = e.for_student("  ana   LOPEZ ").unwrap();
+    assert_eq!(a.variant, b.variant);
+    assert_eq!(a.task, b.task);
+    assert!((1..=VARIANTS).contains(&a.variant));
+    assert_eq!(a.variant, variant_of("Ana Lopez", "lone-drive"));
+    assert_eq!(e.for_student("").unwrap().variant, 0);
+    // Two students' numbers differ, and one's routine does not pass the other's check.
+    let (x, y) = CLASS
+        .iter()
+        .map(|n| e.for_student(n).unwrap())
+        .fold((None, None), |(x, y), v| match (&x, &y) {
+            (None, _) => (Some(v), y),
+            (Some(first), None) if first.task != v.task => (x, Some(v)),
+            _ => (x, y),
+        });
+    let (x, y) = (
+        x.unwrap(),
+        y.expect("two different tasks in a class of twenty"),
+    );
+    assert!(!check(&y, &x.solution).passed || !check(&x, &y.solution).passed);
+}
+
+#[test]
+fn one_answer_key_fitted_the_class_but_a_choice_question_lists_its_choices_in_each_students_order()
+{
+    let e = builtin("lone-underactuated").unwrap();
+    let orders: std::collections::BTreeSet<Vec<String>> = CLASS
+        .iter()
+        .map(|n| match e.for_student(n).unwrap().goal {
+            Goal::Question(Question::Choice { choices }) => {
+                choices.into_iter().map(|c| c.text).collect()
+            }
+            _ => unreachable!(),
+        })
+        .collect();
+    assert!(orders.len() >= 5, "{}", orders.len());
+    // "The answer is 1" passes for some students and fails for others.
+    let one = Attempt::from_json(r#"{"answer": 1}"#).unwrap();
+    let passes = CLASS
+        .iter()
+        .filter(|n| check(&e.for_student(n).unwrap(), &one).passed)
+        .count();
+    assert!(passes > 0 && passes < CLASS.len(), "{passes}");
+}
+
+#[test]
+fn a_lone_module_drove_at_10_m_s_and_earned_three_stars() {
+    let e = builtin("lone-drive").unwrap();
+    let fast = Attempt::from_json(
+        r#"{"routine": [{"twist": {"vx": 10000, "vy": 0, "omega": 0}, "duration": 0.04},
+                        {"twist": {"vx": 0, "vy": 0, "omega": 15.7}, "duration": 0.1}]}"#,
+    )
+    .unwrap();
+    let v = check(&e, &fast);
+    assert!(!v.passed);
+    assert!(
+        v.reasons
+            .iter()
+            .any(|r| r.contains("asks more than the 30 rpm motors can turn")),
+        "{:?}",
+        v.reasons
+    );
+    assert!(
+        e.rules()[0].starts_with("Motors turn at most 30 rpm (3.14 rad/s at the wheel: 86 mm/s"),
+        "{:?}",
+        e.rules()
+    );
+}
+
+#[test]
+fn docking_alignment_passed_with_one_idle_segment_and_an_auto_dock() {
+    let e = builtin("dock-alignment").unwrap();
+    let lazy = Attempt::from_json(
+        r#"{"routine": [{"twist": {"vx": 0, "vy": 0, "omega": 0}, "duration": 6}],
+            "events": [{"at": 0, "auto_dock": {"front": 1, "rear": 0}}]}"#,
+    )
+    .unwrap();
+    let v = check(&e, &lazy);
+    assert_eq!(
+        v.reasons,
+        ["this exercise allows no auto-dock: line the robots up with your routine"]
+    );
+    assert!(v.end_pose.is_none(), "refused before it ran");
+}
+
+#[test]
+fn the_slippery_floor_was_judged_while_the_robot_still_slid() {
+    let e = builtin("slippery-floor").unwrap();
+    // A fast strafe cut short: where the routine ends the robot is still moving.
+    let cut = Attempt::from_json(
+        r#"{"routine": [{"twist": {"vx": 0, "vy": 85, "omega": 0}, "duration": 2}]}"#,
+    )
+    .unwrap();
+    let scenario = e.scenario(&cut).unwrap();
+    let moving = omnimod_sim::run_floor(&scenario, scenario.floor.model, |_, _| {}).unwrap();
+    let v = check(&e, &cut);
+    let rest = v.end_pose.unwrap();
+    assert!(
+        rest.y > moving.end_pose.y + 1.0,
+        "judged at {} while the routine ended at {}",
+        rest.y,
+        moving.end_pose.y
+    );
+    assert!(
+        e.rules()
+            .iter()
+            .any(|r| r.contains("judged once the robot has come to rest"))
+    );
+}
+
+#[test]
+fn a_vector_ten_percent_off_null_jt_passed() {
+    let e = builtin("fighting-wheels").unwrap();
+    let off = Attempt::from_json(r#"{"answer": [-0.9, 1.1, 0.9, -1.1]}"#).unwrap();
+    let v = check(&e, &off);
+    assert!(!v.passed);
+    assert!(
+        v.reasons[0].contains("deg from null(J^T) (at most 2 deg)"),
+        "{:?}",
+        v.reasons
+    );
+    // Any scale and sign of the right direction passes.
+    for answer in ["[-3, 3, 3, -3]", "[0.5, -0.5, -0.5, 0.5]"] {
+        let a = Attempt::from_json(&format!(r#"{{"answer": {answer}}}"#)).unwrap();
+        assert!(check(&e, &a).passed, "{answer}");
+    }
+}
+
+#[test]
+fn a_10000_s_idle_attempt_was_simulated_before_it_was_refused() {
+    for id in ["slippery-floor", "lone-drive", "couple-and-strafe"] {
+        let e = builtin(id).unwrap();
+        let idle = Attempt::from_json(
+            r#"{"routine": [{"twist": {"vx": 0, "vy": 0, "omega": 0}, "duration": 10000}]}"#,
+        )
+        .unwrap();
+        let v = check(&e, &idle);
+        assert!(!v.passed);
+        assert!(v.end_pose.is_none(), "{id}: refused before it ran");
+        assert_eq!(
+            v.reasons,
+            [format!(
+                "the routine lasts 10000 s; this exercise simulates at most {:.0} s",
+                e.time_limit()
+            )]
+        );
+    }
+}
+
+#[test]
+fn a_rank_is_a_whole_number_and_a_hint_never_gives_the_answer_away() {
+    let e = builtin("lone-rank").unwrap();
+    let half = Attempt::from_json(r#"{"answer": 2.5}"#).unwrap();
+    assert_eq!(
+        check(&e, &half).reasons,
+        ["a rank is a whole number, not 2.5"]
+    );
+    for e in builtins() {
+        for name in ["", CLASS[0], CLASS[7]] {
+            let e = e.for_student(name).unwrap();
+            let Some(omnimod_sim::exercise::Answer::Number(n)) = e.solution.answer else {
+                continue;
+            };
+            if matches!(e.goal, Goal::Question(Question::Choice { .. })) {
+                continue;
+            }
+            let shown = omnimod_sim::text::short_number(n);
+            for h in &e.hints {
+                assert!(
+                    !h.split(|c: char| !c.is_ascii_digit() && c != '.' && c != '-')
+                        .any(|w| w == shown),
+                    "{}: hint gives {shown} away: {h}",
+                    e.id
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn each_exercise_states_what_it_hides_and_what_the_student_may_use() {
+    let e = builtin("lone-rank").unwrap();
+    assert_eq!(e.allowed.hide, [omnimod_sim::exercise::Panel::Mobility]);
+    assert!(e.rules().iter().any(|r| r == "Hidden while this exercise is open: the Jacobian panel's rank, null spaces and mobility."), "{:?}", e.rules());
+    assert!(
+        e.rules()
+            .iter()
+            .any(|r| r.starts_with("Stars: 3 stars on the first try without hints"))
+    );
+    let d = builtin("dock-alignment").unwrap();
+    assert!(
+        d.rules()
+            .iter()
+            .any(|r| r == "Couple and uncouple events are allowed; auto-dock is not."),
+        "{:?}",
+        d.rules()
+    );
+}
+
+#[test]
+fn a_reach_verdict_says_where_the_robot_came_to_rest() {
+    let e = builtin("lone-drive").unwrap();
     let v = check(&e, &e.wrong[0]);
     assert_eq!(
         v.reasons,
         ["heading is 90 deg right of the target's (at most 5 deg off)"]
     );
     let short = Attempt::from_json(
-        r#"{"routine": [{"twist": {"vx": 100, "vy": 0, "omega": 0}, "duration": 3.59},
+        r#"{"routine": [{"twist": {"vx": 80, "vy": 0, "omega": 0}, "duration": 4.5},
                         {"twist": {"vx": 0, "vy": 0, "omega": 0.5}, "duration": 3.14159}]}"#,
     )
     .unwrap();
     let v = check(&e, &short);
     assert_eq!(
         v.reasons,
-        ["ended 41 mm from the target: at (359, 0) mm instead of (400, 0) mm (at most 20 mm off)"]
+        [
+            "came to rest 40 mm from the target: at (360, 0) mm instead of (400, 0) mm (at most 20 mm off)"
+        ]
     );
 }
 
@@ -117,6 +378,7 @@ fn fewer_stars_for_a_longer_solution() {
     let v = check(&e, &long);
     assert!(v.passed, "{:?}", v.reasons);
     assert_eq!(v.stars, 2);
+    assert_eq!(omnimod_sim::exercise::stars(v.stars, 2, 0), 1);
 }
 
 #[test]
@@ -181,8 +443,34 @@ fn bad_exercise_files_and_attempts_are_refused_by_name() {
 }
 
 #[test]
-fn an_exercise_round_trips_through_its_file() {
+fn an_exercise_round_trips_through_its_file_variants_and_all() {
     for e in builtins() {
-        assert_eq!(Exercise::from_json(&e.to_json()).expect("round trip"), e);
+        let back = Exercise::from_json(&e.to_json()).expect("round trip");
+        assert_eq!(back, e);
+        let name = CLASS[3];
+        assert_eq!(
+            back.for_student(name).unwrap(),
+            e.for_student(name).unwrap(),
+            "{}",
+            e.id
+        );
     }
+}
+
+#[test]
+fn a_parameter_used_but_not_declared_or_a_bad_range_is_refused_by_name() {
+    let mut v: serde_json::Value = serde_json::from_str(BUILTIN[0].1).unwrap();
+    v["goal"]["reach"]["position"] = serde_json::json!({"param": "nope"});
+    assert_eq!(
+        Exercise::from_json(&v.to_string()).unwrap_err().to_string(),
+        "params: 'nope' is used but not declared"
+    );
+    let mut v: serde_json::Value = serde_json::from_str(BUILTIN[0].1).unwrap();
+    v["params"]["dx"]["step"] = serde_json::json!(0);
+    assert!(
+        Exercise::from_json(&v.to_string())
+            .unwrap_err()
+            .to_string()
+            .starts_with("params.dx: a range needs")
+    );
 }

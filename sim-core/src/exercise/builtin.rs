@@ -18,6 +18,14 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../exercises/parallel-park.json"),
     ),
     (
+        "lone-underactuated",
+        include_str!("../../exercises/lone-underactuated.json"),
+    ),
+    (
+        "lone-constraint",
+        include_str!("../../exercises/lone-constraint.json"),
+    ),
+    (
         "couple-and-strafe",
         include_str!("../../exercises/couple-and-strafe.json"),
     ),
@@ -35,6 +43,11 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ),
     ("place-icr", include_str!("../../exercises/place-icr.json")),
     (
+        "icr-of-wheels",
+        include_str!("../../exercises/icr-of-wheels.json"),
+    ),
+    ("top-speed", include_str!("../../exercises/top-speed.json")),
+    (
         "motor-limit",
         include_str!("../../exercises/motor-limit.json"),
     ),
@@ -43,11 +56,27 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../exercises/dock-alignment.json"),
     ),
     (
+        "fastest-way",
+        include_str!("../../exercises/fastest-way.json"),
+    ),
+    (
         "slippery-floor",
         include_str!("../../exercises/slippery-floor.json"),
     ),
+    (
+        "encoder-odometry",
+        include_str!("../../exercises/encoder-odometry.json"),
+    ),
     ("backlash", include_str!("../../exercises/backlash.json")),
     ("paper-gap", include_str!("../../exercises/paper-gap.json")),
+    (
+        "singular-pitch",
+        include_str!("../../exercises/singular-pitch.json"),
+    ),
+    (
+        "singular-why",
+        include_str!("../../exercises/singular-why.json"),
+    ),
 ];
 
 /// Every built-in exercise. A file that does not parse is left out; a test makes sure none is.

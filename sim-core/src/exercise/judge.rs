@@ -356,8 +356,9 @@ fn pitch_rank(types: &[crate::ModuleType], w: f64, p: f64) -> Option<usize> {
     Some(Kinematics::new(c).mobility().rank)
 }
 
-/// Where the chain's smallest singular value (relative to its largest) is least,
-/// over pitches from w/10 to 10 w: a coarse scan, then a golden-section search.
+/// Where the chain's smallest singular value (relative to the middle one, which
+/// stays put while the largest swings with p) is least, over pitches from w/10 to
+/// 10 w: a coarse scan, then a golden-section search.
 fn singular_pitch(types: &[crate::ModuleType], w: f64) -> Result<f64, String> {
     let ratio = |p: f64| -> f64 {
         let g = Geometry {
@@ -367,7 +368,7 @@ fn singular_pitch(types: &[crate::ModuleType], w: f64) -> Result<f64, String> {
         };
         Chain::new(types.to_vec(), g).map_or(f64::INFINITY, |c| {
             let s = crate::Jacobian::of(&c).mobility().singular_values;
-            s[2] / s[0].max(1e-12)
+            s[2] / s[1].max(1e-12)
         })
     };
     let (lo, hi) = (0.1 * w, 10.0 * w);
@@ -396,7 +397,10 @@ fn singular_pitch(types: &[crate::ModuleType], w: f64) -> Result<f64, String> {
 
 /// Runs a question's routine on the exercise's floor: the pose the encoders give
 /// (dead reckoning of their increments) and where the robot truly is (mm, world).
-fn odometry(exercise: &Exercise, routine: &[serde_json::Value]) -> Result<(DVec2, DVec2), String> {
+pub fn odometry(
+    exercise: &Exercise,
+    routine: &[serde_json::Value],
+) -> Result<(DVec2, DVec2), String> {
     let scenario: Scenario = exercise
         .scenario(&super::Attempt {
             routine: routine.to_vec(),

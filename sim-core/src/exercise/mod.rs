@@ -8,7 +8,7 @@
 
 mod builtin;
 mod check;
-mod judge;
+pub mod judge;
 mod rules;
 mod stars;
 mod validate;
@@ -436,7 +436,7 @@ impl Exercise {
                 message: crate::text::one_line(&e.into_inner().to_string()),
             })?;
         e.variant = variant;
-        if !e.params.is_empty() {
+        if e.has_variants() {
             e.template = Some(template);
         }
         e.validate()?;
@@ -455,16 +455,17 @@ impl Exercise {
     /// The variant the student called `name` works on: the same name always gives
     /// the same one; an empty name, the exercise as written.
     pub fn for_student(&self, name: &str) -> Result<Self, ScenarioError> {
-        if self.params.is_empty() {
+        if !self.has_variants() {
             return Ok(self.clone());
         }
         self.variant(variant_of(name, &self.id))
     }
 
-    /// Whether students get different numbers.
+    /// Whether students get different variants: different numbers, or a choice
+    /// question's choices in a different order.
     #[must_use]
     pub fn has_variants(&self) -> bool {
-        !self.params.is_empty()
+        !self.params.is_empty() || matches!(self.goal, Goal::Question(Question::Choice { .. }))
     }
 
     /// The exercise as a pretty-printed file that `Exercise::from_json` reads back:

@@ -125,10 +125,11 @@ impl Param {
 
 /// The exercise file `template` with variant `k`'s values filled in.
 pub(super) fn fill(template: &Value, k: u32) -> Result<Value, ScenarioError> {
-    let Some(raw) = template.get("params") else {
-        return Ok(template.clone());
-    };
-    let params: BTreeMap<String, Param> = serde_json::from_value(raw.clone()).map_err(|e| {
+    let raw = template
+        .get("params")
+        .cloned()
+        .unwrap_or_else(|| Value::Object(serde_json::Map::new()));
+    let params: BTreeMap<String, Param> = serde_json::from_value(raw).map_err(|e| {
         invalid(
             "params",
             crate::text::one_line(&format!("each is {{\"default\", \"min\", \"max\", \"step\"}} or {{\"default\", \"choices\"}}: {e}")),
@@ -181,13 +182,21 @@ fn substitute(v: &mut Value, values: &BTreeMap<&str, Value>) -> Result<(), Scena
                 .ok_or_else(|| invalid("params", format!("'{name}' is used but not declared")))?;
             if map
                 .keys()
-                .any(|k| !["param", "scale", "offset"].contains(&k.as_str()))
+                .any(|k| !["param", "field", "scale", "offset"].contains(&k.as_str()))
             {
                 return Err(invalid(
                     "params",
-                    format!("a use of '{name}' may only have \"scale\" and \"offset\" beside it"),
+                    format!(
+                        "a use of '{name}' may only have \"field\", \"scale\" and \"offset\" beside it"
+                    ),
                 ));
             }
+            let value = match map.get("field").and_then(Value::as_str) {
+                Some(f) => value
+                    .get(f)
+                    .ok_or_else(|| invalid("params", format!("'{name}' has no field '{f}'")))?,
+                None => value,
+            };
             let scale = map.get("scale").and_then(Value::as_f64);
             let offset = map.get("offset").and_then(Value::as_f64);
             *v = if scale.is_none() && offset.is_none() {
@@ -212,6 +221,14 @@ fn substitute(v: &mut Value, values: &BTreeMap<&str, Value>) -> Result<(), Scena
                 if s.contains(&mark) {
                     *s = s.replace(&mark, &shown(value));
                 }
+                if let Value::Object(fields) = value {
+                    for (f, v) in fields {
+                        let mark = format!("{{{name}.{f}}}");
+                        if s.contains(&mark) {
+                            *s = s.replace(&mark, &shown(v));
+                        }
+                    }
+                }
             }
             Ok(())
         }
@@ -226,19 +243,47 @@ fn shown(v: &Value) -> String {
             .as_f64()
             .map_or_else(|| n.to_string(), crate::text::short_number),
         Value::String(s) => s.clone(),
-        Value::Array(items) => items.iter().map(shown).collect::<Vec<_>>().join("-"),
+        // A chain reads I-II; a list of numbers 1.2, -3.4.
+        Value::Array(items) if items.iter().all(Value::is_string) => {
+            items.iter().map(shown).collect::<Vec<_>>().join("-")
+        }
+        Value::Array(items) => items.iter().map(shown).collect::<Vec<_>>().join(", "),
         other => other.to_string(),
     }
 }
 
 /// A variant lists a choice question's choices in its own order, so that "the answer
-/// is 2" does not pass from one student to the next.
+/// is 2" does not pass from one student to the next; the file's own attempts (the
+/// solution and the wrong ones) follow their choices to the new numbers.
 fn shuffle_choices(exercise: &mut Value, rng: &mut Rng) {
     let Some(Value::Array(choices)) = exercise.pointer_mut("/goal/question/choice/choices") else {
         return;
     };
-    for i in (1..choices.len()).rev() {
-        let j = rng.below(i + 1);
-        choices.swap(i, j);
+    let n = choices.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    for i in (1..n).rev() {
+        order.swap(i, rng.below(i + 1));
+    }
+    let old = std::mem::take(choices);
+    *choices = order.iter().filter_map(|&i| old.get(i).cloned()).collect();
+    // order[new] = old, so an old choice's new number is its place in `order`.
+    let renumber = |answer: &mut Value| {
+        let Some(k) = answer.as_f64() else { return };
+        if k.fract() == 0.0
+            && k >= 1.0
+            && let Some(new) = order.iter().position(|&o| o as f64 == k - 1.0)
+        {
+            *answer = Value::from(new + 1);
+        }
+    };
+    if let Some(a) = exercise.pointer_mut("/solution/answer") {
+        renumber(a);
+    }
+    if let Some(Value::Array(wrong)) = exercise.get_mut("wrong") {
+        for w in wrong {
+            if let Some(a) = w.get_mut("answer") {
+                renumber(a);
+            }
+        }
     }
 }
