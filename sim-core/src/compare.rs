@@ -9,7 +9,7 @@ use crate::run::{Sample, step_count};
 use crate::scenario::{Action, Scenario};
 use crate::twist::{Pose, Twist};
 
-/// The floor a scenario describes, in `model`, before anything has moved.
+/// The floor a scenario describes, with its walls, in `model`, before anything has moved.
 pub fn floor_of(scenario: &Scenario, model: Model) -> Result<Floor, FloorError> {
     let params = FloorParams {
         geometry: scenario.chain.geometry(),
@@ -24,6 +24,9 @@ pub fn floor_of(scenario: &Scenario, model: Model) -> Result<Floor, FloorError> 
     floor.add_robot(scenario.chain.modules(), scenario.start_pose)?;
     for (chain, pose) in &scenario.floor.robots {
         floor.add_robot(chain.modules(), *pose)?;
+    }
+    for wall in &scenario.floor.walls {
+        floor.add_wall(*wall)?;
     }
     Ok(floor)
 }

@@ -51,7 +51,7 @@ pub use error::ModelError;
 pub use exercise::{Attempt, Exercise, Verdict};
 pub use floor::{
     ContactParams, DockRefusal, DockingParams, Floor, FloorEvent, FloorEventKind, FloorParams,
-    Model,
+    Model, Wall, WallTouch,
 };
 pub use integrate::Integrator;
 pub use jacobian::{Jacobian, Mobility, RANK_TOLERANCE};

@@ -24,3 +24,7 @@ pub const WHEEL_SPEED: f64 = 10_000.0;
 pub const POSITION: f64 = 1e7;
 /// Largest start heading (rad).
 pub const HEADING: f64 = 1e6;
+/// Most walls a floor (or a scenario) may hold.
+pub const WALLS: usize = 64;
+/// Longest side of a wall (mm): 100 m, a large hall.
+pub const WALL_SIZE: f64 = 100_000.0;

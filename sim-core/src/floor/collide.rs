@@ -87,11 +87,11 @@ pub fn contains(poly: &[DVec2], p: DVec2) -> bool {
         })
 }
 
-/// Distance from `p` to the polygon (zero inside it).
+/// The point of the polygon nearest `p` (`p` itself inside it).
 #[must_use]
-pub fn distance_to(poly: &[DVec2], p: DVec2) -> f64 {
+pub fn closest_point(poly: &[DVec2], p: DVec2) -> DVec2 {
     if contains(poly, p) {
-        return 0.0;
+        return p;
     }
     (0..poly.len())
         .map(|i| {
@@ -102,9 +102,19 @@ pub fn distance_to(poly: &[DVec2], p: DVec2) -> f64 {
             } else {
                 0.0
             };
-            (s + d * t - p).length()
+            s + d * t
         })
-        .fold(f64::INFINITY, f64::min)
+        .min_by(|a, b| (*a - p).length().total_cmp(&(*b - p).length()))
+        .unwrap_or(p)
+}
+
+/// Distance from `p` to the polygon (zero inside it).
+#[must_use]
+pub fn distance_to(poly: &[DVec2], p: DVec2) -> f64 {
+    if poly.is_empty() {
+        return f64::INFINITY;
+    }
+    (closest_point(poly, p) - p).length()
 }
 
 /// Where two overlapping polygons touch: each corner of one inside the other, with
@@ -143,6 +153,30 @@ pub fn contact_points(a: &[DVec2], b: &[DVec2], sep: &Separation) -> Vec<Contact
         });
     }
     points
+}
+
+/// Where polygon `b` touches (or nearly touches) `a`, on `a`'s outline: the corners of
+/// either nearest the other, brought onto `a` and averaged, so a face flat against a
+/// face gives the middle of their contact and a corner against a face gives the point
+/// under the corner.
+#[must_use]
+pub fn touch_point(a: &[DVec2], b: &[DVec2]) -> DVec2 {
+    let near: Vec<(f64, DVec2)> = b
+        .iter()
+        .map(|&p| {
+            let on_a = closest_point(a, p);
+            ((on_a - p).length(), on_a)
+        })
+        .chain(a.iter().map(|&p| (distance_to(b, p), p)))
+        .collect();
+    let closest = near.iter().map(|(d, _)| *d).fold(f64::INFINITY, f64::min);
+    // Corners this much (mm) further than the nearest still touch along with it.
+    let slack = 0.1;
+    let (sum, n) = near
+        .iter()
+        .filter(|(d, _)| *d <= closest + slack)
+        .fold((DVec2::ZERO, 0.0), |(s, n), (_, p)| (s + *p, n + 1.0));
+    if n > 0.0 { sum / n } else { DVec2::ZERO }
 }
 
 #[cfg(test)]
@@ -208,6 +242,19 @@ mod tests {
         let points = contact_points(&bar, &across, &s);
         assert_eq!(points.len(), 1);
         assert!(points[0].point.length() < 1e-9 && (points[0].depth - 52.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_face_touches_in_its_middle_and_a_corner_at_the_corner() {
+        let wall = rectangle(DVec2::new(0.0, 20.0), 0.0, 100.0, 10.0);
+        // A square's top face 0.2 mm under the wall's bottom face, off to one side.
+        let flat = square(30.0, -0.2, 0.0);
+        assert!((touch_point(&wall, &flat) - DVec2::new(30.0, 10.0)).length() < 1e-9);
+        // A diamond's corner just under the wall.
+        let d = 10.0 * 2f64.sqrt();
+        let corner = square(-40.0, 10.0 - d - 0.3, std::f64::consts::FRAC_PI_4);
+        let p = touch_point(&wall, &corner);
+        assert!((p - DVec2::new(-40.0, 10.0)).length() < 1e-9, "{p}");
     }
 
     #[test]

@@ -1,5 +1,7 @@
-//! What the docking mechanism did or refused, kept in a bounded log.
+//! What the docking mechanism did or refused, and what the bodies ran into, kept in
+//! a bounded log.
 
+use glam::DVec2;
 use serde::Serialize;
 
 use super::Floor;
@@ -29,11 +31,14 @@ pub enum FloorEventKind {
     /// Two modules of different robots started to touch: `front` is the module that
     /// ran into `rear`. Logged once per contact, when it starts.
     Bumped,
+    /// A module's body started to touch a wall: `front` (and `rear`) is the module, and
+    /// `wall` says which wall and where. Logged once per contact, when it starts.
+    HitWall,
 }
 
 impl FloorEventKind {
     /// Every kind, in declaration order.
-    pub const ALL: [Self; 8] = [
+    pub const ALL: [Self; 9] = [
         Self::Dock,
         Self::Undock,
         Self::AutoDock,
@@ -42,6 +47,7 @@ impl FloorEventKind {
         Self::Separated,
         Self::Command,
         Self::Bumped,
+        Self::HitWall,
     ];
 
     /// The kind's name, as the CLI's JSON writes it (`dock`, `auto_dock`, ...).
@@ -56,6 +62,7 @@ impl FloorEventKind {
             Self::Separated => "separated",
             Self::Command => "command",
             Self::Bumped => "bumped",
+            Self::HitWall => "hit_wall",
         }
     }
 }
@@ -73,18 +80,31 @@ pub struct FloorEvent {
     pub t: f64,
     /// A request (`Dock`, `Undock`, `AutoDock`), a stage reached (`Locked`, `Unlocked`,
     /// `Separated`), a command the robot could not follow (`Command`), or two robots
-    /// that started to touch (`Bumped`).
+    /// that started to touch (`Bumped`), or a module that started to touch a wall (`HitWall`).
     pub kind: FloorEventKind,
     /// The front module of the coupling (the robot's front module for `Command`, the
-    /// module that ran into the other for `Bumped`).
+    /// module that ran into the other for `Bumped`, the module for `HitWall`).
     pub front: usize,
     /// The rear module of the coupling (the robot's front module for `Command`, the
-    /// module run into for `Bumped`).
+    /// module run into for `Bumped`, the module again for `HitWall`).
     pub rear: usize,
     /// Whether the request was accepted (always true for a stage reached).
     pub ok: bool,
     /// What happened, or why it was refused, in one line.
     pub message: String,
+    /// For `HitWall`, the wall and the point where the module met it; `None` otherwise
+    /// (and then left out of the JSON, so the other kinds read as they always have).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wall: Option<WallTouch>,
+}
+
+/// Where a module started to touch a wall, as a `HitWall` event carries it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct WallTouch {
+    /// The wall's number: its index in [`Floor::walls`], in the order they were added.
+    pub wall: usize,
+    /// Where the module's body meets it (world, mm).
+    pub point: DVec2,
 }
 
 impl Floor {
@@ -109,19 +129,25 @@ impl Floor {
         ok: bool,
         message: String,
     ) {
-        if self.events.len() >= MAX_EVENTS {
-            let half = MAX_EVENTS / 2;
-            self.events.drain(..half);
-            self.dropped_events += half;
-        }
-        self.events.push(FloorEvent {
+        self.record(FloorEvent {
             t: self.time,
             kind,
             front,
             rear,
             ok,
             message,
+            wall: None,
         });
+    }
+
+    /// Keeps `event`; a full log first drops its oldest half.
+    pub(super) fn record(&mut self, event: FloorEvent) {
+        if self.events.len() >= MAX_EVENTS {
+            let half = MAX_EVENTS / 2;
+            self.events.drain(..half);
+            self.dropped_events += half;
+        }
+        self.events.push(event);
     }
 }
 

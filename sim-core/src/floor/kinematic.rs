@@ -1,6 +1,7 @@
 //! The kinematic model on the floor: each robot's R follows the twist its wheels
 //! produce (the paper's model), and its modules are placed rigidly around R. A robot
-//! whose step would push its bodies into another robot's goes only as far as contact.
+//! whose step would push its bodies into another robot's, or into a wall, goes only
+//! as far as contact.
 
 use glam::DVec2;
 
@@ -37,7 +38,7 @@ impl Floor {
                         None => to,
                         Some((s, bump)) => {
                             // Stopped at contact: the wheels turn only as far as it moved.
-                            bumpers.push(bump);
+                            bumpers.extend(bump);
                             twist = Twist::from_vec(twist.to_vec() * s);
                             speeds.iter_mut().for_each(|w| *w *= s);
                             lerp(from, to, s)
@@ -58,12 +59,19 @@ impl Floor {
             self.place(i, dt);
         }
         self.note_contacts(&bumpers);
+        self.note_wall_contacts();
     }
 
     /// Where along its step from `from` to `to` robot `i` first overlaps another
-    /// robot deeper than it already did: the fraction of the step it may take, and
-    /// which of its modules ran into which. `None` when the whole step is free.
-    fn contact_along(&self, i: usize, from: Pose, to: Pose) -> Option<(f64, (usize, usize))> {
+    /// robot or a wall deeper than it already did: the fraction of the step it may
+    /// take, and (for another robot) which of its modules ran into which. `None` when
+    /// the whole step is free.
+    fn contact_along(
+        &self,
+        i: usize,
+        from: Pose,
+        to: Pose,
+    ) -> Option<(f64, Option<(usize, usize)>)> {
         let robot = &self.robots[i];
         let offsets: Vec<(usize, DVec2)> = robot
             .modules
@@ -76,7 +84,9 @@ impl Floor {
             + 2.0 * self.body_radius();
         let owner = self.owners();
         let owner = &owner;
-        let pairs: Vec<(usize, DVec2, usize)> = offsets
+        // Each of the robot's modules with what it may run into: another robot's module
+        // (named, for the bump) or a wall, as the polygon it must not sink into.
+        let mut pairs: Vec<(usize, DVec2, Option<usize>, [DVec2; 4])> = offsets
             .iter()
             .flat_map(|&(m, off)| {
                 let at = from.transform_point(off);
@@ -84,20 +94,24 @@ impl Floor {
                     .filter(move |&o| owner.get(o) != Some(&i))
                     .filter(move |&o| (self.modules[o].pose.position() - at).length() <= reach)
                     .filter(move |&o| self.solid_pair(m, o))
-                    .map(move |o| (m, off, o))
+                    .map(move |o| (m, off, Some(o), self.body_at(self.modules[o].pose)))
             })
             .collect();
+        for &(m, off) in &offsets {
+            let at = from.transform_point(off);
+            let near = self.walls_near(at, reach - self.body_radius());
+            pairs.extend(near.map(|w| (m, off, None, self.walls[w].corners())));
+        }
         if pairs.is_empty() {
             return None;
         }
         // Each pair's overlap with the robot a fraction `s` along its step.
         let depths = |s: f64| {
             let pose = lerp(from, to, s);
-            pairs.iter().map(move |&(_, off, o)| {
-                let at = pose.transform_point(off);
+            pairs.iter().map(move |(_, off, _, theirs)| {
+                let at = pose.transform_point(*off);
                 let mine = self.body_at(Pose::new(at.x, at.y, pose.theta));
-                let theirs = self.body_at(self.modules[o].pose);
-                separation(&mine, &theirs).map_or(0.0, |s| (-s.distance).max(0.0))
+                separation(&mine, theirs).map_or(0.0, |s| (-s.distance).max(0.0))
             })
         };
         // Bodies placed overlapping may part, but never sink deeper.
@@ -108,7 +122,7 @@ impl Floor {
                 .zip(&pairs)
                 .filter(|((d, a), _)| d > a)
                 .max_by(|((d, a), _), ((e, b), _)| (d - *a).total_cmp(&(e - *b)))
-                .map(|(_, &(m, _, o))| (m, o))
+                .map(|(_, &(m, _, o, _))| o.map(|o| (m, o)))
         };
         let mut bump = sunk(1.0)?;
         let (mut lo, mut hi) = (0.0, 1.0);

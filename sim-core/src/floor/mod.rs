@@ -17,7 +17,8 @@
 //! | `step` | one step of the floor: the mechanism, then the chosen model |
 //! | `collide` | overlap of convex polygons by separating axes, and where they touch |
 //! | `solid` | the modules' bodies as solids: footprints, which pairs collide, `Bumped` |
-//! | `kinematic` | the kinematic model's step: a robot stops where it would overlap another |
+//! | `wall` | boxes fixed to the floor: [`Wall`], which modules touch them, `HitWall` |
+//! | `kinematic` | the kinematic model's step: a robot stops where it would overlap another or a wall |
 //! | `contact` | the contact model's step, its banded solver, and the bodies' contact forces |
 
 mod advice;
@@ -33,14 +34,16 @@ pub mod params;
 mod solid;
 mod state;
 mod step;
+mod wall;
 
 pub use autodock::AutoDockPhase;
 pub use docking::{Capture, DockRefusal, Link, Stage, check, measure};
-pub use events::{FloorEvent, FloorEventKind, MAX_EVENTS};
+pub use events::{FloorEvent, FloorEventKind, MAX_EVENTS, WallTouch};
 pub use manoeuvre::Manoeuvre;
 pub use mechanism::SocketAxis;
 pub use params::{ContactParams, DockingParams, FloorParams, ParamError};
 pub use state::{ModuleState, Robot};
+pub use wall::Wall;
 
 use serde::{Deserialize, Serialize};
 
@@ -98,6 +101,10 @@ pub struct Floor {
     dropped_events: usize,
     /// Pairs of solid modules (lower number first) touching after the last step.
     touching: Vec<(usize, usize)>,
+    /// Fixed boxes no body passes through, by number.
+    walls: Vec<Wall>,
+    /// Modules and the walls they touched after the last step, as (module, wall).
+    wall_touching: Vec<(usize, usize)>,
     time: f64,
     /// The contact step's matrix, kept between steps so its memory is reused.
     solver: BandCholesky,
@@ -121,4 +128,14 @@ pub enum FloorError {
     /// A robot was placed at a non-finite pose.
     #[error("the pose must be finite")]
     Pose,
+    /// A wall that is not finite, not positive in size, or too large or far.
+    #[error(
+        "a wall must be finite, its length and width between 0 and {} mm, its centre within {} mm",
+        crate::limits::WALL_SIZE,
+        crate::limits::POSITION
+    )]
+    Wall,
+    /// The floor already holds `limits::WALLS` walls.
+    #[error("a floor holds at most {} walls", crate::limits::WALLS)]
+    TooManyWalls,
 }

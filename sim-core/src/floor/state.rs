@@ -147,6 +147,8 @@ impl Floor {
             events: Vec::new(),
             dropped_events: 0,
             touching: Vec::new(),
+            walls: Vec::new(),
+            wall_touching: Vec::new(),
             time: 0.0,
             solver: BandCholesky::zeros(0, 0),
         })

@@ -1,10 +1,11 @@
 //! From the file's raw form to a [`Scenario`] (checking every value on the way, in the
 //! file's order, so the first problem is the one named) and back.
 
-use super::raw::{After, Pair, RawEvent, RawRobot, RawScenario, RawSegment};
+use super::raw::{After, Pair, RawEvent, RawRobot, RawScenario, RawSegment, RawWall};
 use super::validate::{self, check_range, invalid};
 use super::{Action, Event, FloorSetup, SCENARIO_VERSION, Scenario, ScenarioError};
 use crate::chain::Chain;
+use crate::floor::Wall;
 use crate::limits;
 use crate::routine::{Command, Segment};
 use crate::run::RunConfig;
@@ -40,6 +41,16 @@ impl RawScenario {
             .map(|(i, e)| e.into_event(&format!("events[{i}]"), modules))
             .collect::<Result<Vec<_>, _>>()?;
         events.sort_by(|a, b| a.at.total_cmp(&b.at));
+        validate::wall_count(self.walls.len())?;
+        let walls = std::mem::take(&mut self.walls)
+            .into_iter()
+            .enumerate()
+            .map(|(i, w)| w.into_wall(&format!("walls[{i}]")))
+            .collect::<Result<Vec<_>, _>>()?;
+        let starts: Vec<(&Chain, crate::twist::Pose)> = std::iter::once((&chain, self.start_pose))
+            .chain(robots.iter().map(|(c, p)| (c, *p)))
+            .collect();
+        validate::walls_clear(&walls, &starts)?;
         validate::physics(
             &self.contact,
             &self.docking,
@@ -60,6 +71,7 @@ impl RawScenario {
             floor: FloorSetup {
                 robots,
                 events,
+                walls,
                 model: self.model,
                 contact: self.contact,
                 docking: self.docking,
@@ -93,6 +105,28 @@ impl RawSegment {
             twist,
             wheels,
             duration: s.duration,
+        }
+    }
+}
+
+impl RawWall {
+    fn into_wall(self, at: &str) -> Result<Wall, ScenarioError> {
+        validate::wall(&self, at)?;
+        Ok(Wall {
+            centre: glam::DVec2::new(self.x, self.y),
+            theta: self.theta,
+            length: self.length,
+            width: self.width,
+        })
+    }
+
+    fn from_wall(w: &Wall) -> Self {
+        Self {
+            x: w.centre.x,
+            y: w.centre.y,
+            theta: w.theta,
+            length: w.length,
+            width: w.width,
         }
     }
 }
@@ -164,6 +198,7 @@ impl Scenario {
                 })
                 .collect(),
             events: self.floor.events.iter().map(RawEvent::from_event).collect(),
+            walls: self.floor.walls.iter().map(RawWall::from_wall).collect(),
             model: self.floor.model,
             contact: self.floor.contact,
             docking: self.floor.docking,

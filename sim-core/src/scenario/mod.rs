@@ -1,5 +1,5 @@
 //! Scenario files: a chain, its geometry, a start pose, a routine and a motor limit,
-//! and (version 2) other robots, docking events and the physical model.
+//! and (version 2) other robots, docking events, walls and the physical model.
 //!
 //! Reading goes through a permissive "raw" form that serde fills (`raw`), then every
 //! value is checked (`validate`) while the raw form becomes a [`Scenario`] (`convert`);
@@ -12,7 +12,7 @@ mod validate;
 use serde::{Deserialize, Serialize};
 
 use crate::chain::Chain;
-use crate::floor::{ContactParams, DockingParams, Model};
+use crate::floor::{ContactParams, DockingParams, Model, Wall};
 use crate::latch::Latch;
 use crate::limits;
 use crate::roller::Rollers;
@@ -25,7 +25,8 @@ use raw::{RawScenario, VersionOnly};
 use validate::check_version;
 
 /// The file format this build writes. It reads this one and version 1, which had
-/// no other robots, events or physical parameters.
+/// no other robots, events or physical parameters. Walls came later as an optional
+/// field of version 2: a file without them reads in any build that reads version 2.
 pub const SCENARIO_VERSION: u32 = 2;
 const OLDEST_VERSION: u32 = 1;
 
@@ -55,6 +56,8 @@ pub struct FloorSetup {
     pub robots: Vec<(Chain, Pose)>,
     /// Docking, undocking and auto-docking requests, in time order.
     pub events: Vec<Event>,
+    /// Boxes fixed to the floor, numbered in this order; none overlaps a module at the start.
+    pub walls: Vec<Wall>,
     /// The model a plain run uses.
     pub model: Model,
     /// The contact model's physical parameters.
@@ -72,6 +75,7 @@ impl Default for FloorSetup {
         Self {
             robots: Vec::new(),
             events: Vec::new(),
+            walls: Vec::new(),
             model: Model::Kinematic,
             contact: ContactParams::default(),
             docking: DockingParams::default(),

@@ -36,6 +36,8 @@ pub(super) struct RawScenario {
     pub robots: Vec<RawRobot>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub events: Vec<RawEvent>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub walls: Vec<RawWall>,
     #[serde(default)]
     pub model: Model,
     #[serde(default)]
@@ -54,6 +56,18 @@ pub(super) struct RawRobot {
     pub chain: Vec<ModuleType>,
     #[serde(default)]
     pub pose: Pose,
+}
+
+/// A box on the floor, centred at (x, y), `length` along `theta` and `width` across (mm, rad).
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawWall {
+    pub x: f64,
+    pub y: f64,
+    #[serde(default)]
+    pub theta: f64,
+    pub length: f64,
+    pub width: f64,
 }
 
 #[derive(Debug, Serialize, Deserialize)]

@@ -1,15 +1,17 @@
 //! The file's rules: every value in its range, every count under its cap. Each check
 //! names the field it refuses, with its path in the file ("routine[2].duration").
 
-use super::raw::{RawRobot, RawScenario, RawSegment};
+use super::raw::{RawRobot, RawScenario, RawSegment, RawWall};
 use super::{MAX_EVENTS, OLDEST_VERSION, SCENARIO_VERSION, ScenarioError};
-use crate::chain::{Geometry, MAX_MODULES};
+use crate::chain::{Chain, Geometry, MAX_MODULES};
+use crate::floor::collide::{rectangle, separation};
 use crate::floor::params::{CASTER_LIFT, ROLLER_COUNT, ROLLER_RADIUS};
-use crate::floor::{ContactParams, DockingParams, Model, ParamError};
+use crate::floor::{ContactParams, DockingParams, FloorParams, Model, ParamError, Wall};
 use crate::latch::Latch;
 use crate::limits;
 use crate::roller::Rollers;
 use crate::routine::Segment;
+use crate::twist::Pose;
 
 pub(super) fn invalid(field: impl Into<String>, problem: impl Into<String>) -> ScenarioError {
     ScenarioError::Invalid {
@@ -190,6 +192,67 @@ pub(super) fn event_count(count: usize) -> Result<(), ScenarioError> {
             "events",
             format!("has {count} events; at most {MAX_EVENTS}"),
         ));
+    }
+    Ok(())
+}
+
+/// How many walls the file holds.
+pub(super) fn wall_count(count: usize) -> Result<(), ScenarioError> {
+    if count > limits::WALLS {
+        return Err(invalid(
+            "walls",
+            format!("has {count} walls; at most {}", limits::WALLS),
+        ));
+    }
+    Ok(())
+}
+
+/// A wall's centre, heading and size (`at` is its path).
+pub(super) fn wall(raw: &RawWall, at: &str) -> Result<(), ScenarioError> {
+    symmetric(&format!("{at}.x"), raw.x, limits::POSITION, "mm")?;
+    symmetric(&format!("{at}.y"), raw.y, limits::POSITION, "mm")?;
+    symmetric(&format!("{at}.theta"), raw.theta, limits::HEADING, "rad")?;
+    for (name, v) in [("length", raw.length), ("width", raw.width)] {
+        let field = format!("{at}.{name}");
+        check_range(&field, v, 0.0, limits::WALL_SIZE, "mm")?;
+        if v == 0.0 {
+            return Err(invalid(field, "must be positive, got 0"));
+        }
+    }
+    Ok(())
+}
+
+/// No wall overlaps a module's body where the robots start (`starts`: each robot's
+/// chain and where its R starts, module 0's first), or the first step would be spent
+/// inside it.
+pub(super) fn walls_clear(walls: &[Wall], starts: &[(&Chain, Pose)]) -> Result<(), ScenarioError> {
+    let mut bodies = Vec::new();
+    for (chain, pose) in starts {
+        let params = FloorParams {
+            geometry: chain.geometry(),
+            ..FloorParams::default()
+        };
+        for k in 0..chain.len() {
+            let at = pose.transform_point(glam::DVec2::new(chain.axle_x(k), 0.0));
+            bodies.push(rectangle(
+                at,
+                pose.theta,
+                params.body_half_length(),
+                params.body_half_width(),
+            ));
+        }
+    }
+    for (i, w) in walls.iter().enumerate() {
+        let corners = w.corners();
+        let hit = bodies
+            .iter()
+            .position(|b| separation(&corners, b).is_some_and(|s| s.distance < 0.0));
+        if let Some(m) = hit {
+            return Err(invalid(
+                format!("walls[{i}]"),
+                format!("overlaps module {m} at the start"),
+            ));
+        }
     }
     Ok(())
 }

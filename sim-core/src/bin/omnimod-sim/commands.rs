@@ -137,7 +137,8 @@ fn run(flags: &RunArgs) -> Result<Value, String> {
     let model = scenario.floor.model;
     let plain = model == Model::Kinematic
         && scenario.floor.robots.is_empty()
-        && scenario.floor.events.is_empty();
+        && scenario.floor.events.is_empty()
+        && scenario.floor.walls.is_empty();
     let mut out = if plain {
         run_kinematic(flags, &scenario)?
     } else {
@@ -193,7 +194,7 @@ fn run_kinematic(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> 
     }))
 }
 
-/// A run on the floor: other robots, docking events, either model. Refused docks are
+/// A run on the floor: other robots, docking events, walls, either model. Refused docks are
 /// events in the output, not errors. The CSV carries every robot at every step.
 fn run_on_floor(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> {
     let mut csv = flags

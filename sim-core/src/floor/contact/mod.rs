@@ -11,13 +11,14 @@
 //! Bodies of different robots push each other apart with a stiff penalty spring and
 //! damper at each point where one reaches into the other (`push`). The spring goes
 //! into the same implicit system as everything else, the groups in touch solved
-//! together, so it is as stable as the couplings are and may be as stiff.
+//! together, so it is as stable as the couplings are and may be as stiff. Walls push
+//! the bodies that reach into them the same way, as bodies that never move.
 
 mod band;
 mod push;
 
 pub(super) use band::BandCholesky;
-use push::BodyContact;
+use push::{BodyContact, WallContact};
 
 use glam::DVec2;
 
@@ -42,8 +43,9 @@ impl Floor {
         self.command_wheels();
         let groups = self.joined_groups();
         let contacts = self.body_contacts(&groups);
+        let walls = self.wall_contacts();
         for island in push::islands(&groups, &contacts) {
-            self.step_group(&island, &contacts, dt);
+            self.step_group(&island, &contacts, &walls, dt);
         }
         for i in 0..self.robots.len() {
             let modules = self.robots[i].modules.clone();
@@ -60,6 +62,7 @@ impl Floor {
             r.wheel_speeds = speeds;
         }
         self.note_contacts(&[]);
+        self.note_wall_contacts();
     }
 
     /// Each robot's command as wheel speed set points for its modules' motors.
@@ -136,8 +139,14 @@ impl Floor {
     }
 
     /// Steps modules solved together: joined groups one after another, and the
-    /// contacts between them.
-    fn step_group(&mut self, group: &[usize], contacts: &[BodyContact], dt: f64) {
+    /// contacts between them and with the walls.
+    fn step_group(
+        &mut self,
+        group: &[usize],
+        contacts: &[BodyContact],
+        walls: &[WallContact],
+        dt: f64,
+    ) {
         let c = self.params.contact;
         let g = self.params.geometry;
         let latch = self.params.latch;
@@ -214,6 +223,7 @@ impl Floor {
         }
         self.add_joints(group, &mut solver, &mut rhs, dt);
         self.add_pushes(group, contacts, &mut solver, &mut rhs, dt);
+        self.add_wall_pushes(group, walls, &mut solver, &mut rhs, dt);
 
         if !solver.solve(&mut rhs) || rhs.iter().any(|v| !v.is_finite()) {
             // Cannot happen for admissible parameters (the matrix is positive definite);

@@ -6,6 +6,9 @@
 //! pin, taken implicitly like the pin, stays stable at any admissible step while the
 //! push a robot's wheels can give (a few newtons) sinks the bodies a fraction of a
 //! millimetre into each other. Contacts between bodies carry no friction.
+//!
+//! A wall pushes a body the same way, as a body of infinite mass would: the spring
+//! acts on the module alone, and joins no groups into one system.
 
 use glam::DVec2;
 
@@ -28,7 +31,72 @@ pub(super) struct BodyContact {
     depth: f64,
 }
 
+/// One point where module `m`'s body reaches into a wall.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct WallContact {
+    m: usize,
+    point: DVec2,
+    /// Unit normal from the wall towards the body.
+    normal: DVec2,
+    depth: f64,
+}
+
 impl Floor {
+    /// Every point where a module's body overlaps a wall.
+    pub(super) fn wall_contacts(&self) -> Vec<WallContact> {
+        let mut contacts = Vec::new();
+        for m in 0..self.modules.len() {
+            for w in 0..self.walls.len() {
+                let Some(sep) = self.wall_separation(m, w, 0.0) else {
+                    continue;
+                };
+                if sep.distance >= 0.0 {
+                    continue;
+                }
+                let (wall, body) = (self.walls[w].corners(), self.body_at(self.modules[m].pose));
+                // Where none of either's corners is inside (a body across a thin wall),
+                // contact_points gives the middle of the overlap.
+                contacts.extend(contact_points(&wall, &body, &sep).into_iter().map(|p| {
+                    WallContact {
+                        m,
+                        point: p.point,
+                        normal: sep.normal,
+                        depth: p.depth,
+                    }
+                }));
+            }
+        }
+        contacts
+    }
+
+    /// The walls' springs and dampers on the modules of `group`.
+    pub(super) fn add_wall_pushes(
+        &self,
+        group: &[usize],
+        contacts: &[WallContact],
+        solver: &mut BandCholesky,
+        rhs: &mut [f64],
+        dt: f64,
+    ) {
+        let k = STIFFNESS * 1000.0;
+        // Against an immovable wall the whole module's mass bounces on the spring.
+        let damping = 2.0 * JOINT_DAMPING * (k * self.params.contact.module_mass).sqrt();
+        for c in contacts {
+            let Some(i) = group.iter().position(|&m| m == c.m) else {
+                continue;
+            };
+            let r = c.point - self.modules[c.m].pose.position();
+            let n = c.normal;
+            // The row gives the speed at which the body leaves the wall at the point.
+            let b = i * DOF;
+            let row = [(b, n.x), (b + 1, n.y), (b + 2, n.dot(r.perp()))];
+            solver.add_outer(&row, dt * (damping + dt * k));
+            for (i, v) in row {
+                rhs[i] += dt * k * c.depth * v;
+            }
+        }
+    }
+
     /// Every point where the bodies of two solid modules in different groups overlap.
     pub(super) fn body_contacts(&self, groups: &[Vec<usize>]) -> Vec<BodyContact> {
         let n = self.modules.len();
