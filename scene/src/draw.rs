@@ -1,5 +1,5 @@
 //! From a snapshot to instances and labels: every module, wheel, roller, caster,
-//! trail and arrow becomes one instance of a unit mesh, and every label a text at a
+//! wall, trail and arrow becomes one instance of a unit mesh, and every label a text at a
 //! world point. The GPU then draws each mesh kind with one call, however many
 //! modules there are, and all the labels with one more.
 
@@ -47,6 +47,7 @@ mod floor;
 mod goal;
 mod overlays;
 mod robot;
+mod walls;
 
 /// How far arrows reach: the distance covered in this many seconds.
 pub const ARROW_SECONDS: f64 = 1.0;
@@ -203,6 +204,9 @@ pub fn build_themed(
         list: DrawList::default(),
     };
     floor::labels(&mut b);
+    for wall in &snapshot.walls {
+        walls::draw(&mut b, wall);
+    }
     for trail in &snapshot.trails {
         floor::trail(&mut b, trail, snapshot.time);
     }

@@ -149,4 +149,9 @@ pub mod colors {
     pub fn capture_outside() -> Paint {
         Paint::srgb(235, 170, 20)
     }
+    /// A wall: a mid grey, darker than the pale floor and lighter than the
+    /// high-contrast one, so it stands out on both without a theme of its own.
+    pub fn wall() -> Paint {
+        Paint::srgb(128, 130, 134)
+    }
 }

@@ -4,7 +4,7 @@
 
 use omnimod_sim::glam::DVec2;
 use omnimod_sim::{
-    Chain, Latch, ModuleType, Pose, Rollers, Side, Twist, Wheel, WheelContact, WheelPhases,
+    Chain, Latch, ModuleType, Pose, Rollers, Side, Twist, Wall, Wheel, WheelContact, WheelPhases,
 };
 
 use crate::trail::Trail;
@@ -26,6 +26,8 @@ pub struct SceneSnapshot {
     /// A socket's axis and how far an approaching module is off it, while one is close
     /// behind or a dock was just refused.
     pub guides: Vec<GuideView>,
+    /// Boxes fixed to the floor, as the floor holds them.
+    pub walls: Vec<Wall>,
 }
 
 /// An exercise's target pose with its tolerances.
