@@ -47,6 +47,7 @@ impl AppState {
             start: self.player.start,
             model: self.world.model(),
             params: *self.world.params(),
+            walls: self.world.walls().to_vec(),
             loaded: self.loaded.clone(),
         }
     }
@@ -59,6 +60,7 @@ impl AppState {
             .map(|(chain, pose)| Body::new(ChainModel::from_chain(chain), pose))
             .collect();
         let mut world = World::from_bodies(bodies, plan.selected);
+        world.set_walls(plan.walls);
         // Kept parameters were admissible when they were kept.
         let _ = world.set_params(plan.params);
         world.set_model(plan.model);

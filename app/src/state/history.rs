@@ -3,7 +3,7 @@
 //! is one Ctrl+Z away.
 
 use omnimod_sim::scenario::Event;
-use omnimod_sim::{Chain, FloorParams, Model, Pose, Scenario, Segment};
+use omnimod_sim::{Chain, FloorParams, Model, Pose, Scenario, Segment, Wall};
 
 /// At most this many edits can be undone: memory stays bounded in a long lesson.
 pub const MAX_UNDO: usize = 64;
@@ -28,7 +28,7 @@ impl EditKind {
 }
 
 /// Everything an edit can change: the robots and their poses, the routine and its
-/// events, the model and its parameters.
+/// events, the model and its parameters, and the walls a scenario brought.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Floorplan {
     pub bodies: Vec<(Chain, Pose)>,
@@ -38,6 +38,7 @@ pub struct Floorplan {
     pub start: Pose,
     pub model: Model,
     pub params: FloorParams,
+    pub walls: Vec<Wall>,
     pub loaded: Option<Box<Scenario>>,
 }
 
@@ -133,6 +134,7 @@ mod tests {
             start: Pose::ORIGIN,
             model: Model::Kinematic,
             params: FloorParams::default(),
+            walls: Vec::new(),
             loaded: None,
         }
     }

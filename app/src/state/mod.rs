@@ -334,6 +334,7 @@ impl AppState {
             floor: FloorSetup {
                 robots,
                 events: self.player.events.clone(),
+                walls: self.world.walls().to_vec(),
                 model: self.world.model(),
                 contact: params.contact,
                 docking: params.docking,
@@ -353,6 +354,7 @@ impl AppState {
         }
         bodies.truncate(world::MAX_ROBOTS);
         let mut world = World::from_bodies(bodies, 0);
+        world.set_walls(std::mem::take(&mut scenario.floor.walls));
         let params = omnimod_sim::FloorParams {
             contact: scenario.floor.contact,
             docking: scenario.floor.docking,

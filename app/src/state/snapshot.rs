@@ -12,7 +12,7 @@ use super::AppState;
 impl AppState {
     /// The scene at this moment: every robot (the selected one where the scrubber has
     /// it), their trails, the comparison's paths, the capture zones and docking guides,
-    /// and the picked exercise's target.
+    /// the picked exercise's target, and the walls.
     pub fn snapshot(&self) -> SceneSnapshot {
         let params = self.world.params();
         let mut robots = Vec::new();
@@ -79,6 +79,7 @@ impl AppState {
             zones,
             goal: self.goal_view(&params.rollers),
             guides: guide::guides(&self.world),
+            walls: self.world.walls().to_vec(),
         }
     }
 }

@@ -258,6 +258,16 @@ impl AppState {
             (FloorEventKind::Bumped, _) => format!(
                 "{front} bumped into {rear} and stopped: robots are solid. Back off, or steer round."
             ),
+            // Walls are numbered from 1 here, as modules and robots are.
+            (FloorEventKind::HitWall, _) => match e.wall {
+                Some(w) => format!(
+                    "{front} touched wall {} at ({:.0}, {:.0}) mm.",
+                    w.wall + 1,
+                    w.point.x,
+                    w.point.y
+                ),
+                None => format!("{front} touched a wall."),
+            },
         }
     }
 }
@@ -282,5 +292,34 @@ mod tests {
         s.frame(0.1);
         let x = s.world().selected().track.pose().x;
         assert!((x - 100.0).abs() < 1e-6, "{x}");
+    }
+
+    #[test]
+    fn a_scenarios_wall_let_the_robot_through_unsaid() {
+        let text = r#"{"version": 2, "chain": ["I"],
+            "routine": [{"twist": {"vx": 60.0, "vy": 0.0, "omega": 0.0}, "duration": 6.0}],
+            "walls": [{"x": 310.0, "y": 0.0, "theta": 1.5707963267948966, "length": 600.0, "width": 20.0}]}"#;
+        let Ok(scenario) = omnimod_sim::Scenario::from_json(text) else {
+            panic!("the scenario reads");
+        };
+        let mut s = AppState::default();
+        s.load(scenario);
+        assert_eq!(s.snapshot().walls.len(), 1, "the scene shows the wall");
+        assert_eq!(s.scenario().floor.walls.len(), 1, "a link keeps the wall");
+        s.set_tab(Tab::Routine);
+        s.playback(Playback::Play);
+        for _ in 0..70 {
+            s.frame(0.1);
+        }
+        // The body's front face (64 mm ahead of the axle) stops at the wall's face at x = 300.
+        let x = s.world().selected().track.pose().x;
+        assert!((x - 236.0).abs() < 0.1, "stopped at {x}");
+        assert_eq!(
+            s.notice().map(|n| n.text.as_str()),
+            Some("M1 touched wall 1 at (300, 0) mm.")
+        );
+        // A change of model rebuilds the floor: the wall stays.
+        s.set_physics(omnimod_sim::Model::Contact, *s.world().params());
+        assert_eq!(s.world().floor().walls().len(), 1);
     }
 }

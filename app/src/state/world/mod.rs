@@ -5,7 +5,7 @@
 
 use omnimod_sim::floor::{AutoDockPhase, FloorEvent, Stage};
 use omnimod_sim::glam::DVec2;
-use omnimod_sim::{Command, Floor, FloorParams, Model, ModuleType, Pose, Twist, WheelPhases};
+use omnimod_sim::{Command, Floor, FloorParams, Model, ModuleType, Pose, Twist, Wall, WheelPhases};
 
 use crate::state::chain_model::{ChainEdit, ChainModel};
 use crate::state::track::{MAX_DT, Track};
@@ -64,6 +64,8 @@ pub struct World {
     pub selected: usize,
     model: Model,
     params: FloorParams,
+    /// The loaded scenario's walls: they stay through every rebuild of the floor.
+    walls: Vec<Wall>,
     floor: Floor,
     /// Each body's module numbers on the floor, to notice a dock or undock.
     numbers: Vec<Vec<usize>>,
@@ -94,6 +96,7 @@ impl World {
             bodies,
             model: Model::Kinematic,
             params,
+            walls: Vec::new(),
             floor: empty_floor(),
             numbers: Vec::new(),
         };
@@ -111,6 +114,18 @@ impl World {
 
     pub fn floor(&self) -> &Floor {
         &self.floor
+    }
+
+    /// The walls on the floor, by number.
+    pub fn walls(&self) -> &[Wall] {
+        &self.walls
+    }
+
+    /// Puts these walls on the floor instead of any before; it restarts from where
+    /// everything stands.
+    pub fn set_walls(&mut self, walls: Vec<Wall>) {
+        self.walls = walls;
+        self.rebuild();
     }
 
     /// Switches the model; the floor restarts from where everything stands.
@@ -162,6 +177,10 @@ impl World {
             // A body always fits: robots and modules are capped below the floor's limits.
             let _ = floor.add_robot(body.robot.modules(), body.track.pose());
             self.numbers.push((start..floor.modules().len()).collect());
+        }
+        for wall in &self.walls {
+            // A scenario's walls were checked when it was read; one refused is left off.
+            let _ = floor.add_wall(*wall);
         }
         self.floor = floor;
     }
