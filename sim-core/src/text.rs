@@ -29,6 +29,22 @@ pub fn one_line_within(s: &str, max_chars: usize) -> String {
     out
 }
 
+/// A number as a person writes it: at most three decimals, no trailing zeros
+/// (`2`, `0.5`, `3.142`), and `inf` or `NaN` as they are.
+#[must_use]
+pub fn short_number(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_owned()
+    } else {
+        s.to_owned()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -44,21 +60,5 @@ mod tests {
         assert_eq!(one_line(&long[1..]), long[1..]);
         assert_eq!(one_line_within("abcdef", 3), "abc...");
         assert_eq!(one_line_within("abc", 3), "abc");
-    }
-}
-
-/// A number as a person writes it: at most three decimals, no trailing zeros
-/// (`2`, `0.5`, `3.142`), and `inf` or `NaN` as they are.
-#[must_use]
-pub fn short_number(v: f64) -> String {
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    let s = format!("{v:.3}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_owned()
-    } else {
-        s.to_owned()
     }
 }

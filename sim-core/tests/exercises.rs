@@ -339,7 +339,7 @@ fn the_rules_of_an_exercise_are_enforced() {
     assert!(
         v.reasons
             .iter()
-            .any(|r| r.contains("ran at 71% of its speed")),
+            .any(|r| r.contains("ran at 54% of its speed")),
         "{:?}",
         v.reasons
     );

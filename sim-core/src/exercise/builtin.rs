@@ -26,6 +26,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../exercises/lone-constraint.json"),
     ),
     (
+        "tight-slot",
+        include_str!("../../exercises/tight-slot.json"),
+    ),
+    (
         "couple-and-strafe",
         include_str!("../../exercises/couple-and-strafe.json"),
     ),

@@ -266,8 +266,17 @@ fn simulate(scenario: &Scenario, rest_speed: f64) -> Result<Outcome, crate::floo
     let walls = floor
         .events()
         .iter()
-        .filter(|e| e.kind.name() == "hit_wall")
-        .map(|e| format!("{} at {:.1} s", e.message, e.t))
+        .filter(|e| e.kind == crate::floor::FloorEventKind::HitWall)
+        .filter_map(|e| {
+            let touch = e.wall?;
+            Some(format!(
+                "the robot touched wall {} at ({:.0}, {:.0}) mm, {:.1} s in",
+                touch.wall + 1,
+                touch.point.x,
+                touch.point.y,
+                e.t
+            ))
+        })
         .collect();
     Ok(Outcome {
         end: runner.sample().pose,

@@ -268,11 +268,10 @@ fn shuffle_choices(exercise: &mut Value, rng: &mut Rng) {
     *choices = order.iter().filter_map(|&i| old.get(i).cloned()).collect();
     // order[new] = old, so an old choice's new number is its place in `order`.
     let renumber = |answer: &mut Value| {
-        let Some(k) = answer.as_f64() else { return };
-        if k.fract() == 0.0
-            && k >= 1.0
-            && let Some(new) = order.iter().position(|&o| o as f64 == k - 1.0)
-        {
+        let Some(k) = answer.as_u64().and_then(|k| usize::try_from(k).ok()) else {
+            return;
+        };
+        if let Some(new) = order.iter().position(|&o| o + 1 == k) {
             *answer = Value::from(new + 1);
         }
     };

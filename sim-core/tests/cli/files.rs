@@ -42,6 +42,67 @@ fn run_reads_a_scenario_and_writes_csv() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+#[test]
+fn a_teacher_prints_each_students_answer_key_and_checks_against_their_variant() {
+    let dir = std::env::temp_dir().join(format!("omnimod-key-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let key = ok(&[
+        "exercise",
+        "solution",
+        "lone-drive",
+        "--student",
+        "Ana Lopez",
+    ]);
+    let file = dir.join("ana.json");
+    std::fs::write(&file, key.to_string()).unwrap();
+    let ana = ok(&[
+        "exercise",
+        "check",
+        "lone-drive",
+        "--attempt",
+        file.to_str().unwrap(),
+        "--student",
+        "Ana Lopez",
+    ]);
+    assert_eq!(ana["passed"], true, "{ana}");
+    assert_eq!(
+        ana["variant"],
+        omnimod_sim::exercise::variant_of("Ana Lopez", "lone-drive")
+    );
+    // Ana's routine is not Bruno's answer, nor the exercise as written.
+    let others = [
+        ok(&[
+            "exercise",
+            "check",
+            "lone-drive",
+            "--attempt",
+            file.to_str().unwrap(),
+            "--student",
+            "Bruno",
+        ]),
+        ok(&[
+            "exercise",
+            "check",
+            "lone-drive",
+            "--attempt",
+            file.to_str().unwrap(),
+        ]),
+    ];
+    assert!(others.iter().any(|v| v["passed"] == false), "{others:?}");
+    let shown = ok(&["exercise", "show", "lone-drive", "--student", "Ana Lopez"]);
+    let written = ok(&["exercise", "show", "lone-drive"]);
+    assert_eq!(written["variant"], 0);
+    assert_ne!(shown["task"], written["task"]);
+    assert!(
+        shown["rules"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|r| r.as_str().unwrap().starts_with("Stars: "))
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[cfg(unix)]
 #[test]
 fn a_path_that_is_not_utf8_is_kept() {
@@ -97,7 +158,7 @@ fn exercise_check_grades_a_class_of_attempts() {
     .unwrap();
     std::fs::write(
         &bad,
-        r#"{"routine": [{"twist": {"vx": 120, "vy": 0, "omega": 0}, "duration": 3.334}]}"#,
+        r#"{"routine": [{"twist": {"vx": 160, "vy": 0, "omega": 0}, "duration": 2.5}]}"#,
     )
     .unwrap();
     let pass = ok(&[
@@ -124,7 +185,7 @@ fn exercise_check_grades_a_class_of_attempts() {
         .map(|r| r.as_str().unwrap())
         .collect();
     assert!(
-        reasons[0].starts_with("ended 114 mm from the target"),
+        reasons[0].starts_with("came to rest 186 mm from the target"),
         "{reasons:?}"
     );
     // An exercise file given by path works as well as a built-in's id.
