@@ -302,7 +302,9 @@ fn answer_hint(q: &Question) -> &'static str {
         Question::Icr { .. } => "vx, vy, omega",
         Question::NotHolonomic { .. } => "module types: II, I, ...",
         Question::Choice { .. } => "the number of your choice",
-        Question::TopSpeed { .. } | Question::SingularPitch { .. } => "a number",
+        Question::TopSpeed { .. } | Question::SingularPitch { .. } | Question::Mobility { .. } => {
+            "a number"
+        }
         Question::Constraint { .. } => "a, b, c",
         Question::IcrOfWheels { .. } | Question::Odometry { .. } => "x, y",
     }

@@ -26,6 +26,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../exercises/lone-constraint.json"),
     ),
     (
+        "lone-mobility",
+        include_str!("../../exercises/lone-mobility.json"),
+    ),
+    (
         "tight-slot",
         include_str!("../../exercises/tight-slot.json"),
     ),

@@ -240,6 +240,26 @@ pub(super) fn judge(exercise: &Exercise, q: &Question, answer: &Answer) -> Resul
                 ))
             }
         }
+        Question::Mobility { chain: types } => {
+            let want = 3 - sliding_rank(&chain(types)?);
+            let got = number(answer)?;
+            if got.fract() != 0.0 {
+                return Err(format!("a degree of mobility is a whole number, not {got}"));
+            }
+            if (got - want as f64).abs() < 0.5 {
+                Ok(())
+            } else if (got - Kinematics::new(chain(types)?).mobility().rank as f64).abs() < 0.5
+                && want != Kinematics::new(chain(types)?).mobility().rank
+            {
+                Err(format!(
+                    "{got} is the rank of J, what the wheels can drive; the degree of mobility counts what the sliding constraints leave free"
+                ))
+            } else {
+                Err(format!(
+                    "not {got}: the degree of mobility is 3 less the rank of the sliding constraints"
+                ))
+            }
+        }
         Question::Constraint { heading_deg } => {
             let v = numbers(answer, 3)?;
             let got = DVec3::new(v[0], v[1], v[2]);
@@ -421,4 +441,20 @@ pub fn odometry(
     }
     let truth = runner.sample().pose;
     Ok((pose.position(), truth.position()))
+}
+
+/// The rank of the sliding constraints the kinematic model puts on a chain: a lone
+/// module's closure (no sideways speed at the axle, the row (0, 1, 0) in R); a chain
+/// of Mecanum modules has none, its rollers roll freely across every wheel.
+fn sliding_rank(chain: &Chain) -> usize {
+    let rows: Vec<DVec3> = if chain.is_lone() {
+        vec![DVec3::new(0.0, 1.0, 0.0)]
+    } else {
+        Vec::new()
+    };
+    if rows.is_empty() {
+        return 0;
+    }
+    let s = crate::linalg::svd(&rows).sigma;
+    s.iter().filter(|v| **v > 1e-9 * s[0]).count()
 }

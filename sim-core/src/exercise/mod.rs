@@ -309,6 +309,13 @@ pub enum Question {
         /// The module's heading (deg).
         heading_deg: f64,
     },
+    /// Siegwart's degree of mobility of `chain` as the kinematic model treats it: 3
+    /// less the rank of its sliding constraints (a lone module's no-lateral-slip
+    /// closure; a chain of Mecanum modules has none). A whole number.
+    Mobility {
+        /// The chain asked about, front to rear.
+        chain: Vec<ModuleType>,
+    },
     /// Where the instantaneous centre of rotation of `chain` is (robot frame, mm, two
     /// numbers) when its wheels turn at `wheels` (rad/s, the Jacobian's order).
     IcrOfWheels {
@@ -488,7 +495,7 @@ impl Exercise {
                 .iter()
                 .filter_map(|s| s.get("duration")?.as_f64())
                 .sum();
-            (TIME_LIMIT_FACTOR * reference).max(TIME_LIMIT_MIN_S)
+            (TIME_LIMIT_FACTOR * reference).max(TIME_LIMIT_MIN_S).ceil()
         })
     }
 

@@ -142,7 +142,9 @@ fn validate_goal(e: &Exercise) -> Result<(), ScenarioError> {
             }
         }
         Goal::Question(q) => match q {
-            Question::Rank { chain } | Question::FightingWheels { chain } => {
+            Question::Rank { chain }
+            | Question::FightingWheels { chain }
+            | Question::Mobility { chain } => {
                 types("question.chain", chain)?;
             }
             Question::FreePoint { .. } => {}
