@@ -46,6 +46,8 @@ pub enum Command {
     SetLevel(Level),
     SelectExercise(Pick),
     SetAnswer(String),
+    /// The student's name, which picks their variant of each exercise.
+    SetStudentName(String),
     SetEvents(Vec<EventRow>),
     RevealHint,
     Exercise(ExerciseStep),
@@ -91,6 +93,7 @@ impl Command {
             Self::Keys(_)
                 | Self::Scrub(_)
                 | Self::SetAnswer(_)
+                | Self::SetStudentName(_)
                 | Self::SetEvents(_)
                 | Self::SetSettings(_)
                 | Self::DismissNotice

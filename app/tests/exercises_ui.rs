@@ -4,7 +4,6 @@
 //! verdict, and the task, answer and Check in view together.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
-use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use omnimod::app::OmnimodApp;
@@ -45,9 +44,9 @@ fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
 }
 
 fn type_answer(h: &mut Harness<'static, OmnimodApp>, text: &str) {
-    h.get_by_role(Role::TextInput).focus();
+    h.get_by_label("Your answer").focus();
     h.run_steps(1);
-    h.get_by_role(Role::TextInput).type_text(text);
+    h.get_by_label("Your answer").type_text(text);
     h.run_steps(2);
 }
 
@@ -351,7 +350,7 @@ fn check_sat_below_the_fold_at_1366_by_768() {
     click(&mut h, "Why a lone module cannot strafe");
     click(&mut h, "Start");
     assert!(in_view(&h, "Check"));
-    let field = h.get_by_role(Role::TextInput).rect();
+    let field = h.get_by_label("Your answer").rect();
     assert!(field.max.y <= 768.0, "{field:?}");
 }
 

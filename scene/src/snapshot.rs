@@ -92,6 +92,9 @@ pub struct RobotView {
     pub wheels: Vec<WheelView>,
     /// A lone module's free rotation point Q (robot frame), where it can turn with no wheel turning.
     pub free_rotation: Option<DVec2>,
+    /// Whether the scene marks the instantaneous centre of rotation: an exercise that
+    /// asks where it is turns the marker off.
+    pub show_icr: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -192,6 +195,7 @@ impl RobotView {
             modules,
             wheels,
             free_rotation: chain.free_rotation_point(),
+            show_icr: true,
         }
     }
 }

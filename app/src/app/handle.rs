@@ -34,6 +34,7 @@ impl OmnimodApp {
             Command::SetLevel(level) => state.exercises_mut().set_level(level),
             Command::SelectExercise(pick) => state.exercises_mut().select(pick),
             Command::SetAnswer(answer) => state.exercises_mut().answer = answer,
+            Command::SetStudentName(name) => state.set_student_name(&name),
             Command::SetEvents(rows) => state.set_events(rows),
             Command::RevealHint => state.exercises_mut().reveal_hint(),
             Command::Exercise(step) => state.exercise_step(step),

@@ -72,18 +72,14 @@ fn exercise_summary(state: &AppState) -> (Value, Value) {
         let record = x.progress.record(&e.id);
         // The stars this check earned: none once the answer was shown.
         let (passed, stars, reasons) = match x.feedback() {
-            Some(Feedback::Checked {
-                verdict,
-                answer_shown,
-            }) => (
-                Some(verdict.passed),
-                Some(if *answer_shown { 0 } else { verdict.stars }),
-                verdict.reasons.clone(),
-            ),
+            Some(Feedback::Checked { verdict, stars, .. }) => {
+                (Some(verdict.passed), Some(*stars), verdict.reasons.clone())
+            }
             _ => (None, None, Vec::new()),
         };
         json!({
             "id": e.id,
+            "variant": e.variant,
             "started": x.is_active(),
             "passed": passed,
             "stars": stars,

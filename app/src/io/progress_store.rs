@@ -30,28 +30,20 @@ pub fn store(progress: &Progress, storage: &mut dyn eframe::Storage) {
 #[cfg(test)]
 mod tests {
     use eframe::Storage as _;
-    use omnimod_sim::Verdict;
 
     use super::*;
     use crate::io::memory_storage::MemoryStorage;
 
-    fn verdict(passed: bool, stars: u8) -> Verdict {
-        Verdict {
-            passed,
-            stars,
-            reasons: Vec::new(),
-            end_pose: None,
-        }
-    }
-
     #[test]
     fn progress_survives_a_save_and_restore() {
         let mut p = Progress::default();
-        p.checked("lone-rank", &verdict(true, 3));
+        p.checked("lone-rank", true, 3);
         p.answer_shown("lone-drive");
+        p.set_name("Grace Hopper");
         let mut storage = MemoryStorage::default();
         store(&p, &mut storage);
         let (back, why) = restore(Some(&storage));
+        assert_eq!(back.name(), "Grace Hopper");
         assert_eq!((back, why), (p, None));
         assert_eq!(restore(None), (Progress::default(), None));
         assert!(!storage.0.contains_key(UNREADABLE_KEY));

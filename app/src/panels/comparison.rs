@@ -1,15 +1,17 @@
 //! The comparison window (the paper's Figs 7-10 as a student reproduces them): the
-//! RMSE of the two models next to the paper's, and both runs plotted over each other.
+//! RMSE of the two models next to the paper's (hidden while an exercise asks for it),
+//! and both runs plotted over each other.
 
 use egui::{Color32, Ui};
 use egui_plot::{HoverPosition, Line, Plot, PlotPoints};
 use omnimod_sim::Rmse;
+use omnimod_sim::exercise::Panel;
 
 use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
 use crate::state::comparison::{ComparisonView, Point, paper_rmse};
-use crate::widgets::format::num;
+use crate::widgets::format::{hidden_line, num};
 use crate::widgets::run_plot;
 
 const PLOT_HEIGHT: f32 = 150.0;
@@ -26,12 +28,13 @@ impl View for ComparisonPanel {
             return;
         };
         let mut open = true;
+        let rmse = !state.hidden(Panel::Comparison);
         egui::Window::new("Kinematic vs contact model")
             .open(&mut open)
             .default_width(440.0)
             .default_height(560.0)
             .show(ui.ctx(), |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| show(ui, view));
+                egui::ScrollArea::vertical().show(ui, |ui| show(ui, view, rmse));
             });
         if !open {
             commands.push(Command::CloseComparison);
@@ -51,13 +54,18 @@ fn quantities(r: &Rmse) -> [(&'static str, &'static str, usize, f64); 6] {
     ]
 }
 
-fn show(ui: &mut Ui, view: &ComparisonView) {
-    ui.label(format!(
-        "RMSE over {} s ({} samples at the contact step):",
-        num(view.duration, 1),
-        view.samples
-    ));
-    table(ui, view);
+/// The plots, and with `rmse` the table of RMSE.
+fn show(ui: &mut Ui, view: &ComparisonView, rmse: bool) {
+    if rmse {
+        ui.label(format!(
+            "RMSE over {} s ({} samples at the contact step):",
+            num(view.duration, 1),
+            view.samples
+        ));
+        table(ui, view);
+    } else {
+        ui.label(hidden_line(Panel::Comparison));
+    }
     ui.add_space(6.0);
     ui.columns(2, |cols| {
         xy(&mut cols[0], view);

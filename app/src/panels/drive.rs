@@ -1,8 +1,10 @@
 //! The "Drive" section: a body twist (sliders, keys, joystick) or a speed per
-//! wheel, and always the other side: the wheel speeds a twist needs, or the
-//! twist a set of wheel speeds gives and how much the wheels fight.
+//! wheel, and the other side: the wheel speeds a twist needs, or the twist a set of
+//! wheel speeds gives and how much the wheels fight (hidden while an exercise asks for
+//! them); and the wheel encoders, always.
 
 use egui::{DragValue, RichText, Slider, Ui};
+use omnimod_sim::exercise::Panel;
 use omnimod_sim::{Motion, Twist};
 
 use super::view::View;
@@ -10,7 +12,7 @@ use crate::command::Command;
 use crate::state::AppState;
 use crate::state::chain_model::{ChainModel, LIMIT, wheel_label};
 use crate::state::drive::{DriveInput, InputMode, OMEGA_RANGE, TWIST_SPEED_RANGE, WHEEL_RANGE};
-use crate::widgets::format::{self, num};
+use crate::widgets::format::{self, hidden_line, num};
 use crate::widgets::joystick;
 use crate::widgets::palette::Palette;
 
@@ -24,15 +26,52 @@ pub struct DrivePanel;
 impl View for DrivePanel {
     fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
         let mut input = state.input().clone();
-        show(ui, state.robot(), &mut input);
+        let hide = Hide {
+            speeds: state.hidden(Panel::WheelSpeeds),
+            mobility: state.hidden(Panel::Mobility),
+        };
+        show(ui, state.robot(), &mut input, hide);
+        encoders(ui, state);
         if input != *state.input() {
             commands.push(Command::SetDrive(input));
         }
     }
 }
 
+/// What the picked exercise hides here.
+#[derive(Clone, Copy)]
+struct Hide {
+    /// The wheel-speed table and the twist read-outs.
+    speeds: bool,
+    /// The lost direction of motion (null(J)) in the words under the twist.
+    mobility: bool,
+}
+
+/// The selected robot's wheel encoders, live: the rad each wheel turned since the
+/// floor started, what odometry is worked out from. Never hidden.
+pub fn encoders(ui: &mut Ui, state: &AppState) {
+    let readings = state.encoders();
+    ui.add_space(6.0);
+    ui.strong("Wheel encoders (rad turned since the start)");
+    egui::ScrollArea::vertical()
+        .id_salt("encoders_scroll")
+        .max_height(200.0)
+        .show(ui, |ui| {
+            egui::Grid::new("encoders")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for (wheel, turned) in state.robot().wheels().iter().zip(&readings) {
+                        ui.label(wheel_label(wheel, false));
+                        ui.monospace(format::signed(*turned, 2));
+                        ui.end_row();
+                    }
+                });
+        });
+}
+
 /// Edits `input` and shows what it commands.
-fn show(ui: &mut Ui, robot: &ChainModel, input: &mut DriveInput) {
+fn show(ui: &mut Ui, robot: &ChainModel, input: &mut DriveInput, hide: Hide) {
     ui.horizontal(|ui| {
         ui.selectable_value(&mut input.mode, InputMode::Twist, "Twist")
             .on_hover_text("Set the body's velocity; the wheels follow (inverse kinematics)");
@@ -59,11 +98,15 @@ fn show(ui: &mut Ui, robot: &ChainModel, input: &mut DriveInput) {
     };
     ui.add_space(6.0);
     saturation(ui, &motion);
+    if hide.speeds {
+        ui.label(hidden_line(Panel::WheelSpeeds));
+        return;
+    }
     match input.mode {
         InputMode::Twist => {
             wheel_table(ui, robot, &motion);
             ui.add_space(6.0);
-            achieved(ui, robot, input.twist, &motion);
+            achieved(ui, robot, input.twist, &motion, hide.mobility);
         }
         InputMode::Wheels => fitted(ui, robot, &motion),
     }
@@ -193,7 +236,9 @@ fn wheel_table(ui: &mut Ui, robot: &ChainModel, motion: &Motion) {
     );
 }
 
-fn achieved(ui: &mut Ui, robot: &ChainModel, commanded: Twist, motion: &Motion) {
+/// The twist the wheel speeds give; `mobility: false` leaves out the lost direction,
+/// which an exercise on the chain's mobility asks for.
+fn achieved(ui: &mut Ui, robot: &ChainModel, commanded: Twist, motion: &Motion, mobility: bool) {
     let achieved = motion.twist;
     ui.label("Twist achieved (forward kinematics of these wheel speeds):");
     ui.monospace(format::twist(achieved));
@@ -217,6 +262,7 @@ fn achieved(ui: &mut Ui, robot: &ChainModel, commanded: Twist, motion: &Motion) 
             .mobility()
             .null_j
             .first()
+            .filter(|_| mobility)
             .map(|v| {
                 format!(
                     " (the part along null(J) = {} is lost)",

@@ -3,37 +3,45 @@
 
 use egui::{Button, RichText, Ui};
 use omnimod_sim::Exercise;
-use omnimod_sim::exercise::{Goal, Question, Reach};
+use omnimod_sim::exercise::{Goal, Question};
 
-use super::routine;
+use super::drive::encoders;
+use super::routine::{self, Modes};
 use super::view::View;
 use crate::command::Command;
-use crate::state::exercises::progress::ExerciseRecord;
-use crate::state::exercises::{Exercises, Level, Pick};
+use crate::state::exercises::events::EventKind;
+use crate::state::exercises::progress::{ExerciseRecord, MAX_NAME};
+use crate::state::exercises::{Exercises, Level, NAME_NEEDED, Pick};
 use crate::state::{AppState, ExerciseStep};
-use crate::widgets::format::num;
+use crate::widgets::palette::Palette;
 
+mod answer;
 mod events;
+mod task;
 mod verdict;
 
+use answer::answer;
 use events::events;
+use task::{details, heading, rules};
 use verdict::{feedback, hints};
 /// The exercise list's most height (points): about six exercises.
 const LIST_HEIGHT: f32 = 140.0;
 
-/// The Exercises tab: level choice, the level's exercises with their stars, and the
-/// picked one's task, routine or answer, Check / Try again / Show answer and hints.
+/// The Exercises tab: the student's name, level choice, the level's exercises with
+/// their stars, and the picked one's task, rules, routine or answer, Check / Try again
+/// / Show answer and hints.
 #[derive(Debug, Default)]
 pub struct ExercisesPanel;
 
 impl View for ExercisesPanel {
     fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
         let x = state.exercises();
+        student_name(ui, x, commands);
         levels(ui, x, commands);
         ui.add_space(4.0);
         list(ui, x, commands);
         ui.separator();
-        let Some(exercise) = x.selected_pick().and_then(|p| Some((p, x.get(p)?))) else {
+        let Some(exercise) = x.selected_pick().and_then(|p| Some((p, x.selected()?))) else {
             ui.label("Pick an exercise.");
             return;
         };
@@ -41,62 +49,76 @@ impl View for ExercisesPanel {
         // The task, the answer and Check come first, so that they are in view
         // together; the longer material follows.
         heading(ui, pick, exercise);
+        if x.needs_name() {
+            ui.colored_label(Palette::current(ui.ctx()).over_limit, NAME_NEEDED);
+        }
+        if let Some(why) = x.variant_problem() {
+            ui.label(format!(
+                "Your own numbers for this exercise could not be made ({why}); this is the exercise as written."
+            ));
+        }
         if let Goal::Question(q) = &exercise.goal {
             answer(ui, x, q, commands);
         }
         buttons(ui, x, exercise, commands);
         feedback(ui, x, exercise, state.check_speed(), commands);
         hints(ui, x, exercise, commands);
+        rules(ui, exercise);
         routine_work(ui, state, exercise, commands);
         details(ui, x, exercise);
     }
 }
 
-/// The typed answer, with Check beside it; Enter in the box checks it too.
-fn answer(ui: &mut Ui, x: &Exercises, q: &Question, commands: &mut Vec<Command>) {
-    let mut answer = x.answer.clone();
+/// "Your name", asked once and kept with the progress: it picks the student's variants.
+fn student_name(ui: &mut Ui, x: &Exercises, commands: &mut Vec<Command>) {
+    let mut name = x.name().to_owned();
     ui.horizontal(|ui| {
-        ui.label("Your answer:");
-        let field = ui.add(
-            egui::TextEdit::singleline(&mut answer)
+        let label = ui.label("Your name");
+        ui.add(
+            egui::TextEdit::singleline(&mut name)
                 .desired_width(200.0)
-                .char_limit(2000)
-                .hint_text(answer_hint(q)),
+                .char_limit(MAX_NAME)
+                .hint_text("first and last name"),
+        )
+        .labelled_by(label.id)
+        .on_hover_text(
+            "Exercises with variants give each student their own numbers, from the name",
         );
-        if answer != x.answer {
-            commands.push(Command::SetAnswer(answer.clone()));
-        }
-        let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-        if check_button(ui, true).clicked() || entered {
-            commands.push(Command::Exercise(ExerciseStep::Check));
-        }
     });
+    if name != x.name() {
+        commands.push(Command::SetStudentName(name));
+    }
 }
 
-fn check_button(ui: &mut Ui, enabled: bool) -> egui::Response {
+pub(super) fn check_button(ui: &mut Ui, enabled: bool) -> egui::Response {
     ui.add_enabled(enabled, Button::new(RichText::new("Check").strong()))
         .on_hover_text("Simulate your attempt and say what is right or wrong")
-        .on_disabled_hover_text("Press Start first")
+        .on_disabled_hover_text("Press Start first (and type your name where the exercise asks)")
 }
 
-/// The student's routine (and docking events) for a goal to reach.
+/// The student's routine (and docking events) for a goal to reach; for a question
+/// about a routine, the player to run it and the encoders to read.
 fn routine_work(ui: &mut Ui, state: &AppState, exercise: &Exercise, commands: &mut Vec<Command>) {
     let x = state.exercises();
+    let allowed = &exercise.allowed;
     match &exercise.goal {
         Goal::Reach(_) if x.is_active() => {
             ui.add_space(4.0);
             ui.strong("Your routine");
-            ui.label(allowed(exercise));
             let player = state.player();
             routine::controls(ui, player, commands);
             // The table's own scroll area takes the height left in the panel's view,
             // which is little this far down: give it room of its own.
             let room = egui::vec2(ui.available_width(), 400.0);
             let wheels = state.robot().wheels().len();
-            ui.allocate_ui(room, |ui| routine::segments(ui, player, wheels, commands));
-            if exercise.allowed.docking {
+            let modes = Modes::of(allowed);
+            ui.allocate_ui(room, |ui| {
+                routine::segments(ui, player, wheels, modes, commands);
+            });
+            let kinds = EventKind::offered(allowed);
+            if !kinds.is_empty() {
                 let mut rows = x.events.clone();
-                events(ui, &mut rows, state.world().floor().modules().len());
+                events(ui, &mut rows, &kinds, state.world().floor().modules().len());
                 if rows != x.events {
                     commands.push(Command::SetEvents(rows));
                 }
@@ -104,7 +126,15 @@ fn routine_work(ui: &mut Ui, state: &AppState, exercise: &Exercise, commands: &m
         }
         Goal::Reach(_) => {
             ui.label("Press Start to put the robot where the exercise begins, then build your routine here.");
-            ui.label(allowed(exercise));
+        }
+        Goal::Question(Question::Odometry { .. }) if x.is_active() => {
+            ui.add_space(4.0);
+            ui.strong("The routine to run");
+            routine::controls(ui, state.player(), commands);
+            encoders(ui, state);
+        }
+        Goal::Question(Question::Odometry { .. }) => {
+            ui.label("Press Start to put the robot where the exercise begins, with its routine ready to play.");
         }
         Goal::Question(_) => {}
     }
@@ -187,125 +217,40 @@ fn mark(r: &ExerciseRecord) -> String {
     }
 }
 
-fn heading(ui: &mut Ui, pick: Pick, e: &Exercise) {
-    let place = if pick.teacher {
-        "Teacher's set".to_owned()
-    } else {
-        format!("Level {}", e.level)
-    };
-    ui.label(RichText::new(format!("{place}: {}", e.title)).heading());
-    ui.label(RichText::new(format!("Task: {}", e.task)).strong());
-    if let Goal::Reach(reach) = &e.goal {
-        ui.label(target(reach));
-    }
-}
-
-fn details(ui: &mut Ui, x: &Exercises, e: &Exercise) {
-    ui.add_space(4.0);
-    ui.label(format!("Idea: {}", e.concept));
-    let r = x.progress.record(&e.id);
-    let mut line = format!(
-        "Attempts: {}. Best: {}.",
-        r.attempts,
-        match r.stars {
-            1 => "1 star".to_owned(),
-            n => format!("{n} stars"),
-        }
-    );
-    if r.answer_shown {
-        line.push_str(" The answer was shown: no more stars for this one.");
-    }
-    ui.label(line);
-}
-
-fn target(r: &Reach) -> String {
-    let mut s = format!(
-        "Target: x = {} mm, y = {} mm, heading {}°, within {} mm and {}°.",
-        num(r.pose.x, 0),
-        num(r.pose.y, 0),
-        num(r.pose.theta.to_degrees(), 0),
-        r.position,
-        r.heading_deg
-    );
-    if let Some(k) = r.keep_heading_deg {
-        s.push_str(&format!(
-            " The heading must stay within {k}° of the start's."
-        ));
-    }
-    if let Some(t) = r.time_limit {
-        s.push_str(&format!(" At most {t} s."));
-    }
-    if let Some(m) = r.modules {
-        s.push_str(&format!(" End docked into {m} modules."));
-    }
-    s
-}
-
-fn allowed(e: &Exercise) -> String {
-    let a = &e.allowed;
-    let kinds = match (a.twist, a.wheels) {
-        (true, true) => "twist or wheel-speed segments",
-        (true, false) => "twist segments only",
-        (false, true) => "wheel-speed segments only",
-        (false, false) => "no segments",
-    };
-    format!(
-        "You may use {kinds}, at most {}{}.",
-        a.max_segments,
-        if a.docking {
-            ", and docking events"
-        } else {
-            ""
-        }
-    )
-}
-
 fn buttons(ui: &mut Ui, x: &Exercises, e: &Exercise, commands: &mut Vec<Command>) {
     let reach = matches!(e.goal, Goal::Reach(_));
+    // An exercise with variants waits for the name that picks the student's numbers.
+    let named = !x.needs_name();
     ui.horizontal_wrapped(|ui| {
         if ui
-            .button("Start")
+            .add_enabled(named, Button::new("Start"))
             .on_hover_text("Put the robot where the exercise begins, with an empty routine")
+            .on_disabled_hover_text(NAME_NEEDED)
             .clicked()
         {
             commands.push(Command::Exercise(ExerciseStep::Start));
         }
         if reach {
             if ui
-                .add_enabled(x.is_active(), Button::new("Try again"))
+                .add_enabled(named && x.is_active(), Button::new("Try again"))
                 .on_hover_text("Back to the start; your routine stays to be edited")
                 .clicked()
             {
                 commands.push(Command::Exercise(ExerciseStep::TryAgain));
             }
-            if check_button(ui, x.is_active() && !x.is_checking()).clicked() {
+            if check_button(ui, named && x.is_active() && !x.is_checking()).clicked() {
                 commands.push(Command::Exercise(ExerciseStep::Check));
             }
         }
         if ui
-            .button("Show answer")
+            .add_enabled(named, Button::new("Show answer"))
             .on_hover_text("Puts in the reference solution; this exercise then earns no stars")
+            .on_disabled_hover_text(NAME_NEEDED)
             .clicked()
         {
             commands.push(Command::Exercise(ExerciseStep::ShowAnswer));
         }
     });
-}
-
-fn answer_hint(q: &Question) -> &'static str {
-    match q {
-        Question::Rank { .. } | Question::FreePoint { .. } | Question::Rmse { .. } => "a number",
-        Question::BacklashWorse { .. } => "a number of modules",
-        Question::WheelSpeeds { .. } | Question::FightingWheels { .. } => {
-            "wheel speeds: 1, -1, ..."
-        }
-        Question::Icr { .. } => "vx, vy, omega",
-        Question::NotHolonomic { .. } => "module types: II, I, ...",
-        Question::Choice { .. } => "the number of your choice",
-        Question::TopSpeed { .. } | Question::SingularPitch { .. } => "a number",
-        Question::Constraint { .. } => "a, b, c",
-        Question::IcrOfWheels { .. } | Question::Odometry { .. } => "x, y",
-    }
 }
 
 #[cfg(test)]

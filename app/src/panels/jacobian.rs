@@ -1,14 +1,16 @@
 //! The "Jacobian" panel: J itself, its rank and singular values, and what its
-//! two null spaces mean for this chain.
+//! two null spaces mean for this chain. An exercise whose answer they give hides them
+//! (or the whole panel) while it is picked.
 
 use egui::{RichText, Ui};
+use omnimod_sim::exercise::Panel;
 use omnimod_sim::{Mobility, Twist};
 
 use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
 use crate::state::chain_model::{ChainModel, wheel_label};
-use crate::widgets::format::{self, num};
+use crate::widgets::format::{self, hidden_line, num};
 use crate::widgets::palette::Palette;
 
 /// A turn whose centre lies closer to R than this (mm) counts as a turn on the spot.
@@ -21,16 +23,26 @@ pub struct JacobianPanel;
 impl View for JacobianPanel {
     fn ui(&mut self, ui: &mut Ui, state: &AppState, _commands: &mut Vec<Command>) {
         ui.heading("Jacobian");
+        if state.hidden(Panel::Jacobian) {
+            ui.label(hidden_line(Panel::Jacobian));
+            return;
+        }
+        let mobility = !state.hidden(Panel::Mobility);
         egui::ScrollArea::vertical()
             .id_salt("jacobian_scroll")
-            .show(ui, |ui| show(ui, state.robot()));
+            .show(ui, |ui| show(ui, state.robot(), mobility));
     }
 }
 
-fn show(ui: &mut Ui, robot: &ChainModel) {
+/// J, and with `mobility` its rank, singular values, null spaces and what they mean.
+fn show(ui: &mut Ui, robot: &ChainModel, mobility: bool) {
     ui.label("Wheel speeds (rad/s) = J · (vx, vy, ω):");
     matrix(ui, robot);
     ui.add_space(6.0);
+    if !mobility {
+        ui.label(hidden_line(Panel::Mobility));
+        return;
+    }
 
     let m = robot.mobility();
     let wheels = robot.wheels().len();

@@ -2,6 +2,7 @@
 //! a duration), the paper's four routines as presets, and the playback controls.
 
 use egui::{Button, DragValue, Slider, Ui};
+use omnimod_sim::exercise::Allowed;
 use omnimod_sim::{Command as Drive, Preset, Segment, Twist, limits};
 
 use super::view::View;
@@ -31,7 +32,38 @@ impl View for RoutinePanel {
         ui.add_space(4.0);
         controls(ui, state.player(), commands);
         ui.add_space(4.0);
-        segments(ui, state.player(), state.robot().wheels().len(), commands);
+        let wheels = state.robot().wheels().len();
+        segments(ui, state.player(), wheels, Modes::ANY, commands);
+    }
+}
+
+/// Which segments the table offers: both modes and up to the routine's limit, or what
+/// an exercise allows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Modes {
+    pub twist: bool,
+    pub wheels: bool,
+    pub max_segments: usize,
+    /// Whether the most is an exercise's rule (said when reached) or the app's bound.
+    pub exercise: bool,
+}
+
+impl Modes {
+    pub const ANY: Self = Self {
+        twist: true,
+        wheels: true,
+        max_segments: limits::SEGMENTS,
+        exercise: false,
+    };
+
+    /// What an exercise allowing `a` offers.
+    pub fn of(a: &Allowed) -> Self {
+        Self {
+            twist: a.twist,
+            wheels: a.wheels,
+            max_segments: a.max_segments.min(limits::SEGMENTS),
+            exercise: true,
+        }
     }
 }
 
@@ -86,7 +118,7 @@ pub fn controls(ui: &mut Ui, player: &Player, commands: &mut Vec<Command>) {
         }
     });
     ui.horizontal(|ui| {
-        ui.label("Speed");
+        let label = ui.label("Speed");
         let mut speed = player.speed;
         let changed = ui
             .add(
@@ -95,6 +127,7 @@ pub fn controls(ui: &mut Ui, player: &Player, commands: &mut Vec<Command>) {
                     .suffix("×")
                     .fixed_decimals(1),
             )
+            .labelled_by(label.id)
             .changed();
         if changed {
             commands.push(Command::SetPlaybackSpeed(speed));
@@ -117,15 +150,21 @@ pub fn controls(ui: &mut Ui, player: &Player, commands: &mut Vec<Command>) {
 }
 
 /// The table of segments, edited in a copy pushed back when it changes.
-pub fn segments(ui: &mut Ui, player: &Player, wheels: usize, commands: &mut Vec<Command>) {
+pub fn segments(
+    ui: &mut Ui,
+    player: &Player,
+    wheels: usize,
+    modes: Modes,
+    commands: &mut Vec<Command>,
+) {
     let mut routine = player.routine.clone();
-    table(ui, player, &mut routine, wheels);
+    table(ui, player, &mut routine, wheels, modes);
     if routine != player.routine {
         commands.push(Command::SetRoutine(routine));
     }
 }
 
-fn table(ui: &mut Ui, player: &Player, routine: &mut Vec<Segment>, wheels: usize) {
+fn table(ui: &mut Ui, player: &Player, routine: &mut Vec<Segment>, wheels: usize, modes: Modes) {
     ui.strong("Segments");
     let mut remove = None;
     let mut move_up = None;
@@ -143,7 +182,7 @@ fn table(ui: &mut Ui, player: &Player, routine: &mut Vec<Segment>, wheels: usize
                         frame
                     };
                     frame.show(ui, |ui| {
-                        segment_row(ui, i, segment, wheels);
+                        segment_row(ui, i, segment, wheels, modes);
                         ui.horizontal(|ui| {
                             if ui.add_enabled(i > 0, Button::new("Move up")).clicked() {
                                 move_up = Some(i);
@@ -162,20 +201,22 @@ fn table(ui: &mut Ui, player: &Player, routine: &mut Vec<Segment>, wheels: usize
     if let Some(i) = remove {
         routine.remove(i);
     }
-    let room = routine.len() < limits::SEGMENTS;
+    let room = routine.len() < modes.max_segments;
     ui.horizontal(|ui| {
-        if ui
-            .add_enabled(room, Button::new("+ Twist segment"))
-            .clicked()
+        if modes.twist
+            && ui
+                .add_enabled(room, Button::new("+ Twist segment"))
+                .clicked()
         {
             routine.push(Segment {
                 command: Drive::Twist(Twist::new(100.0, 0.0, 0.0)),
                 duration: 2.0,
             });
         }
-        if ui
-            .add_enabled(room, Button::new("+ Wheels segment"))
-            .clicked()
+        if modes.wheels
+            && ui
+                .add_enabled(room, Button::new("+ Wheels segment"))
+                .clicked()
         {
             routine.push(Segment {
                 command: Drive::Wheels(vec![1.0; wheels]),
@@ -183,15 +224,28 @@ fn table(ui: &mut Ui, player: &Player, routine: &mut Vec<Segment>, wheels: usize
             });
         }
     });
+    if !room && modes.exercise {
+        ui.label(format!(
+            "This exercise allows at most {} segment{}: edit or remove one to change the routine.",
+            modes.max_segments,
+            if modes.max_segments == 1 { "" } else { "s" }
+        ));
+    }
 }
 
-fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize) {
+fn segment_row(ui: &mut Ui, i: usize, segment: &mut Segment, wheels: usize, modes: Modes) {
     ui.horizontal(|ui| {
         ui.strong(format!("{}.", i + 1));
         let mut is_twist = matches!(segment.command, Drive::Twist(_));
         let before = is_twist;
-        ui.selectable_value(&mut is_twist, true, "Twist");
-        ui.selectable_value(&mut is_twist, false, "Wheels");
+        // Only the modes allowed are offered; a segment of another mode (from a file)
+        // still shows its own, so it can be switched to an allowed one.
+        if modes.twist || is_twist {
+            ui.selectable_value(&mut is_twist, true, "Twist");
+        }
+        if modes.wheels || !is_twist {
+            ui.selectable_value(&mut is_twist, false, "Wheels");
+        }
         if is_twist != before {
             segment.command = if is_twist {
                 Drive::Twist(Twist::ZERO)

@@ -1,14 +1,14 @@
 //! The Exercises tab's effect on the floor and the routine: starting an exercise,
-//! checking an attempt, showing the answer, a teacher's set, and the student's docking
-//! events played with the routine as the checker plays them.
+//! checking an attempt, showing the answer, a teacher's set, the student's name, and
+//! the student's docking events played with the routine as the checker plays them.
 
-use omnimod_sim::exercise::Goal;
-use omnimod_sim::{Attempt, Exercise};
+use omnimod_sim::Exercise;
+use omnimod_sim::exercise::{Goal, Panel};
 
 use omnimod_sim::scenario::{Action, Event};
 
 use super::exercises::events::{self, EventRow};
-use super::exercises::export;
+use super::exercises::{NAME_NEEDED, export};
 use super::player::PLAYBACK_SPEEDS;
 use super::world::WorldEdit;
 use super::{AppState, ExerciseStep, Tab};
@@ -32,6 +32,10 @@ impl AppState {
     }
 
     pub fn exercise_step(&mut self, step: ExerciseStep) {
+        if step != ExerciseStep::Skip && self.exercises.needs_name() {
+            self.tell(NAME_NEEDED, true);
+            return;
+        }
         match step {
             ExerciseStep::Start => {
                 if self.start_exercise(false) {
@@ -83,6 +87,21 @@ impl AppState {
         }
     }
 
+    /// The student's name: it picks their variant of each exercise. A new variant
+    /// drops the attempt made for the old numbers, a checked one still playing first.
+    pub fn set_student_name(&mut self, name: &str) {
+        if name != self.exercises.name() {
+            self.skip_check();
+            self.exercises.set_name(name);
+        }
+    }
+
+    /// Whether the exercise picked in the Exercises tab hides `panel` (it would give
+    /// the answer away). Panels ask this and show a line in its place.
+    pub fn hidden(&self, panel: Panel) -> bool {
+        self.exercises.hides(panel)
+    }
+
     /// The student's docking events for the attempt.
     pub fn set_events(&mut self, rows: Vec<EventRow>) {
         // As for the routine: the attempt that plays is the one that was judged.
@@ -108,12 +127,13 @@ impl AppState {
         brisk.max(self.player.speed)
     }
 
-    /// Puts the picked exercise's start on the floor; the routine is kept or emptied.
+    /// Puts the picked exercise's start on the floor; the routine is kept or emptied
+    /// (or, for a question about a routine, that routine is loaded to play).
     pub(super) fn start_exercise(&mut self, keep_routine: bool) -> bool {
         let Some(exercise) = self.exercises.selected() else {
             return false;
         };
-        let scenario = match exercise.scenario(&Attempt::default()) {
+        let scenario = match exercise.start_scenario() {
             Ok(s) => s,
             Err(e) => {
                 self.tell(format!("this exercise cannot start: {e}"), true);
@@ -132,17 +152,18 @@ impl AppState {
         true
     }
 
-    /// The student's docking events, where the open exercise allows them.
+    /// The student's docking events of the kinds the open exercise allows.
     pub(super) fn exercise_events(&self) -> Vec<Event> {
         let Some(e) = self.exercises.active() else {
             return Vec::new();
         };
-        if !(e.allowed.docking && matches!(e.goal, Goal::Reach(_))) {
+        if !matches!(e.goal, Goal::Reach(_)) {
             return Vec::new();
         }
         self.exercises
             .events
             .iter()
+            .filter(|row| row.kind.allowed(&e.allowed))
             .map(EventRow::to_event)
             .collect()
     }
@@ -202,7 +223,7 @@ impl AppState {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use omnimod_sim::exercise::{builtins, check};
-    use omnimod_sim::{Command, Pose, Preset, Segment, Twist};
+    use omnimod_sim::{Attempt, Command, Pose, Preset, Segment, Twist};
 
     use super::super::exercises::{Feedback, Pick, attempt};
     use super::*;
@@ -281,7 +302,8 @@ mod tests {
             s.exercises().feedback(),
             Some(&Feedback::Checked {
                 verdict: want.clone(),
-                answer_shown: false
+                answer_shown: false,
+                stars: 0,
             }),
             "the checker's verdict"
         );
@@ -373,5 +395,46 @@ mod tests {
         assert!(s.notice().is_some_and(|n| n.text.contains("paper-3")));
         s.exercise_step(ExerciseStep::Start);
         assert_eq!(s.notice(), None);
+    }
+
+    /// A question about a routine: where the encoders say the robot ends.
+    const ODOMETRY: &str = r#"{
+        "version": 1, "id": "read-the-encoders", "level": 1,
+        "title": "Read the encoders", "concept": "Odometry integrates the wheels' turns.",
+        "task": "Play the routine, read the encoders, and say where the robot ends (x, y).",
+        "start": {"chain": ["I"]},
+        "goal": {"question": {"odometry": {"routine": [
+            {"twist": {"vx": 50, "vy": 0, "omega": 0}, "duration": 2}]}}},
+        "explanation": "Each wheel turned 100 mm / r.",
+        "solution": {"answer": [100, 0]}
+    }"#;
+
+    #[test]
+    fn an_odometry_question_starts_with_its_routine_to_play_and_read() {
+        let mut s = AppState::default();
+        s.open_teacher_set(vec![Exercise::from_json(ODOMETRY).unwrap()]);
+        s.exercise_step(ExerciseStep::Start);
+        assert!(s.exercises().is_active());
+        assert_eq!(s.tab(), Tab::Exercises);
+        assert_eq!(s.player().routine.len(), 1, "the question's routine is in");
+        assert!(s.encoders().iter().all(|e| *e == 0.0));
+        s.playback(super::super::Playback::Play);
+        for _ in 0..200 {
+            s.frame(FRAME);
+        }
+        let turned = s.encoders();
+        assert_eq!(turned.len(), 2);
+        let r = s.robot().chain().geometry().r;
+        // 100 mm forward: each wheel turned 100 mm / r, the right one mirrored.
+        assert!(
+            turned.iter().all(|e| (e.abs() - 100.0 / r).abs() < 0.05),
+            "{turned:?}"
+        );
+        s.exercises_mut().answer = "100, 0".to_owned();
+        s.exercise_step(ExerciseStep::Check);
+        assert!(matches!(
+            s.exercises().feedback(),
+            Some(Feedback::Checked { verdict, .. }) if verdict.passed
+        ));
     }
 }

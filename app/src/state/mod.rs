@@ -193,6 +193,12 @@ impl AppState {
         &self.world.selected().robot
     }
 
+    /// The selected robot's wheel encoders (rad turned since the floor started, in the
+    /// Jacobian's order): never hidden, since odometry is worked out from them.
+    pub fn encoders(&self) -> Vec<f64> {
+        self.world.encoders(self.world.selected)
+    }
+
     /// The motion the selected robot was last told, while something drives it.
     pub fn motion(&self) -> Option<&Motion> {
         self.motion.as_ref()

@@ -6,15 +6,18 @@ mod guide;
 
 use omnimod_scene::SceneSnapshot;
 use omnimod_scene::snapshot::{RobotState, RobotView, TrailKind, TrailView, ZoneView};
+use omnimod_sim::exercise::Panel;
 
 use super::AppState;
 
 impl AppState {
     /// The scene at this moment: every robot (the selected one where the scrubber has
     /// it), their trails, the comparison's paths, the capture zones and docking guides,
-    /// and the picked exercise's target.
+    /// and the picked exercise's target. An exercise that asks where a robot turns
+    /// hides the markers of the centre of rotation and of Q.
     pub fn snapshot(&self) -> SceneSnapshot {
         let params = self.world.params();
+        let show_icr = !self.hidden(Panel::Icr);
         let mut robots = Vec::new();
         let mut trails = Vec::new();
         for (i, body) in self.world.bodies.iter().enumerate() {
@@ -33,7 +36,7 @@ impl AppState {
                 None => (body.track.pose(), twist, &speeds[..]),
             };
             let latch_angles = self.world.latch_angles(i);
-            robots.push(RobotView::new(
+            let mut view = RobotView::new(
                 &RobotState {
                     chain,
                     pose,
@@ -44,7 +47,12 @@ impl AppState {
                     latch_angles: &latch_angles,
                 },
                 &params.rollers,
-            ));
+            );
+            if !show_icr {
+                view.show_icr = false;
+                view.free_rotation = None;
+            }
+            robots.push(view);
             trails.extend(body.track.trail_views(chain));
         }
         if let Some(c) = &self.comparison {

@@ -1,4 +1,4 @@
-//! Numbers as a student should read them.
+//! Numbers as a student should read them, and the line standing for a hidden one.
 
 use omnimod_sim::Twist;
 
@@ -39,6 +39,11 @@ pub fn twist(t: Twist) -> String {
 
 pub fn rpm(rad_per_s: f64) -> f64 {
     rad_per_s * 60.0 / std::f64::consts::TAU
+}
+
+/// What stands in place of a part an exercise hides, because it gives the answer away.
+pub fn hidden_line(panel: omnimod_sim::exercise::Panel) -> String {
+    format!("Hidden during this exercise: {}.", panel.describe())
 }
 
 #[cfg(test)]

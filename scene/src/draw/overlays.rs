@@ -34,7 +34,7 @@ pub(super) fn draw(b: &mut Builder<'_>, f: &Frame, robot: &RobotView) {
     }
     // The instantaneous centre of rotation.
     let moving = v_world.length() > 0.5 || twist.omega.abs() > 1e-3;
-    if moving {
+    if moving && robot.show_icr {
         match twist.rotation_centre().filter(|_| twist.omega.abs() > 1e-4) {
             Some(c) => {
                 let icr = f.point(c.extend(0.0));

@@ -1,11 +1,15 @@
-//! The editor of the docking events a student adds to an attempt.
+//! The editor of the docking events a student adds to an attempt: only the kinds
+//! the exercise allows are offered.
 
 use egui::{Button, DragValue, Ui};
 use omnimod_sim::limits;
 
 use crate::state::exercises::events::{EventKind, EventRow, MAX_EVENT_ROWS};
 
-pub(super) fn events(ui: &mut Ui, events: &mut Vec<EventRow>, modules: usize) {
+pub(super) fn events(ui: &mut Ui, events: &mut Vec<EventRow>, kinds: &[EventKind], modules: usize) {
+    let Some(&first) = kinds.first() else {
+        return;
+    };
     ui.add_space(4.0);
     ui.strong("Docking events");
     ui.label(
@@ -19,7 +23,7 @@ pub(super) fn events(ui: &mut Ui, events: &mut Vec<EventRow>, modules: usize) {
                 egui::ComboBox::from_id_salt("kind")
                     .selected_text(e.kind.label())
                     .show_ui(ui, |ui| {
-                        for k in EventKind::ALL {
+                        for &k in kinds {
                             ui.selectable_value(&mut e.kind, k, k.label());
                         }
                     });
@@ -53,7 +57,7 @@ pub(super) fn events(ui: &mut Ui, events: &mut Vec<EventRow>, modules: usize) {
         .clicked()
     {
         events.push(EventRow {
-            kind: EventKind::Dock,
+            kind: first,
             at: 0.0,
             front: 0,
             rear: 1.min(top),

@@ -48,12 +48,13 @@ pub(super) fn feedback(
         Some(Feedback::Checked {
             verdict,
             answer_shown,
+            stars,
         }) => {
             if verdict.passed {
                 let text = if *answer_shown {
                     "Passed, but the answer was shown: no stars".to_owned()
                 } else {
-                    match verdict.stars {
+                    match stars {
                         1 => "Passed: 1 star".to_owned(),
                         n => format!("Passed: {n} stars"),
                     }
@@ -62,8 +63,13 @@ pub(super) fn feedback(
                     Palette::current(ui.ctx()).passed,
                     RichText::new(text).strong(),
                 );
-                if verdict.stars < 3 && !*answer_shown {
-                    ui.label("A shorter routine earns more stars.");
+                if !*answer_shown {
+                    if verdict.stars < 3 {
+                        ui.label("A shorter routine earns more stars.");
+                    }
+                    if *stars < verdict.stars {
+                        ui.label("The hints shown and the earlier tries cost stars.");
+                    }
                 }
                 ui.label(format!("Why it works: {}", e.explanation));
             } else {

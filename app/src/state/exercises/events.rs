@@ -1,6 +1,7 @@
 //! Docking events a student adds to an attempt: dock, undock or auto-dock at a
 //! time, naming modules by number (the start chain's first, then each other robot's).
 
+use omnimod_sim::exercise::Allowed;
 use omnimod_sim::scenario::{Action, Event};
 use serde_json::{Value, json};
 
@@ -23,6 +24,23 @@ impl EventKind {
             Self::Undock => "undock",
             Self::AutoDock => "auto-dock",
         }
+    }
+
+    /// Whether an exercise allowing `allowed` lets the student use this kind: couple
+    /// and uncouple with `docking`, auto-dock only with `auto_dock`.
+    pub fn allowed(self, allowed: &Allowed) -> bool {
+        match self {
+            Self::Dock | Self::Undock => allowed.docking,
+            Self::AutoDock => allowed.auto_dock,
+        }
+    }
+
+    /// The kinds the event editor offers in an exercise allowing `allowed`.
+    pub fn offered(allowed: &Allowed) -> Vec<Self> {
+        Self::ALL
+            .into_iter()
+            .filter(|k| k.allowed(allowed))
+            .collect()
     }
 
     fn key(self) -> &'static str {
@@ -198,6 +216,21 @@ mod tests {
             ..e.solution.clone()
         };
         assert!(omnimod_sim::exercise::check(&e, &a).passed);
+    }
+
+    #[test]
+    fn only_the_allowed_kinds_are_offered() {
+        let mut a = Allowed {
+            docking: true,
+            ..Allowed::default()
+        };
+        assert_eq!(EventKind::offered(&a), [EventKind::Dock, EventKind::Undock]);
+        a.auto_dock = true;
+        assert_eq!(EventKind::offered(&a), EventKind::ALL);
+        a.docking = false;
+        assert_eq!(EventKind::offered(&a), [EventKind::AutoDock]);
+        a.auto_dock = false;
+        assert!(EventKind::offered(&a).is_empty());
     }
 
     #[test]

@@ -14,4 +14,4 @@ pub mod progress;
 pub mod tab;
 
 pub use progress::Progress;
-pub use tab::{Exercises, Feedback, Level, MAX_SET, Pick};
+pub use tab::{Exercises, Feedback, Level, MAX_SET, NAME_NEEDED, Pick};

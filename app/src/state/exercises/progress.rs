@@ -1,4 +1,5 @@
-//! A student's progress: attempts and best stars per exercise, in its own versioned
+//! A student's progress: their name (which picks their variant of each exercise), and
+//! attempts and best stars per exercise, in its own versioned
 //! record (`io::progress_store` keeps it in eframe's storage: the browser's localStorage on the web).
 //!
 //! Kept apart from the session's record, so that either can change version without
@@ -8,7 +9,6 @@
 
 use std::collections::BTreeMap;
 
-use omnimod_sim::Verdict;
 use serde::{Deserialize, Serialize};
 
 /// The storage key of the record, and of the last one this build could not read.
@@ -22,6 +22,8 @@ pub const MAX_TRACKED: usize = 300;
 pub const MAX_ID: usize = 64;
 /// The longest record read; a full one is about 30 KiB.
 pub const MAX_RECORD_BYTES: usize = 256 << 10;
+/// A student's name is at most this many characters.
+pub const MAX_NAME: usize = 64;
 
 /// One exercise's progress.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -40,6 +42,8 @@ pub struct ExerciseRecord {
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Progress {
+    /// The name the student typed: the same name always gets the same variants.
+    name: String,
     exercises: BTreeMap<String, ExerciseRecord>,
     clock: u64,
 }
@@ -49,6 +53,9 @@ pub struct Progress {
 #[serde(deny_unknown_fields)]
 struct Stored {
     version: u32,
+    /// Missing in records written before students typed a name: it reads as none.
+    #[serde(default)]
+    name: String,
     clock: u64,
     exercises: BTreeMap<String, ExerciseRecord>,
 }
@@ -59,6 +66,16 @@ struct VersionOnly {
 }
 
 impl Progress {
+    /// The student's name, as typed (empty until one is).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Keeps the student's name, cut to `MAX_NAME` characters.
+    pub fn set_name(&mut self, name: &str) {
+        self.name = name.chars().take(MAX_NAME).collect();
+    }
+
     /// The progress on `id`; nothing yet for one never tried.
     pub fn record(&self, id: &str) -> ExerciseRecord {
         self.exercises.get(id).copied().unwrap_or_default()
@@ -85,15 +102,16 @@ impl Progress {
         ids.into_iter().filter(|id| self.record(id).solved).count()
     }
 
-    /// Counts a check of `id`; stars count only while the answer was never shown.
-    pub fn checked(&mut self, id: &str, verdict: &Verdict) -> ExerciseRecord {
+    /// Counts a check of `id` that `passed` (or not) earning `stars` (what the hints
+    /// and tries left of the checker's); stars count only while the answer was never shown.
+    pub fn checked(&mut self, id: &str, passed: bool, stars: u8) -> ExerciseRecord {
         let Some(r) = self.entry(id) else {
             return ExerciseRecord::default();
         };
         r.attempts = r.attempts.saturating_add(1);
-        if verdict.passed && !r.answer_shown {
+        if passed && !r.answer_shown {
             r.solved = true;
-            r.stars = r.stars.max(verdict.stars.min(3));
+            r.stars = r.stars.max(stars.min(3));
         }
         *r
     }
@@ -154,6 +172,9 @@ impl Progress {
                 stored.exercises.len()
             ));
         }
+        if stored.name.chars().count() > MAX_NAME {
+            return Err(format!("the name is longer than {MAX_NAME} characters"));
+        }
         if let Some((id, _)) = stored
             .exercises
             .iter()
@@ -165,6 +186,7 @@ impl Progress {
             ));
         }
         Ok(Self {
+            name: stored.name,
             exercises: stored.exercises,
             clock: stored.clock,
         })
@@ -174,6 +196,7 @@ impl Progress {
     pub fn to_text(&self) -> String {
         let stored = Stored {
             version: VERSION,
+            name: self.name.clone(),
             clock: self.clock,
             exercises: self.exercises.clone(),
         };
@@ -185,25 +208,16 @@ impl Progress {
 mod tests {
     use super::*;
 
-    fn verdict(passed: bool, stars: u8) -> Verdict {
-        Verdict {
-            passed,
-            stars,
-            reasons: Vec::new(),
-            end_pose: None,
-        }
-    }
-
     #[test]
     fn attempts_and_best_stars_are_counted() {
         let mut p = Progress::default();
-        p.checked("lone-drive", &verdict(false, 0));
-        p.checked("lone-drive", &verdict(true, 2));
-        p.checked("lone-drive", &verdict(true, 1));
+        p.checked("lone-drive", false, 0);
+        p.checked("lone-drive", true, 2);
+        p.checked("lone-drive", true, 1);
         let r = p.record("lone-drive");
         assert_eq!((r.attempts, r.stars, r.solved), (3, 2, true));
         assert_eq!(p.record("never-tried"), ExerciseRecord::default());
-        p.checked("lone-rank", &verdict(true, 3));
+        p.checked("lone-rank", true, 3);
         assert_eq!(p.stars(["lone-drive", "lone-rank", "free-point"]), 5);
         assert_eq!(p.solved(["lone-drive", "lone-rank", "free-point"]), 2);
     }
@@ -212,14 +226,14 @@ mod tests {
     fn a_shown_answer_earns_no_stars_but_keeps_those_earned() {
         let mut p = Progress::default();
         p.answer_shown("lone-drive");
-        let r = p.checked("lone-drive", &verdict(true, 3));
+        let r = p.checked("lone-drive", true, 3);
         assert_eq!(
             (r.attempts, r.stars, r.solved, r.answer_shown),
             (1, 0, false, true)
         );
-        p.checked("lone-rank", &verdict(true, 3));
+        p.checked("lone-rank", true, 3);
         p.answer_shown("lone-rank");
-        p.checked("lone-rank", &verdict(true, 3));
+        p.checked("lone-rank", true, 3);
         assert_eq!(p.record("lone-rank").stars, 3);
     }
 
@@ -227,10 +241,10 @@ mod tests {
     fn the_record_is_bounded() {
         let mut p = Progress::default();
         for i in 0..MAX_TRACKED + 50 {
-            p.checked(&format!("custom-{i}"), &verdict(true, 1));
+            p.checked(&format!("custom-{i}"), true, 1);
             if i == 200 {
                 // Used again, so it is not the oldest when room is made.
-                p.checked("custom-0", &verdict(true, 3));
+                p.checked("custom-0", true, 3);
             }
         }
         assert_eq!(p.len(), MAX_TRACKED);
@@ -243,7 +257,7 @@ mod tests {
         assert_eq!(p.record(&format!("custom-{}", MAX_TRACKED + 49)).stars, 1);
         // An id longer than an exercise file allows is not tracked.
         let long = "x".repeat(MAX_ID + 1);
-        p.checked(&long, &verdict(true, 3));
+        p.checked(&long, true, 3);
         assert_eq!(p.record(&long), ExerciseRecord::default());
         assert_eq!(p.len(), MAX_TRACKED);
         // A full record is well under the size read back.
@@ -262,10 +276,33 @@ mod tests {
         }
         let text = serde_json::to_string(&Stored {
             version: VERSION,
+            name: String::new(),
             clock: 0,
             exercises: many,
         })
         .unwrap_or_default();
         assert!(Progress::read(&text).is_err_and(|w| w.contains("at most")));
+    }
+
+    #[test]
+    fn the_name_is_kept_across_a_save_and_a_load() {
+        let mut p = Progress::default();
+        p.set_name("Ada Lovelace");
+        p.checked("lone-drive", true, 2);
+        let back = Progress::read(&p.to_text());
+        assert_eq!(back.as_ref().map(Progress::name), Ok("Ada Lovelace"));
+        assert_eq!(back, Ok(p.clone()));
+        // A record from before names were asked still loads, with no name.
+        let old = "{\"version\":1,\"clock\":1,\"exercises\":{\"lone-rank\":{\"attempts\":1,\"stars\":3,\"solved\":true,\"answer_shown\":false,\"touched\":1}}}";
+        let old = Progress::read(old);
+        assert_eq!(old.as_ref().map(Progress::name), Ok(""));
+        assert_eq!(old.map(|p| p.record("lone-rank").stars), Ok(3));
+        // A long name is cut, and a record with a longer one is refused.
+        p.set_name(&"n".repeat(MAX_NAME + 9));
+        assert_eq!(p.name().len(), MAX_NAME);
+        let long = p
+            .to_text()
+            .replace(&"n".repeat(MAX_NAME), &"n".repeat(MAX_NAME + 1));
+        assert!(Progress::read(&long).is_err_and(|w| w.contains("name")));
     }
 }

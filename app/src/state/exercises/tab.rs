@@ -1,5 +1,6 @@
 //! What the Exercises tab holds: the built-in and the teacher's exercises, which one
-//! is picked, the student's answer and events, the last verdict, and the progress.
+//! is picked (as the student's variant), the student's answer and events, the last
+//! verdict, and the progress.
 
 use omnimod_sim::exercise::Goal;
 use omnimod_sim::{Exercise, Segment, Verdict};
@@ -9,8 +10,10 @@ use super::progress::Progress;
 use super::{answer, attempt};
 
 mod checking;
+mod student;
 
 use checking::Checked;
+pub use student::NAME_NEEDED;
 
 /// The most exercises a teacher's set holds.
 pub const MAX_SET: usize = 50;
@@ -43,9 +46,13 @@ pub struct Pick {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Feedback {
     Checked {
+        /// The checker's verdict (its stars are for a first try without hints).
         verdict: Verdict,
         /// The answer had been shown: a pass earns no stars.
         answer_shown: bool,
+        /// What the check earned: the checker's stars less what the hints shown and
+        /// the earlier tries cost; 0 for a fail or once the answer was shown.
+        stars: u8,
     },
     /// The typed answer could not be read; it was not an attempt.
     Unreadable(String),
@@ -57,6 +64,10 @@ pub struct Exercises {
     teacher: Vec<Exercise>,
     pub level: Level,
     selected: Option<Pick>,
+    /// The picked exercise as this student gets it: the variant their name gives.
+    current: Option<Exercise>,
+    /// Why the student's variant could not be made (they get the exercise as written).
+    variant_problem: Option<String>,
     /// The exercise whose start is on the floor.
     active: Option<Pick>,
     pub answer: String,
@@ -82,6 +93,8 @@ impl Exercises {
             teacher: Vec::new(),
             level: Level::Builtin(1),
             selected: None,
+            current: None,
+            variant_problem: None,
             active: None,
             answer: String::new(),
             events: Vec::new(),
@@ -159,8 +172,9 @@ impl Exercises {
         self.selected
     }
 
+    /// The picked exercise, as the student's variant: what they read, do and are checked against.
     pub fn selected(&self) -> Option<&Exercise> {
-        self.get(self.selected?)
+        self.current.as_ref()
     }
 
     /// The picked exercise, if its start is on the floor.
@@ -190,6 +204,7 @@ impl Exercises {
         if !on_level {
             self.settle();
             self.selected = None;
+            self.repick();
             self.answer.clear();
             self.events.clear();
             self.hints = 0;
@@ -204,6 +219,7 @@ impl Exercises {
         }
         self.settle();
         self.selected = Some(pick);
+        self.repick();
         self.answer.clear();
         self.events.clear();
         self.hints = 0;

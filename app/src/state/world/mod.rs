@@ -361,6 +361,15 @@ impl World {
         })
     }
 
+    /// What body `i`'s wheel encoders read: rad turned since the floor started, in
+    /// the Jacobian's order.
+    pub fn encoders(&self, i: usize) -> Vec<f64> {
+        self.numbers
+            .get(i)
+            .and_then(|n| n.first())
+            .map_or_else(Vec::new, |&m| self.floor.encoders(m))
+    }
+
     /// Each module's latch angle on body `i`, front first.
     pub fn latch_angles(&self, i: usize) -> Vec<f64> {
         self.numbers.get(i).map_or_else(Vec::new, |n| {

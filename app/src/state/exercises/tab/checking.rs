@@ -1,7 +1,8 @@
 //! Check's verdict: the checker's judgement of the attempt, held back while the
-//! attempt plays in the scene, then shown and counted once.
+//! attempt plays in the scene, then shown and counted once, with the stars that the
+//! hints shown and the earlier tries left of the checker's.
 
-use omnimod_sim::exercise::{Goal, check};
+use omnimod_sim::exercise::{Goal, check, stars};
 use omnimod_sim::{Segment, Verdict};
 
 use super::{Exercises, Feedback, answer, attempt};
@@ -24,8 +25,8 @@ impl Exercises {
         let Some(Checked { id, feedback }) = self.checking.take() else {
             return;
         };
-        if let Feedback::Checked { verdict, .. } = &feedback {
-            self.progress.checked(&id, verdict);
+        if let Feedback::Checked { verdict, stars, .. } = &feedback {
+            self.progress.checked(&id, verdict.passed, *stars);
         }
         self.feedback = Some(feedback);
     }
@@ -43,9 +44,13 @@ impl Exercises {
 
     /// As `check`, but the verdict is held back (and not yet counted) until `settle`,
     /// while the attempt plays. Returns whether there is a verdict to wait for: an
-    /// unreadable answer is said at once.
+    /// unreadable answer is said at once. An exercise waiting for the student's name
+    /// (`needs_name`) is not checked: the numbers would not be theirs.
     pub fn check_later(&mut self, routine: &[Segment]) -> bool {
         self.settle();
+        if self.needs_name() {
+            return false;
+        }
         let Some(exercise) = self.selected().cloned() else {
             return false;
         };
@@ -60,13 +65,20 @@ impl Exercises {
             },
         };
         let verdict = check(&exercise, &attempt);
-        let answer_shown = self.progress.record(&exercise.id).answer_shown;
+        let record = self.progress.record(&exercise.id);
+        let tries = record.attempts.saturating_add(1);
+        let earned = if record.answer_shown {
+            0
+        } else {
+            stars(verdict.stars, tries, self.hints)
+        };
         self.feedback = None;
         self.checking = Some(Checked {
             id: exercise.id,
             feedback: Feedback::Checked {
                 verdict,
-                answer_shown,
+                answer_shown: record.answer_shown,
+                stars: earned,
             },
         });
         true
@@ -94,9 +106,74 @@ mod tests {
         let r = x.progress.record("lone-rank");
         assert_eq!(
             (r.attempts, r.stars, r.solved),
-            (2, 3, true),
-            "an unreadable answer is no attempt"
+            (2, 2, true),
+            "an unreadable answer is no attempt; the second try costs a star"
         );
+    }
+
+    /// The first built-in question the typed `answer` passes.
+    fn question_passing(x: &Exercises) -> (super::super::Pick, String) {
+        x.builtins()
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| matches!(e.goal, Goal::Question(_)) && !e.has_variants())
+            .find_map(|(index, e)| {
+                let a = e.solution.answer.as_ref()?;
+                let pick = super::super::Pick {
+                    teacher: false,
+                    index,
+                };
+                Some((pick, answer::format(a)))
+            })
+            .unwrap()
+    }
+
+    #[test]
+    fn a_second_try_and_each_hint_earn_fewer_stars() {
+        let mut x = Exercises::default();
+        let (pick, right) = question_passing(&x);
+        x.select(pick);
+        x.answer = right.clone();
+        x.check(&[]);
+        let earned = |x: &Exercises| match x.feedback() {
+            Some(Feedback::Checked { stars, .. }) => *stars,
+            _ => u8::MAX,
+        };
+        assert_eq!(earned(&x), 3, "the first try without hints");
+        x.check(&[]);
+        assert_eq!(earned(&x), 2, "the second try");
+        x.check(&[]);
+        x.check(&[]);
+        assert_eq!(earned(&x), 1, "a pass keeps one star");
+        // Another exercise: a hint shown costs a star on the first try too.
+        let id = x.selected().map(|e| e.id.clone()).unwrap();
+        assert_eq!(x.progress.record(&id).stars, 3, "the best stays");
+        let mut y = Exercises::default();
+        y.select(pick);
+        y.reveal_hint();
+        y.answer = right;
+        y.check(&[]);
+        let hints = y.selected().map_or(0, |e| e.hints.len());
+        assert_eq!(earned(&y), if hints > 0 { 2 } else { 3 });
+        // The answer shown: a pass earns none.
+        y.show_answer().unwrap();
+        y.check(&[]);
+        assert_eq!(earned(&y), 0);
+    }
+
+    #[test]
+    fn an_exercise_with_variants_is_not_checked_without_a_name() {
+        let mut x = Exercises::default();
+        let e = omnimod_sim::Exercise::from_json(super::super::student::tests::VARIED).unwrap();
+        let (routine, _) = attempt::solution(&e).unwrap();
+        x.add_teacher(vec![e]);
+        assert!(!x.check_later(&routine));
+        assert_eq!(x.progress.record("drive-my-distance").attempts, 0);
+        x.set_name("Ada");
+        // The variant's own solution passes.
+        let mine = x.selected().cloned().unwrap();
+        let (routine, _) = attempt::solution(&mine).unwrap();
+        assert!(x.check(&routine).is_some_and(|v| v.passed));
     }
 
     #[test]
