@@ -90,3 +90,43 @@ impl AppState {
         }
     }
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use omnimod_sim::Exercise;
+    use omnimod_sim::ModuleType::I;
+
+    use super::*;
+    use crate::state::chain_model::ChainModel;
+    use crate::state::world::World;
+
+    /// A question on where a lone module turns: the scene must not mark it.
+    const WHERE_IT_TURNS: &str = r#"{
+        "version": 1, "id": "where-it-turns", "level": 1, "title": "Where it turns",
+        "concept": "Q.", "task": "Where does a lone module I turn freely (x of Q, mm)?",
+        "start": {"chain": ["I"]}, "allowed": {"hide": ["icr"]},
+        "goal": {"question": {"free_point": {"module": "I"}}},
+        "explanation": "Q.", "solution": {"answer": 66}
+    }"#;
+
+    #[test]
+    fn the_icr_and_q_markers_are_off_while_an_exercise_asks_where_it_turns() {
+        let lone = ChainModel::new(vec![I]).unwrap();
+        let mut s = AppState::new(
+            World::new(lone, omnimod_sim::Pose::ORIGIN),
+            Vec::new(),
+            crate::state::drive::DriveInput::default(),
+            crate::state::settings::Settings::default(),
+            crate::state::Tab::Drive,
+        );
+        let robot = |s: &AppState| s.snapshot().robots[0].clone();
+        assert!(robot(&s).show_icr && robot(&s).free_rotation.is_some());
+        s.open_teacher_set(vec![Exercise::from_json(WHERE_IT_TURNS).unwrap()]);
+        assert!(!robot(&s).show_icr && robot(&s).free_rotation.is_none());
+        // Picked no longer (another level's page): the markers are back.
+        s.exercises_mut()
+            .set_level(crate::state::exercises::Level::Builtin(1));
+        assert!(robot(&s).show_icr && robot(&s).free_rotation.is_some());
+    }
+}
