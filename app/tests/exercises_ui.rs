@@ -270,14 +270,16 @@ fn check_showed_the_verdict_without_playing_the_attempt() {
             "{reason}"
         );
     }
-    assert!((pose(&h).x - 200.0).abs() < 1.0, "it played to the end");
+    // Where the checker says it came to rest (the motors' limit slows the 100 mm/s segment).
+    let end = want.end_pose.expect("a driving goal's end");
+    assert!((pose(&h).x - end.x).abs() < 1.0, "it played to the end");
 
     // Skip: the verdict at once, the robot where the attempt ends.
     h.get_by_label("Check").click_accesskit();
     h.run_steps(2);
     click(&mut h, "Skip");
     assert!(h.query_by_label("Not yet:").is_some());
-    assert!((pose(&h).x - 200.0).abs() < 1.0);
+    assert!((pose(&h).x - end.x).abs() < 1.0);
     assert_eq!(
         h.state()
             .state()

@@ -1,14 +1,16 @@
 //! The recorded run: a scrubber over it, and plots of x, y and heading against time
-//! and of the wheel speeds, with a line at the moment the scene shows.
+//! and of the wheel speeds (hidden while an exercise asks for them), with a line at
+//! the moment the scene shows.
 
 use egui::Ui;
+use omnimod_sim::exercise::Panel;
 
 use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
 use crate::state::chain_model::{ChainModel, wheel_label};
 use crate::state::player::Recording;
-use crate::widgets::format;
+use crate::widgets::format::{self, hidden_line};
 use crate::widgets::run_plot::{self, Series, Spec};
 
 const PLOT_HEIGHT: f32 = 150.0;
@@ -24,11 +26,14 @@ impl View for TimelinePanel {
     fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
         scrubber(ui, state, commands);
         let recording = state.recording();
+        // The recorded wheel speeds would show what an exercise hiding them asks for.
+        let speeds = !state.hidden(Panel::WheelSpeeds);
         show(
             ui,
             recording,
             state.robot(),
             state.scrub().unwrap_or_else(|| recording.end()),
+            speeds,
         );
     }
 }
@@ -57,17 +62,26 @@ fn scrubber(ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
     });
 }
 
-/// Shows both plots, side by side where they fit; `cursor` is the time the scene shows (s).
-fn show(ui: &mut Ui, recording: &Recording, robot: &ChainModel, cursor: f64) {
+/// Shows both plots, side by side where they fit; `cursor` is the time the scene shows
+/// (s); without `speeds`, a line in place of the wheel speeds' plot.
+fn show(ui: &mut Ui, recording: &Recording, robot: &ChainModel, cursor: f64, speeds: bool) {
+    let right = |ui: &mut Ui| {
+        if speeds {
+            wheels(ui, recording, robot, cursor);
+        } else {
+            ui.strong("Wheel speeds");
+            ui.label(hidden_line(Panel::WheelSpeeds));
+        }
+    };
     if ui.available_width() >= 2.0 * MIN_PLOT_WIDTH {
         ui.columns(2, |cols| {
             pose(&mut cols[0], recording, cursor);
-            wheels(&mut cols[1], recording, robot, cursor);
+            right(&mut cols[1]);
         });
     } else {
         pose(ui, recording, cursor);
         ui.separator();
-        wheels(ui, recording, robot, cursor);
+        right(ui);
     }
 }
 
