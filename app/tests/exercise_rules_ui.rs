@@ -11,6 +11,7 @@ use omnimod::app::OmnimodApp;
 use omnimod::command::Command;
 use omnimod::io::memory_storage::MemoryStorage;
 use omnimod::state::chain_model::{ChainEdit, End};
+use omnimod::state::exercises::events::EventKind;
 use omnimod::state::world::WorldEdit;
 use omnimod_sim::exercise::{Answer, check, stars, variant_of};
 use omnimod_sim::{Attempt, Exercise, ModuleType};
@@ -302,4 +303,33 @@ fn an_exercise_allowing_wheel_speeds_only_offers_no_twist() {
     click(&mut h, "+ Wheels segment");
     assert_eq!(h.state().state().player().routine.len(), 2);
     h.check_accessibility();
+}
+
+/// Auto-dock allowed, coupling by hand not: the neighbour must be driven in by the mechanism.
+const AUTO_DOCK_ONLY: &str = r#"{
+    "version": 1, "id": "auto-only", "level": 1, "title": "Auto-dock only",
+    "concept": "The mechanism lines the robots up.", "task": "Dock the two modules.",
+    "start": {"chain": ["I"], "floor": {"robots": [{"chain": ["II"], "pose": {"x": -300, "y": 0, "theta": 0}}]}},
+    "allowed": {"docking": false, "auto_dock": true, "max_segments": 2},
+    "goal": {"reach": {"pose": {"x": 0, "y": 0, "theta": 0}, "position": 10000, "heading_deg": 180}},
+    "explanation": "Auto-dock drives the rear robot in.",
+    "solution": {"routine": [{"twist": {"vx": 0, "vy": 0, "omega": 0}, "duration": 1}],
+                 "events": [{"at": 0, "auto_dock": {"front": 0, "rear": 1}}]}
+}"#;
+
+#[test]
+fn the_docking_rows_offer_only_the_events_allowed() {
+    let mut h = harness(None);
+    open(&mut h, &[AUTO_DOCK_ONLY]);
+    click(&mut h, "Start");
+    click(&mut h, "+ Event");
+    let rows = &h.state().state().exercises().events;
+    assert_eq!(rows.len(), 1);
+    assert_eq!(rows[0].kind, EventKind::AutoDock);
+    h.check_accessibility();
+    // The kinds offered: open the row's list.
+    click(&mut h, "event 1 kind");
+    assert!(h.query_by_label("auto-dock").is_some());
+    assert!(h.query_by_label("dock").is_none());
+    assert!(h.query_by_label("undock").is_none());
 }

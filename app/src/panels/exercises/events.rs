@@ -1,7 +1,7 @@
 //! The editor of the docking events a student adds to an attempt: only the kinds
 //! the exercise allows are offered.
 
-use egui::{Button, DragValue, Ui};
+use egui::{Button, DragValue, Role, Ui};
 use omnimod_sim::limits;
 
 use crate::state::exercises::events::{EventKind, EventRow, MAX_EVENT_ROWS};
@@ -20,28 +20,38 @@ pub(super) fn events(ui: &mut Ui, events: &mut Vec<EventRow>, kinds: &[EventKind
     for (i, e) in events.iter_mut().enumerate() {
         ui.push_id(("event", i), |ui| {
             ui.horizontal_wrapped(|ui| {
-                egui::ComboBox::from_id_salt("kind")
+                let n = i + 1;
+                let kind = egui::ComboBox::from_id_salt("kind")
                     .selected_text(e.kind.label())
                     .show_ui(ui, |ui| {
                         for &k in kinds {
                             ui.selectable_value(&mut e.kind, k, k.label());
                         }
                     });
+                named(&kind.response, Role::ComboBox, &format!("event {n} kind"));
                 ui.label("at t =");
-                ui.add(
+                let at = ui.add(
                     DragValue::new(&mut e.at)
                         .range(0.0..=limits::ROUTINE_S)
                         .speed(0.1)
                         .suffix(" s"),
                 );
+                named(&at, Role::SpinButton, &format!("event {n} time (s)"));
                 if e.kind == EventKind::Undock {
                     ui.label("after module");
-                    ui.add(DragValue::new(&mut e.front).range(0..=top));
+                    let after = ui.add(DragValue::new(&mut e.front).range(0..=top));
+                    named(
+                        &after,
+                        Role::SpinButton,
+                        &format!("event {n} undock after module"),
+                    );
                 } else {
                     ui.label("module");
-                    ui.add(DragValue::new(&mut e.rear).range(0..=top));
+                    let rear = ui.add(DragValue::new(&mut e.rear).range(0..=top));
+                    named(&rear, Role::SpinButton, &format!("event {n} rear module"));
                     ui.label("behind module");
-                    ui.add(DragValue::new(&mut e.front).range(0..=top));
+                    let front = ui.add(DragValue::new(&mut e.front).range(0..=top));
+                    named(&front, Role::SpinButton, &format!("event {n} front module"));
                 }
                 if ui.button("Remove").clicked() {
                     remove = Some(i);
@@ -63,4 +73,10 @@ pub(super) fn events(ui: &mut Ui, events: &mut Vec<EventRow>, kinds: &[EventKind
             rear: 1.min(top),
         });
     }
+}
+
+/// A field's name for a screen reader: which event and which number, since the row's
+/// short labels ("at t =", "module") do not say.
+fn named(response: &egui::Response, role: Role, name: &str) {
+    response.widget_info(|| egui::WidgetInfo::labeled(role, true, name));
 }
