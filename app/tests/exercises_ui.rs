@@ -4,7 +4,6 @@
 //! verdict, and the task, answer and Check in view together.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
-use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use omnimod::app::OmnimodApp;
@@ -45,9 +44,9 @@ fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
 }
 
 fn type_answer(h: &mut Harness<'static, OmnimodApp>, text: &str) {
-    h.get_by_role(Role::TextInput).focus();
+    h.get_by_label("Your answer").focus();
     h.run_steps(1);
-    h.get_by_role(Role::TextInput).type_text(text);
+    h.get_by_label("Your answer").type_text(text);
     h.run_steps(2);
 }
 
@@ -271,14 +270,16 @@ fn check_showed_the_verdict_without_playing_the_attempt() {
             "{reason}"
         );
     }
-    assert!((pose(&h).x - 200.0).abs() < 1.0, "it played to the end");
+    // Where the checker says it came to rest (the motors' limit slows the 100 mm/s segment).
+    let end = want.end_pose.expect("a driving goal's end");
+    assert!((pose(&h).x - end.x).abs() < 1.0, "it played to the end");
 
     // Skip: the verdict at once, the robot where the attempt ends.
     h.get_by_label("Check").click_accesskit();
     h.run_steps(2);
     click(&mut h, "Skip");
     assert!(h.query_by_label("Not yet:").is_some());
-    assert!((pose(&h).x - 200.0).abs() < 1.0);
+    assert!((pose(&h).x - end.x).abs() < 1.0);
     assert_eq!(
         h.state()
             .state()
@@ -351,7 +352,7 @@ fn check_sat_below_the_fold_at_1366_by_768() {
     click(&mut h, "Why a lone module cannot strafe");
     click(&mut h, "Start");
     assert!(in_view(&h, "Check"));
-    let field = h.get_by_role(Role::TextInput).rect();
+    let field = h.get_by_label("Your answer").rect();
     assert!(field.max.y <= 768.0, "{field:?}");
 }
 
