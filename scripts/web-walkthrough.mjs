@@ -72,17 +72,25 @@ export async function runWalkthrough(h) {
     await screenshot(page, 'walk-4-paper-3');
     await click(page, 'Pause');
 
-    // 4. Solve "Drive a lone module": two twist segments typed into the routine's boxes.
+    // 4. Solve "Drive a lone module": the student types their name, reads their own
+    // variant's task, and types two twist segments into the routine's boxes.
     await click(page, 'Exercises');
     await click(page, 'Drive a lone module');
+    await type(page, 'Your name', 'Ana Lopez');
+    const named = await waitForState(page, record, { until: (s) => s.exercise?.id === 'lone-drive' && s.exercise.variant > 0, timeoutMs: 10_000 }).catch(() => null);
+    check(named !== null, 'walk-through: a name gives the student their variant', JSON.stringify(named?.exercise));
     await click(page, 'Start');
-    await waitForState(page, record, { until: (s) => s.exercise?.id === 'lone-drive' && s.exercise.started, timeoutMs: 10_000 }).catch(() => null);
+    const started = await waitForState(page, record, { until: (s) => s.exercise?.id === 'lone-drive' && s.exercise.started, timeoutMs: 10_000 }).catch(() => null);
+    const task = started?.exercise?.task ?? '';
+    const dx = Number((task.match(/x = (\d+) mm/) ?? [])[1] ?? NaN);
+    const left = task.includes('facing left');
+    check(Number.isFinite(dx) && (left || task.includes('facing right')), 'walk-through: the task names the distance and the side', task);
     await click(page, '+ Twist segment');
     await click(page, '+ Twist segment');
-    await type(page, 'segment 1 vx (mm/s)', '100');
-    await type(page, 'segment 1 duration (s)', '4');
+    await type(page, 'segment 1 vx (mm/s)', '80');
+    await type(page, 'segment 1 duration (s)', String(dx / 80));
     await type(page, 'segment 2 vx (mm/s)', '0');
-    await type(page, 'segment 2 omega (rad/s)', '0.5');
+    await type(page, 'segment 2 omega (rad/s)', left ? '0.5' : '-0.5');
     await type(page, 'segment 2 duration (s)', '3.1416');
     await screenshot(page, 'walk-5-routine');
     await click(page, 'Check');

@@ -13,7 +13,7 @@ use omnimod::io::memory_storage::MemoryStorage;
 use omnimod::state::chain_model::{ChainEdit, End};
 use omnimod::state::exercises::events::EventKind;
 use omnimod::state::world::WorldEdit;
-use omnimod_sim::exercise::{Answer, check, stars, variant_of};
+use omnimod_sim::exercise::{Answer, Goal, Question, check, stars, variant_of};
 use omnimod_sim::{Attempt, Exercise, ModuleType};
 
 fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
@@ -220,8 +220,20 @@ const CHOICE: &str = r#"{
 fn a_choice_question_is_answered_by_clicking_a_choice() {
     let mut h = harness(None);
     open(&mut h, &[CHOICE]);
+    // A choice question has variants (each student's own order of the choices).
+    type_name(&mut h, "Ada");
     h.check_accessibility();
-    let e = exercise(CHOICE);
+    let e = exercise(CHOICE).for_student("Ada").expect("her variant");
+    let Goal::Question(Question::Choice { choices }) = &e.goal else {
+        unreachable!()
+    };
+    let number = |text: &str| {
+        choices
+            .iter()
+            .position(|c| c.text == text)
+            .expect("a choice") as f64
+            + 1.0
+    };
     let judged = |n: f64| {
         check(
             &e,
@@ -233,7 +245,7 @@ fn a_choice_question_is_answered_by_clicking_a_choice() {
     };
     click(&mut h, "Three: one per body velocity");
     click(&mut h, "Check");
-    let wrong = judged(1.0);
+    let wrong = judged(number("Three: one per body velocity"));
     assert!(!wrong.passed);
     assert!(h.query_by_label("Not yet:").is_some());
     for reason in &wrong.reasons {
@@ -246,7 +258,7 @@ fn a_choice_question_is_answered_by_clicking_a_choice() {
 
     click(&mut h, "Two: one per wheel");
     click(&mut h, "Check");
-    let right = judged(2.0);
+    let right = judged(number("Two: one per wheel"));
     assert!(right.passed);
     // The second try costs a star.
     let earned = stars(right.stars, 2, 0);

@@ -10,7 +10,7 @@ use omnimod::app::OmnimodApp;
 use omnimod::io::memory_storage::MemoryStorage;
 use omnimod::state::Tab;
 use omnimod::state::exercises::Feedback;
-use omnimod_sim::exercise::{builtin, check};
+use omnimod_sim::exercise::{builtin, builtins, check};
 
 fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
     let mut harness = Harness::builder()
@@ -43,6 +43,14 @@ fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
     );
 }
 
+/// The student types their name once: it picks their variant of each exercise.
+fn type_name(h: &mut Harness<'static, OmnimodApp>, name: &str) {
+    h.get_by_label("Your name").focus();
+    h.run_steps(1);
+    h.get_by_label("Your name").type_text(name);
+    h.run_steps(2);
+}
+
 fn type_answer(h: &mut Harness<'static, OmnimodApp>, text: &str) {
     h.get_by_label("Your answer").focus();
     h.run_steps(1);
@@ -54,9 +62,14 @@ fn type_answer(h: &mut Harness<'static, OmnimodApp>, text: &str) {
 fn a_student_answers_checks_shows_an_answer_and_keeps_progress() {
     let mut h = harness(None);
     click(&mut h, "Exercises");
+    type_name(&mut h, "Ana");
     assert!(h.state().summary().contains("\"tab\":\"Exercises\""));
     assert!(h.query_by_label("Level 1").is_some());
-    assert!(h.query_by_label_contains("0 of 42 stars").is_some());
+    let most = 3 * builtins().len();
+    assert!(
+        h.query_by_label_contains(&format!("0 of {most} stars"))
+            .is_some()
+    );
 
     // A question: the rank of a lone module's J.
     click(&mut h, "Why a lone module cannot strafe");
@@ -64,7 +77,10 @@ fn a_student_answers_checks_shows_an_answer_and_keeps_progress() {
     click(&mut h, "Check");
     assert!(h.query_by_label("Passed: 3 stars").is_some());
     assert!(h.query_by_label_contains("Why it works:").is_some());
-    assert!(h.query_by_label_contains("3 of 42 stars").is_some());
+    assert!(
+        h.query_by_label_contains(&format!("3 of {most} stars"))
+            .is_some()
+    );
     let summary = h.state().summary();
     assert!(
         summary.contains("\"id\":\"lone-rank\"") && summary.contains("\"passed\":true"),
@@ -119,13 +135,19 @@ fn a_student_answers_checks_shows_an_answer_and_keeps_progress() {
     assert_eq!(p.record("free-point").attempts, 1);
     assert!(p.record("lone-drive").answer_shown);
     again.run_steps(2);
-    assert!(again.query_by_label_contains("3 of 42 stars").is_some());
+    assert!(
+        again
+            .query_by_label_contains(&format!("3 of {most} stars"))
+            .is_some()
+    );
+    assert_eq!(again.state().state().exercises().name(), "Ana");
 }
 
 #[test]
 fn a_driving_exercise_is_started_built_and_checked_from_the_tab() {
     let mut h = harness(None);
     click(&mut h, "Exercises");
+    type_name(&mut h, "Ana");
     click(&mut h, "Drive a lone module");
     click(&mut h, "Start");
     assert!(h.state().state().scenario().routine.is_empty());
@@ -229,6 +251,7 @@ fn pose(h: &Harness<'static, OmnimodApp>) -> omnimod_sim::Pose {
 fn check_showed_the_verdict_without_playing_the_attempt() {
     let mut h = harness(None);
     click(&mut h, "Exercises");
+    type_name(&mut h, "Ana");
     click(&mut h, "Drive a lone module");
     click(&mut h, "Start");
     click(&mut h, "+ Twist segment");
@@ -253,8 +276,11 @@ fn check_showed_the_verdict_without_playing_the_attempt() {
     assert!(h.query_by_label("Not yet:").is_none());
     wait_for_verdict(&mut h);
 
-    // The checker's verdict, for the same routine from the same start.
-    let exercise = builtin("lone-drive").expect("a built-in");
+    // The checker's verdict, for the same routine from the same start, in Ana's variant.
+    let exercise = builtin("lone-drive")
+        .expect("a built-in")
+        .for_student("Ana")
+        .expect("her variant");
     let routine = h.state().state().scenario().routine;
     let attempt = omnimod::state::exercises::attempt::attempt(&routine, &[], None);
     let want = check(&exercise, &attempt);
@@ -295,6 +321,7 @@ fn check_showed_the_verdict_without_playing_the_attempt() {
 fn enter_in_the_answer_box_did_not_submit() {
     let mut h = harness(None);
     click(&mut h, "Exercises");
+    type_name(&mut h, "Ana");
     click(&mut h, "Why a lone module cannot strafe");
     type_answer(&mut h, "2");
     assert!(h.query_by_label("Passed: 3 stars").is_none());
@@ -307,6 +334,7 @@ fn enter_in_the_answer_box_did_not_submit() {
 fn level_2_still_showed_the_level_1_exercise() {
     let mut h = harness(None);
     click(&mut h, "Exercises");
+    type_name(&mut h, "Ana");
     click(&mut h, "Drive a lone module");
     assert!(h.query_by_label("Level 1: Drive a lone module").is_some());
     click(&mut h, "Level 2");
@@ -340,6 +368,7 @@ fn in_view(h: &Harness<'static, OmnimodApp>, label: &str) -> bool {
 fn check_sat_below_the_fold_at_1366_by_768() {
     let mut h = laptop();
     click(&mut h, "Exercises");
+    type_name(&mut h, "Ana");
     click(&mut h, "Drive a lone module");
     click(&mut h, "Start");
     assert!(in_view(&h, "Check"), "{:?}", h.get_by_label("Check").rect());
@@ -366,6 +395,7 @@ fn the_presets_notice_stayed_in_the_exercise() {
             .is_some()
     );
     click(&mut h, "Exercises");
+    type_name(&mut h, "Ana");
     click(&mut h, "Drive a lone module");
     click(&mut h, "Start");
     assert!(

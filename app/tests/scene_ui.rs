@@ -42,11 +42,23 @@ fn the_exercises_target_was_not_drawn_in_the_scene() {
     // A question has no pose: no target.
     click(&mut h, "Why a lone module cannot strafe");
     assert!(h.state().state().snapshot().goal.is_none());
-    // Started, it stays while the student drives there from the Drive tab.
+    // Named, the student sees their own variant's target; started, it stays while
+    // they drive there from the Drive tab.
     click(&mut h, "Drive a lone module");
+    h.get_by_label("Your name").focus();
+    h.run_steps(1);
+    h.get_by_label("Your name").type_text("Ana");
+    h.run_steps(2);
     click(&mut h, "Start");
     click(&mut h, "Drive");
-    assert!(h.state().state().snapshot().goal.is_some());
+    let theirs = omnimod_sim::exercise::builtin("lone-drive")
+        .and_then(|e| e.for_student("Ana").ok())
+        .expect("Ana's variant");
+    let omnimod_sim::exercise::Goal::Reach(reach) = &theirs.goal else {
+        panic!("a driving goal")
+    };
+    let goal = h.state().state().snapshot().goal.expect("the target");
+    assert!((goal.ghost.pose.position() - reach.pose.position()).length() < 1e-9);
     // Another scene on the floor leaves the exercise, and its target goes.
     click(&mut h, "Routine");
     click(&mut h, "paper-4");

@@ -80,6 +80,7 @@ fn exercise_summary(state: &AppState) -> (Value, Value) {
         json!({
             "id": e.id,
             "variant": e.variant,
+            "task": e.task,
             "started": x.is_active(),
             "passed": passed,
             "stars": stars,

@@ -201,8 +201,10 @@ mod tests {
 
     #[test]
     fn an_exercise_link_of_the_first_format_still_opens() {
-        let e = builtin("lone-drive").unwrap();
-        assert_eq!(from_link(LONE_DRIVE_FIRST_FORMAT), Ok(Some(e.clone())));
+        // The link holds lone-drive as it was before its variants: it opens as written.
+        let old = from_link(LONE_DRIVE_FIRST_FORMAT).unwrap().unwrap();
+        assert_eq!(old.id, "lone-drive");
+        assert!(old.task.contains("x = 400 mm") && !old.has_variants());
         // Measured: the first format gave 1474 characters for lone-drive and 1826
         // for couple-and-strafe; deflated they are 743 and 868.
         let mut lengths = Vec::new();

@@ -230,8 +230,10 @@ mod tests {
 
     const FRAME: f64 = 1.0 / 60.0;
 
+    /// `id` picked by a student who typed their name (so exercises with variants open).
     fn picked(id: &str) -> (AppState, Exercise) {
         let mut s = AppState::default();
+        s.set_student_name("Ana");
         let index = s
             .exercises()
             .builtins()
@@ -318,7 +320,7 @@ mod tests {
             if !matches!(e.goal, Goal::Reach(_)) {
                 continue;
             }
-            let (mut s, _) = picked(&e.id);
+            let (mut s, e) = picked(&e.id);
             s.exercise_step(ExerciseStep::Start);
             let (routine, events) = attempt::solution(&e).unwrap();
             s.set_routine(routine.clone());

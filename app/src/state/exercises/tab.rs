@@ -375,6 +375,7 @@ pub(super) mod tests {
     #[test]
     fn a_shown_answer_passes_without_stars() {
         let mut x = Exercises::default();
+        x.set_name("Ana");
         x.select(pick_of(&x, "couple-and-strafe"));
         let routine = x.show_answer().unwrap().unwrap();
         assert_eq!(x.events.len(), 1);
@@ -417,6 +418,7 @@ pub(super) mod tests {
     #[test]
     fn hints_come_one_at_a_time_up_to_the_last() {
         let mut x = Exercises::default();
+        x.set_name("Ana");
         x.select(pick_of(&x, "couple-and-strafe"));
         let n = x.selected().unwrap().hints.len();
         for _ in 0..n + 3 {

@@ -94,6 +94,7 @@ mod tests {
     #[test]
     fn a_question_is_checked_from_the_typed_answer() {
         let mut x = Exercises::default();
+        x.set_name("Ana");
         x.select(pick_of(&x, "lone-rank"));
         x.answer = "3".to_owned();
         let v = x.check(&[]).unwrap();
@@ -179,6 +180,7 @@ mod tests {
     #[test]
     fn a_verdict_held_back_is_counted_once_when_settled() {
         let mut x = Exercises::default();
+        x.set_name("Ana");
         x.select(pick_of(&x, "lone-drive"));
         assert!(x.check_later(&[]));
         assert!(x.is_checking() && x.feedback().is_none());
