@@ -36,14 +36,24 @@ shot() {
         sleep 0.2
     done
     sleep "$wait"
-    import -window root "docs/$name.png"
+    # A window that has not drawn yet grabs as one flat colour: wait and grab again.
+    for _ in 1 2 3 4 5; do
+        import -window root "docs/$name.png"
+        spread=$(convert "docs/$name.png" -format '%[fx:standard_deviation]' info:)
+        awk -v s="$spread" 'BEGIN { exit !(s > 0.02) }' && break
+        sleep 2
+    done
+    if ! awk -v s="$spread" 'BEGIN { exit !(s > 0.02) }'; then
+        echo "readme-shots.sh: docs/$name.png is one flat colour (the window never drew)" >&2
+        exit 1
+    fi
     kill $app 2>/dev/null || true
     wait $app 2>/dev/null || true
     echo "docs/$name.png"
 }
 
 shot desktop-routine 6 --preset paper-2 --play
-shot desktop-exercises 4 --exercises parallel-park,couple-and-strafe,place-icr
+shot desktop-exercises 4 --student "Ana Lopez" --exercises tight-slot,fastest-way,lone-underactuated
 shot desktop-compare 8 --preset paper-2 --compare
 for pair in webgl2-after-w:web-webgl2 walk-3-docked:web-walkthrough-docked walk-6-solved:web-walkthrough-solved; do
     from="$web/${pair%%:*}.png"

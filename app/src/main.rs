@@ -39,6 +39,7 @@ fn main() -> std::process::ExitCode {
             compare,
             exercises,
             exercise,
+            student,
         } => {
             // A file or link that cannot be read is refused here, before a window opens.
             let mut linked = None;
@@ -90,6 +91,7 @@ fn main() -> std::process::ExitCode {
                     play,
                     compare,
                     set,
+                    student,
                 },
             )
         }
@@ -146,6 +148,7 @@ struct Opened {
     play: bool,
     compare: bool,
     set: Vec<omnimod_sim::Exercise>,
+    student: Option<String>,
 }
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -155,6 +158,7 @@ fn run_native(frames: Option<u64>, opened: Opened) -> std::process::ExitCode {
         play,
         compare,
         set,
+        student,
     } = opened;
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -179,6 +183,9 @@ fn run_native(frames: Option<u64>, opened: Opened) -> std::process::ExitCode {
             }
             if compare {
                 app.command(Command::Compare);
+            }
+            if let Some(name) = student {
+                app.command(Command::SetStudentName(name));
             }
             app.command(Command::OpenTeacherSet(set));
             Ok(Box::new(app))

@@ -26,6 +26,8 @@ pub enum Cli {
         exercises: Option<String>,
         /// An exercise file to open in the Exercises tab.
         exercise: Option<PathBuf>,
+        /// The student's name for the Exercises tab (it picks their variants).
+        student: Option<String>,
     },
     /// Render the scene at a moment to a PNG, with no window.
     Screenshot(ScreenshotArgs),
@@ -172,6 +174,10 @@ struct Window {
     /// Open an exercise file in the Exercises tab
     #[arg(long, value_name = "FILE")]
     exercise: Option<PathBuf>,
+    /// The student's name in the Exercises tab (it picks their own numbers), as on a
+    /// classroom computer set up for one student
+    #[arg(long, value_name = "NAME", value_parser = student)]
+    student: Option<String>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -231,6 +237,7 @@ impl Line {
                     compare: w.compare,
                     exercises: w.exercises,
                     exercise: w.exercise,
+                    student: w.student,
                 }
             }
         }
@@ -238,6 +245,17 @@ impl Line {
 }
 
 // The value checks: clap prefixes each message with the value and the flag.
+
+fn student(value: &str) -> Result<String, String> {
+    let most = crate::state::exercises::progress::MAX_NAME;
+    if value.trim().is_empty() {
+        Err("must be the student's name".to_owned())
+    } else if value.chars().count() > most {
+        Err(format!("must be at most {most} characters"))
+    } else {
+        Ok(value.to_owned())
+    }
+}
 
 fn preset(value: &str) -> Result<Preset, String> {
     Preset::parse(value).ok_or_else(|| "must be paper-1, paper-2, paper-3 or paper-4".to_owned())

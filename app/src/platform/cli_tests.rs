@@ -10,6 +10,7 @@ fn run(frames: Option<u64>, open: Option<Opening>) -> Cli {
         compare: false,
         exercises: None,
         exercise: None,
+        student: None,
     }
 }
 
@@ -76,10 +77,13 @@ fn the_window_can_open_exercises() {
         exercises,
         exercise,
         open,
+        student,
         ..
     }) = parse([
         "--exercises",
         "lone-drive,order-matters",
+        "--student",
+        "Ana López",
         "--exercise=mine.json",
         "--preset",
         "paper-1",
@@ -88,6 +92,10 @@ fn the_window_can_open_exercises() {
         panic!("exercises were refused");
     };
     assert_eq!(exercises.as_deref(), Some("lone-drive,order-matters"));
+    assert_eq!(student.as_deref(), Some("Ana López"));
+    refused(&["--student"], "--student");
+    refused(&["--student", " "], "the student's name");
+    refused(&["--student", &"a".repeat(65)], "at most 64 characters");
     assert_eq!(exercise, Some(PathBuf::from("mine.json")));
     assert_eq!(open, Some(Opening::Source(Source::Preset(Preset::Paper1))));
     refused(&["--exercises"], "--exercises");
