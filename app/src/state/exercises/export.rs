@@ -1,8 +1,8 @@
 //! "Export as exercise": the current scene and routine become an exercise whose
 //! goal is to reach where the routine ends, with the routine as its solution.
 
-use omnimod_sim::exercise::{Allowed, EXERCISE_VERSION, Goal, REST_SPEED, Reach, Start};
-use omnimod_sim::{Attempt, Exercise, Scenario, limits, run_floor};
+use omnimod_sim::exercise::{Allowed, EXERCISE_VERSION, Goal, REST_SPEED, Reach, Start, check};
+use omnimod_sim::{Attempt, Exercise, Pose, Scenario, limits, run_floor};
 use serde_json::Value;
 
 use super::attempt;
@@ -24,6 +24,21 @@ pub fn exercise(scenario: &Scenario, title: &str) -> Result<Exercise, String> {
     }
     let run = run_floor(scenario, scenario.floor.model, |_, _| {})
         .map_err(|e| format!("the routine cannot run: {e}"))?;
+    // The checker judges where the robot comes to rest, which in the contact model
+    // is a little past where the routine ends: the target is that rest pose.
+    let first = written(scenario, title, run.end_pose)?;
+    match check(&first, &first.solution).end_pose {
+        Some(rest) if (rest.position() - run.end_pose.position()).length() > 1e-6
+            || (rest.theta - run.end_pose.theta).abs() > 1e-9 =>
+        {
+            written(scenario, title, rest)
+        }
+        _ => Ok(first),
+    }
+}
+
+/// The exercise of `scenario`'s start and routine, with the target `end`.
+fn written(scenario: &Scenario, title: &str, end: Pose) -> Result<Exercise, String> {
     let n = scenario.routine.len();
     let solution = Attempt {
         routine: scenario.routine.iter().map(attempt::segment_json).collect(),
@@ -39,7 +54,7 @@ pub fn exercise(scenario: &Scenario, title: &str) -> Result<Exercise, String> {
         ..Allowed::default()
     };
     let goal = Goal::Reach(Reach {
-        pose: run.end_pose,
+        pose: end,
         position: POSITION_MM,
         heading_deg: HEADING_DEG,
         keep_heading_deg: None,
@@ -55,9 +70,9 @@ pub fn exercise(scenario: &Scenario, title: &str) -> Result<Exercise, String> {
         "concept": "Plan a routine: predict where a sequence of twists and wheel speeds takes the robot.",
         "task": format!(
             "{TASK}: within {POSITION_MM} mm and {HEADING_DEG} deg of the target pose (x = {:.0} mm, y = {:.0} mm, heading {:.0} deg).",
-            run.end_pose.x,
-            run.end_pose.y,
-            run.end_pose.theta.to_degrees()
+            end.x,
+            end.y,
+            end.theta.to_degrees()
         ),
         "start": start,
         "allowed": allowed,
@@ -151,6 +166,13 @@ mod tests {
         assert_eq!(start.floor.robots, scenario.floor.robots);
         assert_eq!(start.floor.model, omnimod_sim::Model::Contact);
         assert!(check(&e, &e.solution).passed);
+        // The target is where the contact model's robot comes to rest, not where the
+        // routine stops commanding it.
+        let Goal::Reach(reach) = &e.goal else {
+            panic!("a driving goal")
+        };
+        let rest = check(&e, &e.solution).end_pose.unwrap();
+        assert!((rest.position() - reach.pose.position()).length() < 1e-6);
     }
 
     #[test]
