@@ -157,7 +157,7 @@ mod tests {
         let mut scenario = Scenario::preset(Preset::Paper1, PAPER_SEGMENT_S);
         scenario.floor.robots.push((
             omnimod_sim::Chain::paper(2),
-            omnimod_sim::Pose::new(0.0, -600.0, 0.0),
+            Pose::new(0.0, -600.0, 0.0),
         ));
         scenario.floor.model = omnimod_sim::Model::Contact;
         scenario.routine.truncate(1);
