@@ -4,7 +4,6 @@
 //! segment modes allowed. The exercises are built here, so the built-ins may change.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
-use egui::Modifiers;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use omnimod::app::OmnimodApp;
@@ -16,21 +15,8 @@ use omnimod::state::world::WorldEdit;
 use omnimod_sim::exercise::{Answer, Goal, Question, check, stars, variant_of};
 use omnimod_sim::{Attempt, Exercise, ModuleType};
 
-fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 1000.0])
-        .wgpu()
-        .build_eframe(move |_cc| {
-            OmnimodApp::from_storage(storage.as_ref().map(|s| s as &dyn eframe::Storage), None)
-        });
-    harness.run_steps(3);
-    harness
-}
-
-fn click(h: &mut Harness<'static, OmnimodApp>, label: &str) {
-    h.get_by_label(label).click_accesskit();
-    h.run_steps(2);
-}
+mod support;
+use support::student::{click, harness, type_name};
 
 /// Opens exercise files as a teacher's file would, the first one picked.
 fn open(h: &mut Harness<'static, OmnimodApp>, files: &[&str]) {
@@ -130,16 +116,6 @@ const VARIED: &str = r#"{
                  "duration": {"param": "dist", "scale": 0.02}}]},
     "params": {"dist": {"default": 200, "min": 100, "max": 400, "step": 10}}
 }"#;
-
-fn type_name(h: &mut Harness<'static, OmnimodApp>, name: &str) {
-    h.get_by_label("Your name").focus();
-    h.run_steps(1);
-    // Select what is there, so the new name replaces it.
-    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::A);
-    h.run_steps(1);
-    h.get_by_label("Your name").type_text(name);
-    h.run_steps(2);
-}
 
 fn variant_shown(h: &Harness<'static, OmnimodApp>) -> Option<String> {
     h.query_by_label_contains("variant ").map(|n| {

@@ -12,21 +12,8 @@ use omnimod::state::Tab;
 use omnimod::state::exercises::Feedback;
 use omnimod_sim::exercise::{builtin, builtins, check};
 
-fn harness(storage: Option<MemoryStorage>) -> Harness<'static, OmnimodApp> {
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 1000.0])
-        .wgpu()
-        .build_eframe(move |_cc| {
-            OmnimodApp::from_storage(storage.as_ref().map(|s| s as &dyn eframe::Storage), None)
-        });
-    harness.run_steps(3);
-    harness
-}
-
-fn click(h: &mut Harness<'static, OmnimodApp>, label: &str) {
-    h.get_by_label(label).click_accesskit();
-    h.run_steps(2);
-}
+mod support;
+use support::student::{click, harness, type_into, type_name};
 
 /// Runs frames until the checked attempt has played and its verdict shows.
 fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
@@ -43,19 +30,8 @@ fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
     );
 }
 
-/// The student types their name once: it picks their variant of each exercise.
-fn type_name(h: &mut Harness<'static, OmnimodApp>, name: &str) {
-    h.get_by_label("Your name").focus();
-    h.run_steps(1);
-    h.get_by_label("Your name").type_text(name);
-    h.run_steps(2);
-}
-
 fn type_answer(h: &mut Harness<'static, OmnimodApp>, text: &str) {
-    h.get_by_label("Your answer").focus();
-    h.run_steps(1);
-    h.get_by_label("Your answer").type_text(text);
-    h.run_steps(2);
+    type_into(h, "Your answer", text);
 }
 
 #[test]

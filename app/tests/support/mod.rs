@@ -3,6 +3,8 @@
 #![allow(dead_code)] // Each test file uses its own part of it.
 #![allow(clippy::expect_used)] // A test that cannot set up fails, with the reason.
 
+pub mod student;
+
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use omnimod::app::OmnimodApp;
