@@ -14,6 +14,7 @@ use omnimod_scene::{Camera, PlacedLabel, Projection, SceneRenderer, SceneSnapsho
 use omnimod_sim::glam::{DVec2, DVec3};
 use omnimod_sim::{Chain, ModuleType, Pose, Rollers, Twist, WheelPhases};
 use support::gpu;
+use support::pixels::{contrast, luminance};
 
 const W: u32 = 640;
 const H: u32 = 480;
@@ -109,18 +110,6 @@ fn red(p: [u8; 3]) -> bool {
     r > g + 80 && r > b + 80
 }
 
-fn luminance(p: &image::Rgba<u8>) -> f64 {
-    let lin = |c: u8| {
-        let c = f64::from(c) / 255.0;
-        if c <= 0.04045 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    };
-    0.2126 * lin(p[0]) + 0.7152 * lin(p[1]) + 0.0722 * lin(p[2])
-}
-
 /// Mean relative luminance of the `2r + 1` square around a pixel.
 fn mean_luminance(image: &image::RgbaImage, (cx, cy): (i64, i64), r: i64) -> f64 {
     let mut sum = 0.0;
@@ -132,10 +121,6 @@ fn mean_luminance(image: &image::RgbaImage, (cx, cy): (i64, i64), r: i64) -> f64
         }
     }
     sum / n
-}
-
-fn contrast(a: f64, b: f64) -> f64 {
-    (a.max(b) + 0.05) / (a.min(b) + 0.05)
 }
 
 #[test]

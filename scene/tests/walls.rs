@@ -9,6 +9,7 @@ use omnimod_scene::{Camera, Projection, SceneRenderer, SceneSnapshot, SceneTheme
 use omnimod_sim::Wall;
 use omnimod_sim::glam::DVec2;
 use support::gpu;
+use support::pixels::{contrast, luminance};
 
 const W: u32 = 480;
 const H: u32 = 360;
@@ -31,22 +32,6 @@ fn pixel(camera: &Camera, p: DVec2, z: f64) -> (u32, u32) {
     let y = ((1.0 - f64::from(ndc.y)) / 2.0 * f64::from(H)).round();
     assert!((0.0..f64::from(W)).contains(&x) && (0.0..f64::from(H)).contains(&y));
     (x as u32, y as u32)
-}
-
-fn luminance(p: &image::Rgba<u8>) -> f64 {
-    let lin = |c: u8| {
-        let c = f64::from(c) / 255.0;
-        if c <= 0.04045 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    };
-    0.2126 * lin(p[0]) + 0.7152 * lin(p[1]) + 0.0722 * lin(p[2])
-}
-
-fn contrast(a: f64, b: f64) -> f64 {
-    (a.max(b) + 0.05) / (a.min(b) + 0.05)
 }
 
 #[test]

@@ -5,6 +5,7 @@
     reason = "every test binary includes the support, and each uses part of it"
 )]
 
+pub mod pixels;
 pub mod replay;
 pub mod snapshot;
 

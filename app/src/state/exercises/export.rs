@@ -28,8 +28,9 @@ pub fn exercise(scenario: &Scenario, title: &str) -> Result<Exercise, String> {
     // is a little past where the routine ends: the target is that rest pose.
     let first = written(scenario, title, run.end_pose)?;
     match check(&first, &first.solution).end_pose {
-        Some(rest) if (rest.position() - run.end_pose.position()).length() > 1e-6
-            || (rest.theta - run.end_pose.theta).abs() > 1e-9 =>
+        Some(rest)
+            if (rest.position() - run.end_pose.position()).length() > 1e-6
+                || (rest.theta - run.end_pose.theta).abs() > 1e-9 =>
         {
             written(scenario, title, rest)
         }
@@ -155,10 +156,10 @@ mod tests {
     #[test]
     fn other_robots_and_the_model_go_along() {
         let mut scenario = Scenario::preset(Preset::Paper1, PAPER_SEGMENT_S);
-        scenario.floor.robots.push((
-            omnimod_sim::Chain::paper(2),
-            Pose::new(0.0, -600.0, 0.0),
-        ));
+        scenario
+            .floor
+            .robots
+            .push((omnimod_sim::Chain::paper(2), Pose::new(0.0, -600.0, 0.0)));
         scenario.floor.model = omnimod_sim::Model::Contact;
         scenario.routine.truncate(1);
         let e = exercise(&scenario, "Two robots").unwrap();
