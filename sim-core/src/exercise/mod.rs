@@ -8,6 +8,7 @@
 
 mod builtin;
 mod check;
+mod handin;
 pub mod judge;
 mod rules;
 mod stars;
@@ -16,6 +17,7 @@ mod variant;
 
 pub use builtin::{BUILTIN, builtin, builtins};
 pub use check::{REST_HOLD_S, SETTLE_S, Verdict, check};
+pub use handin::{Graded, HAND_IN_KIND, HAND_IN_VERSION, HandIn, Handed, MAX_HANDED};
 pub use stars::{STARS_RULE, stars};
 pub use variant::{Param, VARIANTS, variant_of};
 
