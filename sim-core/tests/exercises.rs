@@ -474,3 +474,33 @@ fn a_parameter_used_but_not_declared_or_a_bad_range_is_refused_by_name() {
             .starts_with("params.dx: a range needs")
     );
 }
+
+#[test]
+fn the_teachers_guide_covers_every_builtin() {
+    let guide =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/teaching/exercises.md");
+    let text = std::fs::read_to_string(&guide).expect("docs/teaching/exercises.md");
+    for e in builtins() {
+        let heading = format!("## `{}`: {} (level {})", e.id, e.title, e.level);
+        assert!(
+            text.contains(&heading),
+            "the guide has no section {heading}"
+        );
+        let section = text
+            .split(&heading)
+            .nth(1)
+            .unwrap_or_default()
+            .split("\n## ")
+            .next()
+            .unwrap_or_default();
+        for part in [
+            "**Learning goal:**",
+            "**Already known:**",
+            "**Misconception targeted:**",
+            "**Variants:**",
+            "**Answer key:**",
+        ] {
+            assert!(section.contains(part), "{}: no {part}", e.id);
+        }
+    }
+}
