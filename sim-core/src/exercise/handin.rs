@@ -183,10 +183,122 @@ fn grade_one(student: &str, h: &Handed, exercise: Option<Exercise>) -> Graded {
         ));
     } else if graded.claimed_stars != graded.stars {
         graded.tampered = true;
+        let how = if !graded.passed {
+            "a fail".to_owned()
+        } else if h.answer_shown {
+            "a pass with the answer shown".to_owned()
+        } else {
+            format!(
+                "a pass on try {} with {} hint{}",
+                h.tries.max(1),
+                h.hints,
+                if h.hints == 1 { "" } else { "s" }
+            )
+        };
         graded.reasons.push(format!(
-            "the file claims {} stars; {} tries with {} hints earn {}",
-            h.stars, h.tries, h.hints, graded.stars
+            "the file claims {} stars; {how} earns {}",
+            h.stars, graded.stars
         ));
     }
     graded
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::exercise::builtin;
+
+    /// `student`'s hand-in of `id` with their own answer key, claiming what it earns.
+    fn honest(student: &str, id: &str, tries: u32, hints: usize, stars: u8) -> Handed {
+        let e = builtin(id).unwrap().for_student(student).unwrap();
+        Handed {
+            id: id.to_owned(),
+            seed: Some(e.variant),
+            attempt: e.solution,
+            tries,
+            hints,
+            answer_shown: false,
+            passed: true,
+            stars,
+        }
+    }
+
+    fn graded(student: &str, h: &Handed) -> Graded {
+        grade_one(student, h, builtin(&h.id))
+    }
+
+    #[test]
+    fn an_honest_pass_keeps_the_stars_its_tries_and_hints_earn() {
+        let g = graded("Ana", &honest("Ana", "lone-rank", 2, 1, 1));
+        assert!(g.passed && !g.tampered, "{g:?}");
+        assert_eq!((g.stars, g.reasons.len()), (1, 0));
+    }
+
+    #[test]
+    fn raised_stars_are_flagged_and_the_grade_is_the_earned_one() {
+        let g = graded("Ana", &honest("Ana", "lone-rank", 3, 0, 3));
+        assert!(g.passed && g.tampered);
+        assert_eq!(g.stars, 1);
+        assert_eq!(
+            g.reasons,
+            ["the file claims 3 stars; a pass on try 3 with 0 hints earns 1"]
+        );
+    }
+
+    #[test]
+    fn a_shown_answer_earns_no_stars_whatever_the_file_claims() {
+        let mut h = honest("Ana", "lone-rank", 1, 0, 0);
+        h.answer_shown = true;
+        assert!(!graded("Ana", &h).tampered);
+        h.stars = 3;
+        let g = graded("Ana", &h);
+        assert!(g.passed && g.tampered && g.stars == 0, "{g:?}");
+        assert_eq!(
+            g.reasons,
+            ["the file claims 3 stars; a pass with the answer shown earns 0"]
+        );
+    }
+
+    #[test]
+    fn a_claimed_pass_of_a_failing_attempt_is_flagged() {
+        let mut h = honest("Ana", "lone-drive", 1, 0, 3);
+        h.attempt = Attempt::default();
+        let g = graded("Ana", &h);
+        assert!(!g.passed && g.tampered && g.stars == 0);
+        assert!(
+            g.reasons.iter().any(|r| r == "the file claims a pass, the re-simulation fails"),
+            "{g:?}"
+        );
+        h.passed = false;
+        let g = graded("Ana", &h);
+        assert!(g.tampered);
+        assert_eq!(g.reasons.last().unwrap(), "the file claims 3 stars; a fail earns 0");
+        h.stars = 0;
+        assert!(!graded("Ana", &h).tampered, "an honest fail is no tampering");
+    }
+
+    #[test]
+    fn a_seed_that_is_not_the_students_is_flagged_and_their_own_variant_judges() {
+        let mut h = honest("Ana", "lone-drive", 1, 0, 3);
+        let theirs = variant_of("Ana", "lone-drive");
+        h.seed = Some(theirs % crate::exercise::VARIANTS + 1);
+        let g = graded("Ana", &h);
+        assert!(g.passed && g.tampered, "{g:?}");
+        assert!(g.reasons[0].ends_with(&format!("but Ana's is variant {theirs}")), "{g:?}");
+        h.seed = None;
+        assert!(!graded("Ana", &h).tampered, "no seed means the student's own");
+    }
+
+    #[test]
+    fn an_unknown_exercise_fails_and_only_a_claim_on_it_is_flagged() {
+        let mut h = honest("Ana", "lone-rank", 1, 0, 3);
+        h.id = "no-such".to_owned();
+        let g = graded("Ana", &h);
+        assert!(!g.passed && g.tampered);
+        assert_eq!(g.reasons, ["no exercise is called 'no-such'"]);
+        h.passed = false;
+        h.stars = 0;
+        assert!(!graded("Ana", &h).tampered);
+    }
 }

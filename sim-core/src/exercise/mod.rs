@@ -403,7 +403,8 @@ fn parse<T: serde::de::DeserializeOwned>(text: &str, what: &str) -> Result<T, Sc
     serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = crate::scenario::error_path(&e.path().to_string());
         ScenarioError::Syntax {
-            path: if path == "file" {
+            // "?" is serde_path_to_error's unknown place: a file cut short ends there.
+            path: if path == "file" || path == "?" {
                 what.to_owned()
             } else {
                 path

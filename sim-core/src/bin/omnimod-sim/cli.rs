@@ -17,6 +17,7 @@ Examples:
   omnimod-sim run --scenario dock.json --model contact --csv run.csv
   omnimod-sim exercise list
   omnimod-sim exercise check FILE_OR_ID --attempt ATTEMPT.json
+  omnimod-sim exercise grade HAND-IN.json... [--exercise FILE]... [--csv GRADES.csv]
 
 Every command prints one JSON object on stdout; bad input prints one line on stderr
 and exits 2. Wheel speeds are rad/s in the order (left, module 1), (right, module 1),
@@ -51,7 +52,7 @@ pub enum Cmd {
     Fk(FkArgs),
     /// Integrates a routine (a scenario file or one of the paper's presets).
     Run(RunArgs),
-    /// The built-in exercises, and grading a student's attempt.
+    /// The built-in exercises, grading a student's attempt, and grading a class's hand-ins.
     #[command(subcommand)]
     Exercise(ExerciseCmd),
 }
@@ -177,6 +178,26 @@ pub enum ExerciseCmd {
         #[arg(long, value_name = "NAME")]
         student: Option<String>,
     },
+    /// Grades students' hand-in files: re-simulates every attempt against the student's
+    /// own variant and flags each claim (pass, stars, variant) the re-simulation does not
+    /// bear out. A file that cannot be read is listed under "errors" and the others are
+    /// still graded; the command fails only when no file could be graded.
+    Grade(GradeArgs),
+}
+
+/// `exercise grade`'s arguments.
+#[derive(Debug, Args)]
+pub struct GradeArgs {
+    /// The hand-in files, one per student (written by the app).
+    #[arg(value_name = "FILE", required = true)]
+    pub files: Vec<PathBuf>,
+    /// A teacher's exercise file the hand-ins may use, beside the built-ins (repeatable).
+    /// Its id wins over a built-in's of the same id.
+    #[arg(long = "exercise", value_name = "FILE")]
+    pub exercises: Vec<PathBuf>,
+    /// Also writes one row per student and exercise to a CSV file.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
 }
 
 /// Most characters of an argument an error quotes: enough to recognise it.

@@ -1,6 +1,7 @@
 //! `omnimod-sim exercise list`, `check FILE_OR_ID --attempt FILE [--student NAME]`,
-//! `solution` and `show`: grading a class's attempts in a script, each against the
-//! student's own variant. A failed attempt is a verdict, not an error.
+//! `solution`, `show` and `grade` (in `grade_cmd`): grading a class's attempts in a
+//! script, each against the student's own variant. A failed attempt is a verdict, not
+//! an error.
 
 use std::path::Path;
 
@@ -40,6 +41,7 @@ pub fn run(command: &ExerciseCmd) -> Result<Value, String> {
             let exercise = variant(&load_exercise(exercise)?, student.as_deref())?;
             serde_json::to_value(&exercise.solution).map_err(|e| e.to_string())
         }
+        ExerciseCmd::Grade(flags) => crate::grade_cmd::grade(flags),
         ExerciseCmd::Show { exercise, student } => {
             let e = variant(&load_exercise(exercise)?, student.as_deref())?;
             Ok(json!({
