@@ -267,15 +267,23 @@ mod tests {
         let g = graded("Ana", &h);
         assert!(!g.passed && g.tampered && g.stars == 0);
         assert!(
-            g.reasons.iter().any(|r| r == "the file claims a pass, the re-simulation fails"),
+            g.reasons
+                .iter()
+                .any(|r| r == "the file claims a pass, the re-simulation fails"),
             "{g:?}"
         );
         h.passed = false;
         let g = graded("Ana", &h);
         assert!(g.tampered);
-        assert_eq!(g.reasons.last().unwrap(), "the file claims 3 stars; a fail earns 0");
+        assert_eq!(
+            g.reasons.last().unwrap(),
+            "the file claims 3 stars; a fail earns 0"
+        );
         h.stars = 0;
-        assert!(!graded("Ana", &h).tampered, "an honest fail is no tampering");
+        assert!(
+            !graded("Ana", &h).tampered,
+            "an honest fail is no tampering"
+        );
     }
 
     #[test]
@@ -285,9 +293,15 @@ mod tests {
         h.seed = Some(theirs % crate::exercise::VARIANTS + 1);
         let g = graded("Ana", &h);
         assert!(g.passed && g.tampered, "{g:?}");
-        assert!(g.reasons[0].ends_with(&format!("but Ana's is variant {theirs}")), "{g:?}");
+        assert!(
+            g.reasons[0].ends_with(&format!("but Ana's is variant {theirs}")),
+            "{g:?}"
+        );
         h.seed = None;
-        assert!(!graded("Ana", &h).tampered, "no seed means the student's own");
+        assert!(
+            !graded("Ana", &h).tampered,
+            "no seed means the student's own"
+        );
     }
 
     #[test]

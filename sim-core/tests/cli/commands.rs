@@ -177,6 +177,10 @@ fn help_and_version() {
             &["help", "exercise", "check"],
             "Usage: omnimod-sim exercise check",
         ),
+        (
+            &["exercise", "grade", "--help"],
+            "Usage: omnimod-sim exercise grade [OPTIONS] <FILE>...",
+        ),
     ] {
         let out = cli(args);
         assert!(out.status.success(), "{args:?}");

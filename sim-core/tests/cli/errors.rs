@@ -123,7 +123,12 @@ fn a_bad_command_line_gets_clap_s_reason_the_usage_and_exit_2() {
             "'--compare'",
             "omnimod-sim run",
         ),
-        (&["exercise", "grade"], "'grade'", "omnimod-sim exercise"),
+        (
+            &["exercise", "grade"],
+            "<FILE>...",
+            "omnimod-sim exercise grade",
+        ),
+        (&["exercise", "mark"], "'mark'", "omnimod-sim exercise"),
         (
             &["exercise", "check", "motor-limit"],
             "--attempt <FILE>",

@@ -12,7 +12,6 @@ use omnimod_sim::exercise::{BUILTIN, Graded, HandIn, builtins};
 use omnimod_sim::files::read_capped;
 use serde_json::{Value, json};
 
-use crate::args::shown;
 use crate::cli::GradeArgs;
 use crate::grade_csv;
 
@@ -64,7 +63,7 @@ pub fn grade(flags: &GradeArgs) -> Result<Value, String> {
     if students.is_empty() {
         let each: Vec<String> = errors
             .iter()
-            .map(|(path, error)| format!("{}: {error}", shown(path)))
+            .map(|(path, error)| format!("{}: {error}", named(path)))
             .collect();
         return Err(format!("no hand-in could be graded: {}", each.join("; ")));
     }
@@ -92,13 +91,13 @@ pub fn grade(flags: &GradeArgs) -> Result<Value, String> {
 fn load_exercises(paths: &[std::path::PathBuf]) -> Result<Vec<Exercise>, String> {
     let mut loaded: Vec<Exercise> = Vec::new();
     for path in paths {
-        let text = read_capped(path).map_err(|e| format!("--exercise {}: {e}", shown(path)))?;
+        let text = read_capped(path).map_err(|e| format!("--exercise {}: {e}", named(path)))?;
         let exercise =
-            Exercise::from_json(&text).map_err(|e| format!("--exercise {}: {e}", shown(path)))?;
+            Exercise::from_json(&text).map_err(|e| format!("--exercise {}: {e}", named(path)))?;
         if loaded.iter().any(|e| e.id == exercise.id) {
             return Err(format!(
                 "--exercise {}: another --exercise file is also called '{}'",
-                shown(path),
+                named(path),
                 omnimod_sim::text::one_line(&exercise.id)
             ));
         }
@@ -162,4 +161,10 @@ fn same_student(name: &str) -> String {
         .collect::<Vec<_>>()
         .join(" ")
         .to_lowercase()
+}
+
+/// A path as the messages show it: whole up to `text::ECHO_CHARS`, since a class's files
+/// often differ only at the end of a long path (`args::shown` keeps 40 characters).
+pub fn named(path: &Path) -> String {
+    omnimod_sim::text::one_line(&path.display().to_string())
 }

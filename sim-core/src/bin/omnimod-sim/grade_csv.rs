@@ -3,8 +3,7 @@
 
 use std::path::Path;
 
-use crate::args::shown;
-use crate::grade_cmd::Student;
+use crate::grade_cmd::{Student, named};
 
 /// The columns, in order.
 pub const HEADER: [&str; 9] = [
@@ -21,7 +20,7 @@ pub const HEADER: [&str; 9] = [
 
 /// Writes every student's grades to `path`, naming the file on failure.
 pub fn write(path: &Path, students: &[Student]) -> Result<(), String> {
-    let fail = |e: csv::Error| format!("--csv {}: {e}", shown(path));
+    let fail = |e: csv::Error| format!("--csv {}: {e}", named(path));
     let mut out = csv::Writer::from_path(path).map_err(fail)?;
     out.write_record(HEADER).map_err(fail)?;
     for s in students {
