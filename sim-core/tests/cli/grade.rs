@@ -439,6 +439,19 @@ fn a_teachers_exercise_given_with_exercise_is_graded() {
         err.contains("--exercise ") && err.contains("broken.json"),
         "{err}"
     );
+    let twice = fails(&[
+        "exercise",
+        "grade",
+        &file,
+        "--exercise",
+        exercise_arg,
+        "--exercise",
+        exercise_arg,
+    ]);
+    assert!(
+        twice.contains("is also called 'our-motor-limit'"),
+        "{twice}"
+    );
     let out = cli(&[
         "exercise",
         "grade",
