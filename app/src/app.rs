@@ -18,6 +18,12 @@ use crate::state::AppState;
 enum FilePurpose {
     OpenScenario,
     OpenExercise,
+    OpenHandIns,
+    /// The student's hand-in is being saved: `count` exercises, `left_out` made under another name.
+    HandIn {
+        count: usize,
+        left_out: usize,
+    },
 }
 
 #[derive(Debug)]

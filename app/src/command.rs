@@ -51,6 +51,21 @@ pub enum Command {
     SetEvents(Vec<EventRow>),
     RevealHint,
     Exercise(ExerciseStep),
+    /// Save the student's hand-in: the last attempt checked of each exercise.
+    HandIn,
+    /// Open the "Grade hand-ins" window.
+    ShowGrading,
+    /// Pick hand-in files (several at once) to grade.
+    OpenHandIns,
+    /// Forget the hand-ins graded.
+    ClearHandIns,
+    /// Save the grades as CSV.
+    ExportGradesCsv,
+    /// Replay a graded attempt in the scene: the hand-in's place in the grading, the exercise's id.
+    ReplayHandIn {
+        sheet: usize,
+        id: String,
+    },
 
     // Files, links and exports: the shell does the input and output.
     OpenScenarioFile,
@@ -99,6 +114,7 @@ impl Command {
                 | Self::DismissNotice
                 | Self::ShowOpenLink
                 | Self::ShowExportExercise
+                | Self::ShowGrading
                 | Self::SetPlaybackSpeed(_)
         )
     }

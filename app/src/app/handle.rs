@@ -5,7 +5,7 @@ use omnimod_sim::{Exercise, Scenario};
 
 use super::{FilePurpose, OmnimodApp};
 use crate::command::Command;
-use crate::io::files::FileEvent;
+use crate::io::files::{FileEvent, OpenedFile};
 use crate::io::{export, share, teacher};
 use crate::state::Notice;
 
@@ -46,19 +46,40 @@ impl OmnimodApp {
                 self.file_purpose = Some(FilePurpose::OpenScenario);
                 self.files.open("Open a scenario", "json");
             }
-            Command::SaveScenarioFile => self.files.save(
-                "omnimod-scenario.json",
-                state.scenario().to_json().into_bytes(),
-                "application/json",
-            ),
+            Command::SaveScenarioFile => {
+                let bytes = state.scenario().to_json().into_bytes();
+                self.save("omnimod-scenario.json", bytes, "application/json");
+            }
             Command::OpenExerciseFile => {
                 self.file_purpose = Some(FilePurpose::OpenExercise);
                 self.files.open("Open an exercise", "json");
             }
             Command::ExportCsv => match export::csv(state.recording(), state.robot().wheels()) {
-                Ok(csv) => self.files.save("omnimod-run.csv", csv, "text/csv"),
+                Ok(csv) => self.save("omnimod-run.csv", csv, "text/csv"),
                 Err(e) => state.tell(e, true),
             },
+            Command::HandIn => match state.hand_in() {
+                Ok(file) => {
+                    let bytes = file.hand_in.to_json().into_bytes();
+                    self.save(&file.file_name, bytes, "application/json");
+                    self.file_purpose = Some(FilePurpose::HandIn {
+                        count: file.hand_in.exercises.len(),
+                        left_out: file.left_out,
+                    });
+                }
+                Err(why) => state.tell(why, true),
+            },
+            Command::ShowGrading => self.panels.grading.open(),
+            Command::OpenHandIns => {
+                self.file_purpose = Some(FilePurpose::OpenHandIns);
+                self.files.open_many("Open hand-ins", "json");
+            }
+            Command::ClearHandIns => state.exercises_mut().grading.clear(),
+            Command::ExportGradesCsv => match export::grades_csv(&state.exercises().grading) {
+                Ok(csv) => self.save("hand-in-grades.csv", csv, "text/csv"),
+                Err(e) => state.tell(e, true),
+            },
+            Command::ReplayHandIn { sheet, id } => state.replay_hand_in(sheet, &id),
             Command::ExportPng => self.request_png(),
             Command::CopyLink => {
                 let link = crate::io::page::page_url(&self.link());
@@ -83,7 +104,7 @@ impl OmnimodApp {
             }
             Command::ShowExportExercise => self.panels.export_exercise.open(),
             Command::SaveExercise { title } => match state.export_exercise(&title) {
-                Ok(e) => self.files.save(
+                Ok(e) => self.save(
                     &format!("{}.json", e.id),
                     e.to_json().into_bytes(),
                     "application/json",
@@ -104,13 +125,57 @@ impl OmnimodApp {
         }
     }
 
+    /// Offers a file to save. A hand-in's save still waiting is replaced, so its
+    /// notice does not go with this file.
+    fn save(&mut self, name: &str, bytes: Vec<u8>, mime: &str) {
+        if matches!(self.file_purpose, Some(FilePurpose::HandIn { .. })) {
+            self.file_purpose = None;
+        }
+        self.files.save(name, bytes, mime);
+    }
+
+    /// Grades the hand-in files opened, says how many, and shows the grading window.
+    fn grade_files(&mut self, files: Vec<OpenedFile>) {
+        let (mut graded, mut broken, mut refused) = (0, 0, 0);
+        for file in files {
+            let text = file.text.as_deref().map_err(String::as_str);
+            match self.state.exercises_mut().grade(&file.name, text) {
+                Some(true) => graded += 1,
+                Some(false) => broken += 1,
+                None => refused += 1,
+            }
+        }
+        let plural =
+            |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+        let mut text = format!("Graded {}", plural(graded, "hand-in", "hand-ins"));
+        if broken > 0 {
+            text.push_str(&format!(
+                "; {} could not be read (the window says why)",
+                plural(broken, "file", "files")
+            ));
+        }
+        if refused > 0 {
+            text.push_str(&format!(
+                "; {} left out: the grading holds {} files",
+                plural(refused, "file was", "files were"),
+                crate::state::exercises::grading::MAX_FILES
+            ));
+        }
+        text.push('.');
+        self.state.tell(text, broken + refused > 0);
+        self.panels.grading.open();
+    }
+
     /// Loads a shared link's scenario or exercise; a broken link changes nothing and says
     /// why in a plain sentence, the parser's words behind "details".
     pub fn open_link(&mut self, link: &str) {
         match teacher::from_link(link) {
             Ok(Some(e)) => {
                 let title = e.title.clone();
+                let id = e.id.clone();
                 self.state.open_teacher_set(vec![e]);
+                // A hand-in of a linked exercise is named after it.
+                self.state.exercises_mut().name_set(&id);
                 self.state.tell(
                     format!("Opened the exercise \"{title}\" from the link."),
                     false,
@@ -171,6 +236,8 @@ impl OmnimodApp {
             Ok(e) => {
                 let title = e.title.clone();
                 self.state.open_teacher_set(vec![e]);
+                // A hand-in of the set is named after its file: "lesson.json" gives "lesson".
+                self.state.exercises_mut().name_set(name);
                 self.state.tell(
                     format!("Opened the exercise \"{title}\" from {name}."),
                     false,
@@ -196,9 +263,33 @@ impl OmnimodApp {
                         .tell(format!("{name}: {e}; nothing was loaded"), true),
                 },
                 Some(FilePurpose::OpenExercise) => self.open_exercise_text(&name, &text),
-                None => {}
+                Some(FilePurpose::OpenHandIns) => self.grade_files(vec![OpenedFile {
+                    name,
+                    text: Ok(text),
+                }]),
+                Some(FilePurpose::HandIn { .. }) | None => {}
             },
-            FileEvent::Saved { name } => self.state.tell(format!("Saved {name}."), false),
+            FileEvent::OpenedMany(files) => {
+                if self.file_purpose.take() == Some(FilePurpose::OpenHandIns) {
+                    self.grade_files(files);
+                }
+            }
+            FileEvent::Saved { name } => match self.file_purpose {
+                Some(FilePurpose::HandIn { count, left_out }) => {
+                    self.file_purpose = None;
+                    let mut text = format!(
+                        "Handed in {count} exercise{} as {name}.",
+                        if count == 1 { "" } else { "s" }
+                    );
+                    if left_out > 0 {
+                        text.push_str(&format!(
+                            " {left_out} made under another name (other numbers) were left out."
+                        ));
+                    }
+                    self.state.tell(text, false);
+                }
+                _ => self.state.tell(format!("Saved {name}."), false),
+            },
             FileEvent::Failed(why) => {
                 self.file_purpose = None;
                 self.state.tell(why, true);

@@ -138,6 +138,7 @@ impl OmnimodApp {
         egui::CentralPanel::default().show(ui, |ui| panels.scene.ui(ui, state, commands));
         panels.open_link.ui(ui, state, commands);
         panels.export_exercise.ui(ui, state, commands);
+        panels.grading.ui(ui, state, commands);
         panels.comparison.ui(ui, state, commands);
         // Last, so the keys win over the drive panel's copy of the input.
         if state.tab() == Tab::Drive {

@@ -1,9 +1,25 @@
-//! Files a student takes away: the recorded run as CSV, the view as PNG.
+//! Files a student takes away: the recorded run as CSV, the view as PNG; and the
+//! teacher's grades of hand-ins as CSV.
 
 use omnimod_sim::Wheel;
 
 use crate::state::chain_model::wheel_label;
+use crate::state::exercises::Grading;
+use crate::state::exercises::grading::CSV_HEADER;
 use crate::state::player::Recording;
+
+/// The grades, a row per student and exercise (a broken file gets one, its error as
+/// the reason), written by the `csv` crate as the run's CSV is.
+pub fn grades_csv(grading: &Grading) -> Result<Vec<u8>, String> {
+    let failed = |e: csv::Error| format!("the grades could not be written as CSV: {e}");
+    let mut out = csv::Writer::from_writer(Vec::new());
+    out.write_record(CSV_HEADER).map_err(failed)?;
+    for row in grading.csv_rows() {
+        out.write_record(&row).map_err(failed)?;
+    }
+    out.into_inner()
+        .map_err(|e| format!("the grades could not be written as CSV: {}", e.error()))
+}
 
 /// The run, a row per recorded sample: time, pose, body twist, wheel speeds; with
 /// a header, written by the `csv` crate (RFC 4180: fields quoted where they need it).
@@ -136,6 +152,24 @@ mod tests {
             String::from_utf8(bytes).map_err(|e| e.to_string())?,
             "t_s,x_mm,y_mm,theta_rad,vx_mm_s,vy_mm_s,omega_rad_s,M1_L_rad_s,M1_R_rad_s\n"
         );
+        Ok(())
+    }
+
+    #[test]
+    fn the_grades_csv_quotes_what_needs_it() -> Result<(), String> {
+        let mut g = Grading::default();
+        g.add("a, b.json", Err("cannot open \"a, b.json\""), |_| None);
+        let text = String::from_utf8(grades_csv(&g)?).map_err(|e| e.to_string())?;
+        let mut reader = ::csv::Reader::from_reader(text.as_bytes());
+        let header = reader.headers().map_err(|e| e.to_string())?.clone();
+        assert_eq!(header.iter().collect::<Vec<_>>(), CSV_HEADER);
+        let rows: Vec<::csv::StringRecord> = reader
+            .records()
+            .collect::<Result<_, _>>()
+            .map_err(|e| e.to_string())?;
+        assert_eq!(rows.len(), 1);
+        assert_eq!(&rows[0][1], "a, b.json");
+        assert!(rows[0][8].contains("cannot open \"a, b.json\""), "{text}");
         Ok(())
     }
 

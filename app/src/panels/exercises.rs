@@ -41,32 +41,68 @@ impl View for ExercisesPanel {
         ui.add_space(4.0);
         list(ui, x, commands);
         ui.separator();
-        let Some(exercise) = x.selected_pick().and_then(|p| Some((p, x.selected()?))) else {
-            ui.label("Pick an exercise.");
-            return;
-        };
-        let (pick, exercise) = exercise;
-        // The task, the answer and Check come first, so that they are in view
-        // together; the longer material follows.
-        heading(ui, pick, exercise);
-        if x.needs_name() {
-            ui.colored_label(Palette::current(ui.ctx()).over_limit, NAME_NEEDED);
+        match x.selected_pick().and_then(|p| Some((p, x.selected()?))) {
+            Some((pick, exercise)) => picked(ui, state, pick, exercise, commands),
+            None => {
+                ui.label("Pick an exercise.");
+            }
         }
-        if let Some(why) = x.variant_problem() {
-            ui.label(format!(
-                "Your own numbers for this exercise could not be made ({why}); this is the exercise as written."
-            ));
-        }
-        if let Goal::Question(q) = &exercise.goal {
-            answer(ui, x, q, commands);
-        }
-        buttons(ui, x, exercise, commands);
-        feedback(ui, x, exercise, state.check_speed(), commands);
-        hints(ui, x, exercise, commands);
-        rules(ui, exercise);
-        routine_work(ui, state, exercise, commands);
-        details(ui, x, exercise);
+        ui.separator();
+        hand_ins(ui, commands);
     }
+}
+
+/// The student's hand-in, and the teacher's grading of them.
+fn hand_ins(ui: &mut Ui, commands: &mut Vec<Command>) {
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("Hand in…")
+            .on_hover_text(
+                "Save your last checked attempt at each exercise as a file for your teacher",
+            )
+            .clicked()
+        {
+            commands.push(Command::HandIn);
+        }
+        if ui
+            .button("Grade hand-ins…")
+            .on_hover_text("For teachers: open the students' hand-in files and grade them again")
+            .clicked()
+        {
+            commands.push(Command::ShowGrading);
+        }
+    });
+}
+
+/// The picked exercise: its task, the answer and Check, then the longer material.
+fn picked(
+    ui: &mut Ui,
+    state: &AppState,
+    pick: Pick,
+    exercise: &Exercise,
+    commands: &mut Vec<Command>,
+) {
+    let x = state.exercises();
+    // The task, the answer and Check come first, so that they are in view
+    // together; the longer material follows.
+    heading(ui, pick, exercise);
+    if x.needs_name() {
+        ui.colored_label(Palette::current(ui.ctx()).over_limit, NAME_NEEDED);
+    }
+    if let Some(why) = x.variant_problem() {
+        ui.label(format!(
+            "Your own numbers for this exercise could not be made ({why}); this is the exercise as written."
+        ));
+    }
+    if let Goal::Question(q) = &exercise.goal {
+        answer(ui, x, q, commands);
+    }
+    buttons(ui, x, exercise, commands);
+    feedback(ui, x, exercise, state.check_speed(), commands);
+    hints(ui, x, exercise, commands);
+    rules(ui, exercise);
+    routine_work(ui, state, exercise, commands);
+    details(ui, x, exercise);
 }
 
 /// "Your name", asked once and kept with the progress: it picks the student's variants.

@@ -5,6 +5,7 @@ mod comparison;
 mod drive;
 mod exercises;
 mod export_exercise;
+mod grading;
 mod jacobian;
 mod menu;
 mod open_link;
@@ -20,6 +21,7 @@ pub use self::comparison::ComparisonPanel;
 pub use self::drive::DrivePanel;
 pub use self::exercises::ExercisesPanel;
 pub use self::export_exercise::ExportExercisePanel;
+pub use self::grading::GradingPanel;
 pub use self::jacobian::JacobianPanel;
 pub use self::menu::MenuPanel;
 pub use self::open_link::OpenLinkPanel;
@@ -45,4 +47,5 @@ pub struct Panels {
     pub comparison: ComparisonPanel,
     pub open_link: OpenLinkPanel,
     pub export_exercise: ExportExercisePanel,
+    pub grading: GradingPanel,
 }

@@ -11,6 +11,7 @@ pub mod drive;
 mod editing;
 pub mod exercises;
 mod exercising;
+mod handing;
 pub mod history;
 pub mod notice;
 pub mod player;

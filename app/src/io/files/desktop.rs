@@ -6,22 +6,30 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::task::{Context, Poll, Wake, Waker};
 
-use super::dialog::{Answer, Ask, AskKind, Dialog};
+use super::dialog::{Answers, Ask, AskKind, Dialog};
 use super::native::NativeDialog;
 use super::typed::{PathField, Typed};
-use super::{FileEvent, disk};
+use super::{FileEvent, MAX_AT_ONCE, OpenedFile, disk};
 
 /// What the answer is used for.
 #[derive(Debug)]
 enum Purpose {
     Open,
+    OpenMany,
     Save(Vec<u8>),
 }
 
 enum State {
     Idle,
-    Asking { answer: Answer, purpose: Purpose },
-    Typing { field: PathField, purpose: Purpose },
+    /// One dialog's answer, as paths: a single open or a save gives one at most.
+    Asking {
+        answer: Answers,
+        purpose: Purpose,
+    },
+    Typing {
+        field: PathField,
+        purpose: Purpose,
+    },
 }
 
 impl std::fmt::Debug for State {
@@ -67,14 +75,23 @@ impl Desktop {
     }
 
     pub fn open(&mut self, title: &str, extension: &str) {
-        let ask = Ask {
+        let ask = self.open_ask(title, extension);
+        self.start(ask, Purpose::Open);
+    }
+
+    pub fn open_many(&mut self, title: &str, extension: &str) {
+        let ask = self.open_ask(title, extension);
+        self.start(ask, Purpose::OpenMany);
+    }
+
+    fn open_ask(&self, title: &str, extension: &str) -> Ask {
+        Ask {
             kind: AskKind::Open,
             title: title.to_owned(),
             extension: extension.trim_start_matches('.').to_owned(),
             file_name: String::new(),
             folder: self.last_folder.clone(),
-        };
-        self.start(ask, Purpose::Open);
+        }
     }
 
     pub fn save(&mut self, suggested_name: &str, bytes: Vec<u8>, _mime: &str) {
@@ -95,10 +112,13 @@ impl Desktop {
     /// A new request replaces one still waiting: its answer, if it comes, is dropped.
     fn start(&mut self, ask: Ask, purpose: Purpose) {
         self.state = if self.dialog.available() {
-            State::Asking {
-                answer: self.dialog.ask(ask),
-                purpose,
-            }
+            let answer = if matches!(purpose, Purpose::OpenMany) {
+                self.dialog.ask_many(ask)
+            } else {
+                let one = self.dialog.ask(ask);
+                Box::pin(async move { one.await.into_iter().collect() })
+            };
+            State::Asking { answer, purpose }
         } else {
             let folder = self
                 .last_folder
@@ -125,7 +145,7 @@ impl Desktop {
                     return None;
                 };
                 // The platform's save dialog has asked before replacing a file.
-                chosen.map(|path| self.finish(&purpose, &path))
+                self.finish(&purpose, &chosen)
             }
             State::Typing { field, purpose } => {
                 let typed = field.show(ctx, matches!(purpose, Purpose::Save(_)))?;
@@ -135,7 +155,7 @@ impl Desktop {
                 };
                 match typed {
                     Typed::Cancelled => None,
-                    Typed::Chosen(path) => Some(self.finish(&purpose, &path)),
+                    Typed::Chosen(path) => self.finish(&purpose, &[path]),
                 }
             }
         }
@@ -145,23 +165,44 @@ impl Desktop {
         !matches!(self.state, State::Idle)
     }
 
-    /// Reads or writes the chosen file and says how it went.
-    fn finish(&mut self, purpose: &Purpose, path: &Path) -> FileEvent {
+    /// Reads or writes the chosen files and says how it went; none chosen is a cancel.
+    fn finish(&mut self, purpose: &Purpose, paths: &[PathBuf]) -> Option<FileEvent> {
+        let path = paths.first()?;
         if let Some(folder) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
             self.last_folder = Some(folder.to_path_buf());
         }
         let name = disk::display_name(path);
-        match purpose {
+        Some(match purpose {
             Purpose::Open => match disk::read_text(path) {
                 Ok(text) => FileEvent::Opened { name, text },
                 Err(message) => FileEvent::Failed(message),
             },
+            Purpose::OpenMany => FileEvent::OpenedMany(read_many(paths)),
             Purpose::Save(bytes) => match disk::write_atomic(path, bytes) {
                 Ok(()) => FileEvent::Saved { name },
                 Err(e) => FileEvent::Failed(format!("cannot save {name}: {e}")),
             },
-        }
+        })
     }
+}
+
+/// Each file read by the rules of one; those past [`MAX_AT_ONCE`] are named, not read.
+fn read_many(paths: &[PathBuf]) -> Vec<OpenedFile> {
+    paths
+        .iter()
+        .enumerate()
+        .map(|(i, path)| OpenedFile {
+            name: disk::display_name(path),
+            text: if i < MAX_AT_ONCE {
+                disk::read_text(path)
+            } else {
+                Err(format!(
+                    "{} was not read: at most {MAX_AT_ONCE} files are opened at once",
+                    disk::display_name(path)
+                ))
+            },
+        })
+        .collect()
 }
 
 #[cfg(test)]

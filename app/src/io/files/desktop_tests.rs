@@ -11,6 +11,7 @@ use egui_kittest::kittest::Queryable as _;
 use omnimod_sim::limits;
 
 use super::*;
+use crate::io::files::Answer;
 use crate::io::files::disk::TempFolder;
 
 /// Answers each ask with the next scripted path (`None`: the user cancelled).
@@ -279,4 +280,61 @@ fn a_typed_folder_or_nothing_is_a_problem_not_an_event() {
     h.run_steps(2);
     assert!(h.query_by_label_contains("is a folder").is_some());
     assert!(h.state().0.is_open() && h.state().1.is_empty());
+}
+
+/// Picks every one of its paths at once, as the platform's multi-file dialog does.
+#[derive(Debug)]
+struct Many(Vec<PathBuf>);
+
+impl Dialog for Many {
+    fn available(&self) -> bool {
+        true
+    }
+
+    fn ask(&mut self, _ask: Ask) -> Answer {
+        Box::pin(std::future::ready(self.0.first().cloned()))
+    }
+
+    fn ask_many(&mut self, _ask: Ask) -> Answers {
+        Box::pin(std::future::ready(self.0.clone()))
+    }
+}
+
+#[test]
+fn opening_many_reads_each_file_and_names_those_that_cannot_be_read() {
+    let dir = TempFolder::new("many");
+    let a = dir.file("a.json", b"{}");
+    let bad = dir.file("bad.json", &[0xff, 0xfe]);
+    let paths = vec![a, bad, dir.0.join("gone.json")];
+    let mut desktop = Desktop::new(Box::new(Many(paths)));
+    let ctx = egui::Context::default();
+    desktop.open_many("Open hand-ins", "json");
+    let Some(FileEvent::OpenedMany(files)) = frame(&mut desktop, &ctx) else {
+        panic!("no files came back");
+    };
+    assert_eq!(files.len(), 3);
+    assert_eq!(
+        files[0],
+        OpenedFile {
+            name: "a.json".to_owned(),
+            text: Ok("{}".to_owned())
+        }
+    );
+    assert!(
+        files[1]
+            .text
+            .as_ref()
+            .is_err_and(|e| e.contains("bad.json"))
+    );
+    assert!(
+        files[2]
+            .text
+            .as_ref()
+            .is_err_and(|e| e.contains("gone.json"))
+    );
+    // None picked is a cancel: no event.
+    let mut desktop = Desktop::new(Box::new(Many(Vec::new())));
+    desktop.open_many("Open hand-ins", "json");
+    assert_eq!(frame(&mut desktop, &ctx), None);
+    assert!(!desktop.is_open());
 }

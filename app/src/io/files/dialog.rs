@@ -31,6 +31,9 @@ pub struct Ask {
 /// The path the user chose, or `None` for a cancel, some frames later.
 pub type Answer = Pin<Box<dyn Future<Output = Option<PathBuf>> + Send>>;
 
+/// The paths the user chose in a dialog that picks several (none for a cancel).
+pub type Answers = Pin<Box<dyn Future<Output = Vec<PathBuf>> + Send>>;
+
 /// The boundary to the platform's dialog, so that a test can answer in its place.
 pub trait Dialog: std::fmt::Debug {
     /// Whether this desktop can show the dialog; the path field stands in when not.
@@ -38,4 +41,11 @@ pub trait Dialog: std::fmt::Debug {
 
     /// Shows the dialog `ask` describes; the answer arrives while the app draws on.
     fn ask(&mut self, ask: Ask) -> Answer;
+
+    /// An open dialog where several files can be picked at once. A dialog that can
+    /// pick only one answers with that one.
+    fn ask_many(&mut self, ask: Ask) -> Answers {
+        let one = self.ask(ask);
+        Box::pin(async move { one.await.into_iter().collect() })
+    }
 }

@@ -18,7 +18,7 @@ mod typed;
 mod web;
 
 #[cfg(not(target_arch = "wasm32"))]
-pub use dialog::{Answer, Ask, AskKind, Dialog, NO_DIALOG};
+pub use dialog::{Answer, Answers, Ask, AskKind, Dialog, NO_DIALOG};
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{NativeDialog, dialog_service};
 
@@ -27,11 +27,24 @@ type Backend = desktop::Desktop;
 #[cfg(target_arch = "wasm32")]
 type Backend = web::Web;
 
+/// The most files [`Files::open_many`] reads at once; those past it are named, unread.
+pub const MAX_AT_ONCE: usize = 300;
+
+/// One of the files [`Files::open_many`] picked: its name, and its text or why it
+/// could not be read (naming the file).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct OpenedFile {
+    pub name: String,
+    pub text: Result<String, String>,
+}
+
 /// What came of an [`Files::open`] or [`Files::save`]. A cancelled dialog gives none.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum FileEvent {
     /// A file was read; `name` is its file name, without the folder.
     Opened { name: String, text: String },
+    /// The files [`Files::open_many`] picked, each read or not.
+    OpenedMany(Vec<OpenedFile>),
     /// The file was written (desktop) or handed to the browser as a download (web).
     Saved { name: String },
     /// One line for the student: what went wrong, naming the file.
@@ -59,6 +72,12 @@ impl Files {
     /// field where there is none); web: the browser's picker.
     pub fn open(&mut self, title: &str, extension: &str) {
         self.backend.open(title, extension);
+    }
+
+    /// As `open`, but several files may be picked at once: the desktop's dialog
+    /// that picks many, or the browser's picker with several allowed.
+    pub fn open_many(&mut self, title: &str, extension: &str) {
+        self.backend.open_many(title, extension);
     }
 
     /// Offers `bytes` to be saved, suggesting `suggested_name` (its extension

@@ -3,7 +3,7 @@
 use std::ffi::OsString;
 use std::path::Path;
 
-use super::dialog::{Answer, Ask, AskKind, Dialog};
+use super::dialog::{Answer, Answers, Ask, AskKind, Dialog};
 
 /// The platform's open and save dialogs.
 #[derive(Debug)]
@@ -25,14 +25,7 @@ impl Dialog for NativeDialog {
     }
 
     fn ask(&mut self, ask: Ask) -> Answer {
-        let mut dialog = rfd::AsyncFileDialog::new().set_title(ask.title);
-        if !ask.extension.is_empty() {
-            let name = format!(".{} files", ask.extension);
-            dialog = dialog.add_filter(name, &[ask.extension.as_str()]);
-        }
-        if let Some(folder) = ask.folder {
-            dialog = dialog.set_directory(folder);
-        }
+        let dialog = rfd_dialog(&ask);
         // rfd's future starts the dialog on its own thread when first polled.
         match ask.kind {
             AskKind::Open => {
@@ -45,6 +38,31 @@ impl Dialog for NativeDialog {
             }
         }
     }
+
+    fn ask_many(&mut self, ask: Ask) -> Answers {
+        let picked = rfd_dialog(&ask).pick_files();
+        Box::pin(async move {
+            picked
+                .await
+                .unwrap_or_default()
+                .iter()
+                .map(|f| f.path().to_path_buf())
+                .collect()
+        })
+    }
+}
+
+/// rfd's dialog with the ask's title, filter and folder.
+fn rfd_dialog(ask: &Ask) -> rfd::AsyncFileDialog {
+    let mut dialog = rfd::AsyncFileDialog::new().set_title(&ask.title);
+    if !ask.extension.is_empty() {
+        let name = format!(".{} files", ask.extension);
+        dialog = dialog.add_filter(name, &[ask.extension.as_str()]);
+    }
+    if let Some(folder) = &ask.folder {
+        dialog = dialog.set_directory(folder);
+    }
+    dialog
 }
 
 /// Whether rfd can show a dialog here. Elsewhere than the free unixes it always can.

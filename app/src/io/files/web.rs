@@ -11,7 +11,7 @@ use eframe::wasm_bindgen::{JsCast as _, JsValue};
 use omnimod_sim::limits;
 use wasm_bindgen_futures::JsFuture;
 
-use super::FileEvent;
+use super::{FileEvent, MAX_AT_ONCE, OpenedFile};
 
 /// How long the saved file's object URL is kept: the download must have read
 /// it, and it holds the whole file in memory until revoked.
@@ -23,6 +23,8 @@ struct Shared {
     done: Option<FileEvent>,
     /// For waking the app when a file arrives while nothing else is happening.
     ctx: Option<egui::Context>,
+    /// The picker was opened for several files: they come as one event.
+    many: bool,
 }
 
 impl Shared {
@@ -61,6 +63,15 @@ pub struct Web {
 impl Web {
     /// `title` has no place in the browser's own picker.
     pub fn open(&mut self, _title: &str, extension: &str) {
+        self.shared.borrow_mut().many = false;
+        if let Err(message) = self.pick(extension) {
+            Shared::finish(&self.shared, FileEvent::Failed(message));
+        }
+    }
+
+    /// As `open`, with the picker letting several files be chosen.
+    pub fn open_many(&mut self, _title: &str, extension: &str) {
+        self.shared.borrow_mut().many = true;
         if let Err(message) = self.pick(extension) {
             Shared::finish(&self.shared, FileEvent::Failed(message));
         }
@@ -113,6 +124,7 @@ impl Web {
             format!(".{extension}")
         };
         picker.input.set_accept(&accept);
+        picker.input.set_multiple(self.shared.borrow().many);
         // Cleared, so that picking the same file again still fires `change`.
         picker.input.set_value("");
         picker.input.click();
@@ -136,8 +148,16 @@ impl Picker {
             let input = input.clone();
             let shared = Rc::clone(shared);
             Closure::<dyn FnMut()>::new(move || {
-                let file = input.files().and_then(|list| list.get(0));
-                if let Some(file) = file {
+                let Some(list) = input.files() else {
+                    return;
+                };
+                if shared.borrow().many {
+                    let files: Vec<web_sys::File> =
+                        (0..list.length()).filter_map(|i| list.get(i)).collect();
+                    if !files.is_empty() {
+                        wasm_bindgen_futures::spawn_local(read_many(files, Rc::clone(&shared)));
+                    }
+                } else if let Some(file) = list.get(0) {
                     wasm_bindgen_futures::spawn_local(read(file, Rc::clone(&shared)));
                 }
             })
@@ -153,27 +173,50 @@ impl Picker {
 /// Reads the picked file by the desktop's rules: not over `limits::FILE_BYTES`, UTF-8.
 async fn read(file: web_sys::File, shared: Rc<RefCell<Shared>>) {
     let name = file.name();
+    let event = match read_text(&file).await {
+        Ok(text) => FileEvent::Opened { name, text },
+        Err(message) => FileEvent::Failed(message),
+    };
+    Shared::finish(&shared, event);
+}
+
+/// Reads each of the picked files by the rules of one, as one event; those past
+/// [`MAX_AT_ONCE`] are named, not read.
+async fn read_many(files: Vec<web_sys::File>, shared: Rc<RefCell<Shared>>) {
+    let mut opened = Vec::with_capacity(files.len());
+    for (i, file) in files.iter().enumerate() {
+        let name = file.name();
+        let text = if i < MAX_AT_ONCE {
+            read_text(file).await
+        } else {
+            Err(format!(
+                "{name} was not read: at most {MAX_AT_ONCE} files are opened at once"
+            ))
+        };
+        opened.push(OpenedFile { name, text });
+    }
+    Shared::finish(&shared, FileEvent::OpenedMany(opened));
+}
+
+/// The file's text, or why not (naming it): over `limits::FILE_BYTES`, or not UTF-8.
+async fn read_text(file: &web_sys::File) -> Result<String, String> {
+    let name = file.name();
     // Checked before anything is read; 1 MiB is exact in an f64.
     let max = limits::FILE_BYTES as f64;
-    let event = if file.size() > max {
-        FileEvent::Failed(format!(
+    if file.size() > max {
+        return Err(format!(
             "{name} has {} bytes; a file may have at most {} bytes",
             file.size(),
             limits::FILE_BYTES
-        ))
-    } else {
-        match JsFuture::from(file.array_buffer()).await {
-            Ok(buffer) => {
-                let bytes = js_sys::Uint8Array::new(&buffer).to_vec();
-                match String::from_utf8(bytes) {
-                    Ok(text) => FileEvent::Opened { name, text },
-                    Err(_) => FileEvent::Failed(format!("{name} is not a text file (UTF-8)")),
-                }
-            }
-            Err(e) => FileEvent::Failed(format!("cannot open {name}: {}", describe(&e))),
+        ));
+    }
+    match JsFuture::from(file.array_buffer()).await {
+        Ok(buffer) => {
+            let bytes = js_sys::Uint8Array::new(&buffer).to_vec();
+            String::from_utf8(bytes).map_err(|_| format!("{name} is not a text file (UTF-8)"))
         }
-    };
-    Shared::finish(&shared, event);
+        Err(e) => Err(format!("cannot open {name}: {}", describe(&e))),
+    }
 }
 
 /// Offers `bytes` as a download named `name`: a Blob behind an object URL,

@@ -10,8 +10,12 @@ pub mod answer;
 pub mod attempt;
 pub mod events;
 pub mod export;
+pub mod grading;
+pub mod hand_in;
 pub mod progress;
 pub mod tab;
 
+pub use grading::Grading;
+pub use hand_in::HandInFile;
 pub use progress::Progress;
 pub use tab::{Exercises, Feedback, Level, MAX_SET, NAME_NEEDED, Pick};

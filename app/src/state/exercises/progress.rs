@@ -1,6 +1,7 @@
 //! A student's progress: their name (which picks their variant of each exercise), and
 //! attempts and best stars per exercise, in its own versioned
-//! record (`io::progress_store` keeps it in eframe's storage: the browser's localStorage on the web).
+//! record (`io::progress_store` keeps it in eframe's storage: the browser's localStorage on the web),
+//! and the last attempt checked of each, for a hand-in.
 //!
 //! Kept apart from the session's record, so that either can change version without
 //! costing the other. A record this build cannot read is not half-used: progress
@@ -9,6 +10,7 @@
 
 use std::collections::BTreeMap;
 
+use omnimod_sim::exercise::Handed;
 use serde::{Deserialize, Serialize};
 
 /// The storage key of the record, and of the last one this build could not read.
@@ -20,8 +22,15 @@ pub const VERSION: u32 = 1;
 pub const MAX_TRACKED: usize = 300;
 /// Exercise ids are at most this long (as the exercise file's rule); longer ones are not tracked.
 pub const MAX_ID: usize = 64;
-/// The longest record read; a full one is about 30 KiB.
-pub const MAX_RECORD_BYTES: usize = 256 << 10;
+/// The longest record read: the exercises' records (about 30 KiB when full) and
+/// the last attempts checked (at most [`MAX_ATTEMPTS_BYTES`]).
+pub const MAX_RECORD_BYTES: usize = 2 << 20;
+/// The largest attempt kept for a hand-in, as JSON: a long routine, far past any
+/// exercise's segment limit; a bigger one is not kept (the hand-in then leaves it out).
+pub const MAX_ATTEMPT_BYTES: usize = 64 << 10;
+/// The most the kept attempts take together, so that the record fits a browser's
+/// storage: past it, the least recently used exercise's attempt goes.
+pub const MAX_ATTEMPTS_BYTES: usize = 1 << 20;
 /// A student's name is at most this many characters.
 pub const MAX_NAME: usize = 64;
 
@@ -45,6 +54,8 @@ pub struct Progress {
     /// The name the student typed: the same name always gets the same variants.
     name: String,
     exercises: BTreeMap<String, ExerciseRecord>,
+    /// The last check of each exercise (by id), as a hand-in carries it.
+    checks: BTreeMap<String, Handed>,
     clock: u64,
 }
 
@@ -58,6 +69,9 @@ struct Stored {
     name: String,
     clock: u64,
     exercises: BTreeMap<String, ExerciseRecord>,
+    /// Missing in records written before hand-ins: none kept.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    checks: BTreeMap<String, Handed>,
 }
 
 #[derive(Deserialize)]
@@ -123,6 +137,45 @@ impl Progress {
         }
     }
 
+    /// The last check of `id`, as the hand-in carries it; none for one never checked.
+    pub fn last_check(&self, id: &str) -> Option<&Handed> {
+        self.checks.get(id)
+    }
+
+    /// Every exercise's last check, by id.
+    pub fn last_checks(&self) -> impl Iterator<Item = &Handed> {
+        self.checks.values()
+    }
+
+    /// When `id` was last used (the record's own counter; 0 for one never used).
+    pub fn touched(&self, id: &str) -> u64 {
+        self.record(id).touched
+    }
+
+    /// Keeps `check` as its exercise's last check (replacing the one before). One
+    /// over [`MAX_ATTEMPT_BYTES`] is not kept, and returns false; past
+    /// [`MAX_ATTEMPTS_BYTES`] together, the least recently used go.
+    pub fn keep_check(&mut self, check: Handed) -> bool {
+        if attempt_bytes(&check) > MAX_ATTEMPT_BYTES || !self.exercises.contains_key(&check.id) {
+            self.checks.remove(&check.id);
+            return false;
+        }
+        self.checks.insert(check.id.clone(), check);
+        let mut total: usize = self.checks.values().map(attempt_bytes).sum();
+        while total > MAX_ATTEMPTS_BYTES {
+            let oldest = self
+                .checks
+                .keys()
+                .min_by_key(|id| self.record(id).touched)
+                .cloned();
+            let Some(gone) = oldest.and_then(|id| self.checks.remove(&id)) else {
+                break;
+            };
+            total = total.saturating_sub(attempt_bytes(&gone));
+        }
+        true
+    }
+
     fn entry(&mut self, id: &str) -> Option<&mut ExerciseRecord> {
         if id.is_empty() || id.len() > MAX_ID {
             return None;
@@ -135,6 +188,7 @@ impl Progress {
                 .map(|(id, _)| id.clone());
             if let Some(oldest) = oldest {
                 self.exercises.remove(&oldest);
+                self.checks.remove(&oldest);
             }
         }
         self.clock = self.clock.saturating_add(1);
@@ -185,9 +239,20 @@ impl Progress {
                 id.chars().take(MAX_ID).collect::<String>()
             ));
         }
+        if let Some((id, _)) = stored.checks.iter().find(|(id, c)| {
+            *id != &c.id
+                || !stored.exercises.contains_key(*id)
+                || attempt_bytes(c) > MAX_ATTEMPT_BYTES
+        }) {
+            return Err(format!(
+                "the last check of '{}' is out of range",
+                id.chars().take(MAX_ID).collect::<String>()
+            ));
+        }
         Ok(Self {
             name: stored.name,
             exercises: stored.exercises,
+            checks: stored.checks,
             clock: stored.clock,
         })
     }
@@ -199,110 +264,17 @@ impl Progress {
             name: self.name.clone(),
             clock: self.clock,
             exercises: self.exercises.clone(),
+            checks: self.checks.clone(),
         };
         serde_json::to_string(&stored).unwrap_or_default()
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn attempts_and_best_stars_are_counted() {
-        let mut p = Progress::default();
-        p.checked("lone-drive", false, 0);
-        p.checked("lone-drive", true, 2);
-        p.checked("lone-drive", true, 1);
-        let r = p.record("lone-drive");
-        assert_eq!((r.attempts, r.stars, r.solved), (3, 2, true));
-        assert_eq!(p.record("never-tried"), ExerciseRecord::default());
-        p.checked("lone-rank", true, 3);
-        assert_eq!(p.stars(["lone-drive", "lone-rank", "free-point"]), 5);
-        assert_eq!(p.solved(["lone-drive", "lone-rank", "free-point"]), 2);
-    }
-
-    #[test]
-    fn a_shown_answer_earns_no_stars_but_keeps_those_earned() {
-        let mut p = Progress::default();
-        p.answer_shown("lone-drive");
-        let r = p.checked("lone-drive", true, 3);
-        assert_eq!(
-            (r.attempts, r.stars, r.solved, r.answer_shown),
-            (1, 0, false, true)
-        );
-        p.checked("lone-rank", true, 3);
-        p.answer_shown("lone-rank");
-        p.checked("lone-rank", true, 3);
-        assert_eq!(p.record("lone-rank").stars, 3);
-    }
-
-    #[test]
-    fn the_record_is_bounded() {
-        let mut p = Progress::default();
-        for i in 0..MAX_TRACKED + 50 {
-            p.checked(&format!("custom-{i}"), true, 1);
-            if i == 200 {
-                // Used again, so it is not the oldest when room is made.
-                p.checked("custom-0", true, 3);
-            }
-        }
-        assert_eq!(p.len(), MAX_TRACKED);
-        assert_eq!(p.record("custom-0").stars, 3);
-        assert_eq!(
-            p.record("custom-1"),
-            ExerciseRecord::default(),
-            "the oldest went"
-        );
-        assert_eq!(p.record(&format!("custom-{}", MAX_TRACKED + 49)).stars, 1);
-        // An id longer than an exercise file allows is not tracked.
-        let long = "x".repeat(MAX_ID + 1);
-        p.checked(&long, true, 3);
-        assert_eq!(p.record(&long), ExerciseRecord::default());
-        assert_eq!(p.len(), MAX_TRACKED);
-        // A full record is well under the size read back.
-        let text = p.to_text();
-        assert!(text.len() < MAX_RECORD_BYTES / 4, "{}", text.len());
-        assert_eq!(Progress::read(&text), Ok(p));
-        // A record with too many, or too long, is refused whole.
-        let huge = format!(
-            "{{\"version\":1,\"clock\":0,\"exercises\":{{\"a\":{}}}}}",
-            " ".repeat(MAX_RECORD_BYTES)
-        );
-        assert!(Progress::read(&huge).is_err_and(|w| w.contains("bytes")));
-        let mut many = BTreeMap::new();
-        for i in 0..=MAX_TRACKED {
-            many.insert(format!("e{i}"), ExerciseRecord::default());
-        }
-        let text = serde_json::to_string(&Stored {
-            version: VERSION,
-            name: String::new(),
-            clock: 0,
-            exercises: many,
-        })
-        .unwrap_or_default();
-        assert!(Progress::read(&text).is_err_and(|w| w.contains("at most")));
-    }
-
-    #[test]
-    fn the_name_is_kept_across_a_save_and_a_load() {
-        let mut p = Progress::default();
-        p.set_name("Ada Lovelace");
-        p.checked("lone-drive", true, 2);
-        let back = Progress::read(&p.to_text());
-        assert_eq!(back.as_ref().map(Progress::name), Ok("Ada Lovelace"));
-        assert_eq!(back, Ok(p.clone()));
-        // A record from before names were asked still loads, with no name.
-        let old = "{\"version\":1,\"clock\":1,\"exercises\":{\"lone-rank\":{\"attempts\":1,\"stars\":3,\"solved\":true,\"answer_shown\":false,\"touched\":1}}}";
-        let old = Progress::read(old);
-        assert_eq!(old.as_ref().map(Progress::name), Ok(""));
-        assert_eq!(old.map(|p| p.record("lone-rank").stars), Ok(3));
-        // A long name is cut, and a record with a longer one is refused.
-        p.set_name(&"n".repeat(MAX_NAME + 9));
-        assert_eq!(p.name().len(), MAX_NAME);
-        let long = p
-            .to_text()
-            .replace(&"n".repeat(MAX_NAME), &"n".repeat(MAX_NAME + 1));
-        assert!(Progress::read(&long).is_err_and(|w| w.contains("name")));
-    }
+/// The size of a check's attempt as JSON.
+fn attempt_bytes(check: &Handed) -> usize {
+    serde_json::to_string(&check.attempt).map_or(usize::MAX, |t| t.len())
 }
+
+#[cfg(test)]
+#[path = "progress_tests.rs"]
+mod tests;

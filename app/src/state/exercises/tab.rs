@@ -6,6 +6,8 @@ use omnimod_sim::exercise::Goal;
 use omnimod_sim::{Exercise, Segment, Verdict};
 
 use super::events::EventRow;
+use super::grading::Grading;
+use super::hand_in::slug;
 use super::progress::Progress;
 use super::{answer, attempt};
 
@@ -62,6 +64,8 @@ pub enum Feedback {
 pub struct Exercises {
     builtins: Vec<Exercise>,
     teacher: Vec<Exercise>,
+    /// The teacher's set's name, from where it came (a file's name), for the hand-in's.
+    set_title: Option<String>,
     pub level: Level,
     selected: Option<Pick>,
     /// The picked exercise as this student gets it: the variant their name gives.
@@ -78,6 +82,8 @@ pub struct Exercises {
     /// The checker's verdict, held back while the attempt plays in the scene.
     checking: Option<Checked>,
     pub progress: Progress,
+    /// The teacher's grading of hand-ins, while the window has some.
+    pub grading: Grading,
 }
 
 impl Default for Exercises {
@@ -91,6 +97,7 @@ impl Exercises {
         Self {
             builtins: omnimod_sim::exercise::builtins(),
             teacher: Vec::new(),
+            set_title: None,
             level: Level::Builtin(1),
             selected: None,
             current: None,
@@ -102,6 +109,7 @@ impl Exercises {
             feedback: None,
             checking: None,
             progress,
+            grading: Grading::default(),
         }
     }
 
@@ -279,6 +287,23 @@ impl Exercises {
         })
     }
 
+    /// Names the teacher's set after where it came from ("Lesson 3.json" gives
+    /// "lesson-3"), unless it has a name already.
+    pub fn name_set(&mut self, source: &str) {
+        if self.set_title.is_none() && !self.teacher.is_empty() {
+            let stem = source.strip_suffix(".json").unwrap_or(source);
+            self.set_title = Some(slug(stem, "set"));
+        }
+    }
+
+    /// The teacher's set's name, if one is open: "set" when nothing named it.
+    pub fn set_title(&self) -> Option<&str> {
+        if self.teacher.is_empty() {
+            return None;
+        }
+        Some(self.set_title.as_deref().unwrap_or("set"))
+    }
+
     /// "Show answer": the reference answer goes in the answer field, or its routine is
     /// returned for the table and its events go in the editor. The exercise earns no stars after.
     pub fn show_answer(&mut self) -> Result<Option<Vec<Segment>>, String> {
@@ -342,7 +367,7 @@ pub(super) mod tests {
             .collect()
     }
 
-    pub(super) fn pick_of(x: &Exercises, id: &str) -> Pick {
+    pub(crate) fn pick_of(x: &Exercises, id: &str) -> Pick {
         x.builtins
             .iter()
             .position(|e| e.id == id)

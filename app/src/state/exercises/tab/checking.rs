@@ -1,8 +1,9 @@
 //! Check's verdict: the checker's judgement of the attempt, held back while the
 //! attempt plays in the scene, then shown and counted once, with the stars that the
-//! hints shown and the earlier tries left of the checker's.
+//! hints shown and the earlier tries left of the checker's. The attempt is kept with
+//! it, as a hand-in carries it.
 
-use omnimod_sim::exercise::{Goal, check, stars};
+use omnimod_sim::exercise::{Goal, Handed, check, stars};
 use omnimod_sim::{Segment, Verdict};
 
 use super::{Exercises, Feedback, answer, attempt};
@@ -12,6 +13,8 @@ use super::{Exercises, Feedback, answer, attempt};
 pub(super) struct Checked {
     pub(super) id: String,
     pub(super) feedback: Feedback,
+    /// The attempt as judged, with its variant, tries, hints and what the app shows.
+    pub(super) handed: Handed,
 }
 
 impl Exercises {
@@ -22,11 +25,18 @@ impl Exercises {
 
     /// The verdict held back, now shown and counted in the progress.
     pub fn settle(&mut self) {
-        let Some(Checked { id, feedback }) = self.checking.take() else {
+        let Some(Checked {
+            id,
+            feedback,
+            handed,
+        }) = self.checking.take()
+        else {
             return;
         };
         if let Feedback::Checked { verdict, stars, .. } = &feedback {
             self.progress.checked(&id, verdict.passed, *stars);
+            // One too big to keep is left out of a hand-in; the progress still counts it.
+            self.progress.keep_check(handed);
         }
         self.feedback = Some(feedback);
     }
@@ -73,8 +83,19 @@ impl Exercises {
             stars(verdict.stars, tries, self.hints)
         };
         self.feedback = None;
+        let handed = Handed {
+            id: exercise.id.clone(),
+            seed: Some(exercise.variant),
+            attempt,
+            tries,
+            hints: self.hints,
+            answer_shown: record.answer_shown,
+            passed: verdict.passed,
+            stars: earned,
+        };
         self.checking = Some(Checked {
             id: exercise.id,
+            handed,
             feedback: Feedback::Checked {
                 verdict,
                 answer_shown: record.answer_shown,
