@@ -55,6 +55,8 @@ pub enum Command {
     HandIn,
     /// Open the "Grade hand-ins" window.
     ShowGrading,
+    /// Open the teacher's guide.
+    ShowGuide,
     /// Pick hand-in files (several at once) to grade.
     OpenHandIns,
     /// Forget the hand-ins graded.
@@ -115,6 +117,7 @@ impl Command {
                 | Self::ShowOpenLink
                 | Self::ShowExportExercise
                 | Self::ShowGrading
+                | Self::ShowGuide
                 | Self::SetPlaybackSpeed(_)
         )
     }

@@ -379,3 +379,26 @@ fn the_presets_notice_stayed_in_the_exercise() {
             .is_none()
     );
 }
+
+#[test]
+fn the_teachers_guide_opens_from_the_exercises_tab_and_covers_every_exercise() {
+    let mut h = harness(None);
+    click(&mut h, "Exercises");
+    click(&mut h, "Teacher's guide");
+    // A window takes a frame to size itself before it shows.
+    h.run_steps(2);
+    assert!(h.query_by_label("Teaching with Omnimod").is_some());
+    let lesson = "A 45-minute lesson: why a modular robot can be holonomic";
+    assert!(h.query_by_label(lesson).is_some());
+    // A section opens under its heading.
+    click(&mut h, "Grading hand-ins");
+    assert!(
+        h.query_by_label_contains("The grader never trusts the file")
+            .is_some()
+    );
+    click(&mut h, "The exercises, one by one");
+    for e in builtins() {
+        let heading = format!("{}: {} (level {})", e.id, e.title, e.level);
+        assert!(h.query_by_label(&heading).is_some(), "{heading}");
+    }
+}

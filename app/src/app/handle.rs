@@ -70,6 +70,7 @@ impl OmnimodApp {
                 Err(why) => state.tell(why, true),
             },
             Command::ShowGrading => self.panels.grading.open(),
+            Command::ShowGuide => self.panels.guide.open(),
             Command::OpenHandIns => {
                 self.file_purpose = Some(FilePurpose::OpenHandIns);
                 self.files.open_many("Open hand-ins", "json");

@@ -71,6 +71,13 @@ fn hand_ins(ui: &mut Ui, commands: &mut Vec<Command>) {
         {
             commands.push(Command::ShowGrading);
         }
+        if ui
+            .button("Teacher's guide")
+            .on_hover_text("Lessons, a lab, and each exercise's goal, misconception and answer key")
+            .clicked()
+        {
+            commands.push(Command::ShowGuide);
+        }
     });
 }
 

@@ -6,6 +6,7 @@ mod drive;
 mod exercises;
 mod export_exercise;
 mod grading;
+mod guide;
 mod jacobian;
 mod menu;
 mod open_link;
@@ -22,6 +23,7 @@ pub use self::drive::DrivePanel;
 pub use self::exercises::ExercisesPanel;
 pub use self::export_exercise::ExportExercisePanel;
 pub use self::grading::GradingPanel;
+pub use self::guide::GuidePanel;
 pub use self::jacobian::JacobianPanel;
 pub use self::menu::MenuPanel;
 pub use self::open_link::OpenLinkPanel;
@@ -48,4 +50,5 @@ pub struct Panels {
     pub open_link: OpenLinkPanel,
     pub export_exercise: ExportExercisePanel,
     pub grading: GradingPanel,
+    pub guide: GuidePanel,
 }
