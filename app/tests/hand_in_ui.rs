@@ -260,3 +260,73 @@ fn the_teacher_grades_three_hand_ins_and_watches_an_attempt() {
     assert!(state.player().playing);
     assert!(h.query_by_label(bo).is_some(), "the window stays open");
 }
+
+/// A small class: four students, three exercises, one copied attempt. The table's
+/// pass rates are the re-simulation's, and the picture goes into the teacher's guide
+/// (`target/layout_ui/grading-table.png`).
+#[test]
+fn a_class_grading_table_shows_each_exercises_pass_rate_from_the_re_simulation() {
+    let dir = tempfile::tempdir().expect("a scratch folder");
+    let class = ["Ana Lopez", "Bruno Diaz", "Carla Mendez", "Diego Ruiz"];
+    let ids = ["lone-drive", "lone-rank", "couple-and-strafe"];
+    let mut paths = Vec::new();
+    let mut texts = Vec::new();
+    for (k, student) in class.iter().enumerate() {
+        let mut exercises = Vec::new();
+        for (j, id) in ids.iter().enumerate() {
+            // Everyone solves lone-drive; every other student lone-rank; only the
+            // first couple-and-strafe, and the last copies the first's attempt at it.
+            let attempt = match (j, k) {
+                (1, k) if k % 2 == 1 => Attempt::default(),
+                (1, _) => Attempt {
+                    answer: Some(omnimod_sim::exercise::Answer::Number(2.0)),
+                    ..Attempt::default()
+                },
+                (2, 3) => solved(id, class[0]).0,
+                (2, k) if k > 0 => continue,
+                _ => solved(id, student).0,
+            };
+            // What the student's own app showed for it; the copier also edited the
+            // file to claim the pass his copy earned for Ana.
+            let verdict = check(&variant(id, student), &attempt);
+            let (passed, shown) = match (j, k) {
+                (2, 3) => (true, 3),
+                _ => (verdict.passed, stars(verdict.stars, 1, 0)),
+            };
+            exercises.push(handed(id, student, attempt, passed, shown));
+        }
+        let text = hand_in(student, exercises);
+        let path = dir.path().join(format!("student-{k}.json"));
+        std::fs::write(&path, &text).expect("a hand-in file");
+        paths.push(path);
+        texts.push(text);
+    }
+    let mut h = harness(vec![paths]);
+    click(&mut h, "Exercises");
+    click(&mut h, "Grade hand-ins…");
+    h.run_steps(2);
+    click(&mut h, "Open hand-ins…");
+    h.run_steps(3);
+    for id in ids {
+        let graded: Vec<_> = texts
+            .iter()
+            .map(|t| HandIn::from_json(t).expect("a hand-in").grade(builtin))
+            .collect();
+        let passed = graded
+            .iter()
+            .filter(|g| g.iter().any(|e| e.id == id && e.passed))
+            .count();
+        let shown = format!(
+            "{id}: passed by {passed} of {} ({}%)",
+            class.len(),
+            100 * passed / class.len()
+        );
+        assert!(h.query_by_label(&shown).is_some(), "{shown}");
+    }
+    assert_eq!(
+        h.query_all_by_label_contains("tampered: ").count(),
+        1,
+        "only the copied and edited attempt"
+    );
+    support::keep_png(&mut h, "grading-table");
+}
