@@ -1,11 +1,14 @@
 // A first-time student's walk-through of the page (issue 19), in headless Chromium on WebGL2:
 // build a pair from a lone module, put a second lone module on the floor and dock it behind
 // the pair by keyboard alone (W/S/Q/E, Shift to go slowly), play the paper's routine paper-3,
-// and solve the exercise "Drive a lone module" by typing its routine. Every step is done
+// solve the exercise "Drive a lone module" by typing its routine, and hand it in (the
+// download is graded by `omnimod-sim exercise grade`, built beside the page). Every step is done
 // with the mouse and keyboard on the canvas, at the controls' places: the page opened with
 // `?e2e` publishes each control's accessible name and rectangle (data-widgets), the names
 // a screen reader and the kittest tests use. Screenshots of each step are kept (walk-*.png).
 
+import { execFileSync } from 'node:child_process';
+import { resolve } from 'node:path';
 import { inflateRawSync } from 'node:zlib';
 
 // How often the keyboard controller looks before it gives up (each look is a key tap).
@@ -97,6 +100,27 @@ export async function runWalkthrough(h) {
     const verdict = await waitForState(page, record, { until: (s) => s.exercise?.passed !== null && s.exercise?.passed !== undefined, timeoutMs: 60_000 }).catch(() => null);
     check(verdict?.exercise?.passed === true, 'walk-through: the typed routine solves "Drive a lone module"', JSON.stringify(verdict?.exercise));
     await screenshot(page, 'walk-6-solved');
+
+    // 5. Hand in: the page downloads the student's file, and the teachers' CLI grades it
+    // by simulating the attempt again against her variant.
+    const download = page.waitForEvent('download', { timeout: 15_000 });
+    await click(page, 'Hand in…');
+    const file = resolve('target/web-e2e/walk-hand-in.json');
+    try {
+        const d = await download;
+        check(d.suggestedFilename() === 'ana-lopez-hand-in.json', 'walk-through: the hand-in is named after the student', d.suggestedFilename());
+        await d.saveAs(file);
+        const cli = resolve('target/debug/omnimod-sim');
+        const graded = JSON.parse(execFileSync(cli, ['exercise', 'grade', file], { encoding: 'utf8' }));
+        const mine = graded.students?.[0]?.exercises?.find((e) => e.id === 'lone-drive');
+        check(
+            graded.students?.[0]?.student === 'Ana Lopez' && mine?.passed === true && mine?.tampered === false,
+            'walk-through: the hand-in made in the page grades as passed with `omnimod-sim exercise grade`',
+            JSON.stringify(graded),
+        );
+    } catch (err) {
+        check(false, 'walk-through: Hand in downloads a file the CLI grades', String(err.stack ?? err));
+    }
     check(record.pageErrors.length === 0, 'walk-through: no page errors', JSON.stringify(record.pageErrors));
     await context.close();
 }
