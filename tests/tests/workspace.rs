@@ -65,8 +65,8 @@ fn dependency_tree(args: &[&str]) -> Vec<String> {
     names
 }
 
-/// Dependencies only omnimod-sim's command line needs (argument parsing, CSV output).
-const CLI_ONLY: [&str; 4] = ["clap", "clap_builder", "csv", "csv-core"];
+/// Dependencies only omnimod-sim's command line needs (argument parsing, CSV output, SCORM zips).
+const CLI_ONLY: [&str; 5] = ["clap", "clap_builder", "csv", "csv-core", "zip"];
 /// What only the desktop binary needs: its command line, native dialogs, atomic saves.
 /// (The page exports its run as CSV too, so `csv` is not among them.)
 const DESKTOP_ONLY: [&str; 4] = ["clap", "clap_builder", "rfd", "tempfile"];

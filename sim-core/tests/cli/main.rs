@@ -8,6 +8,7 @@ use serde_json::Value;
 mod commands;
 mod errors;
 mod files;
+mod scorm;
 
 fn cli(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_omnimod-sim"))

@@ -17,6 +17,7 @@ Examples:
   omnimod-sim run --scenario dock.json --model contact --csv run.csv
   omnimod-sim exercise list
   omnimod-sim exercise check FILE_OR_ID --attempt ATTEMPT.json
+  omnimod-sim exercise scorm --set lone-rank,lone-drive --app dist --out set.zip
 
 Every command prints one JSON object on stdout; bad input prints one line on stderr
 and exits 2. Wheel speeds are rad/s in the order (left, module 1), (right, module 1),
@@ -167,6 +168,21 @@ pub enum ExerciseCmd {
         /// This student's variant (without it: the exercise as written).
         #[arg(long, value_name = "NAME")]
         student: Option<String>,
+    },
+    /// Packages the web app with a set of built-in exercises as a SCORM 1.2 zip for an LMS.
+    Scorm {
+        /// Built-in exercise ids, comma-separated, in the order the set lists them.
+        #[arg(long, value_name = "ID,ID,...", allow_hyphen_values = true)]
+        set: String,
+        /// The built web app (scripts/web-build.sh writes it to dist/).
+        #[arg(long, value_name = "DIR")]
+        app: PathBuf,
+        /// The package to write (a .zip).
+        #[arg(long, value_name = "SET.zip")]
+        out: PathBuf,
+        /// The title the LMS shows (default: the exercises' titles).
+        #[arg(long, value_name = "T", allow_hyphen_values = true)]
+        title: Option<String>,
     },
     /// Prints the exercise as a student sees it: task, rules and hints of their variant.
     Show {

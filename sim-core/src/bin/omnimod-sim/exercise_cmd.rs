@@ -1,5 +1,5 @@
 //! `omnimod-sim exercise list`, `check FILE_OR_ID --attempt FILE [--student NAME]`,
-//! `solution` and `show`: grading a class's attempts in a script, each against the
+//! `solution`, `show` and `scorm` (a set packaged for an LMS): grading a class's attempts in a script, each against the
 //! student's own variant. A failed attempt is a verdict, not an error.
 
 use std::path::Path;
@@ -16,6 +16,12 @@ use crate::cli::ExerciseCmd;
 pub fn run(command: &ExerciseCmd) -> Result<Value, String> {
     match command {
         ExerciseCmd::List => Ok(list_json()),
+        ExerciseCmd::Scorm {
+            set,
+            app,
+            out,
+            title,
+        } => crate::scorm::run(set, app, out, title.as_deref()),
         ExerciseCmd::Check {
             exercise,
             attempt,

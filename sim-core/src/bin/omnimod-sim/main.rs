@@ -7,6 +7,8 @@ mod cli;
 mod commands;
 mod csv_out;
 mod exercise_cmd;
+mod manifest;
+mod scorm;
 
 use std::io::Write;
 use std::process::ExitCode;
