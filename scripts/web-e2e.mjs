@@ -3,7 +3,7 @@
 // playwright-core), once on WebGL2 (SwiftShader) and once on WebGPU (SwiftShader's Vulkan).
 //
 //   node scripts/web-e2e.mjs [--backend webgl2|webgpu|all] [--dist DIR] [--out DIR] [--bench N] [--bench-contact N]
-//                            [--only walkthrough]
+//                            [--only walkthrough|scorm]
 //
 // --bench N runs no checks: it loads the page N times on each backend, each time in a fresh
 // profile (no HTTP cache, no service worker), and reports the time from navigation start to
@@ -21,7 +21,8 @@
 //   - a damaged link (#scenario=!!!) still starts the app, with the default modules and the
 //     state's `error` set;
 //   - after the first visit the page starts with the server stopped (the service worker).
-// And once, on WebGL2: a new build on the server while the old one is cached is picked up
+// And once, on WebGL2: the SCORM package of a set in a stand-in LMS (scripts/web-scorm.mjs:
+// scorm-again's API, the score, status and suspend data it is told, a resumed session); a new build on the server while the old one is cached is picked up
 // whole (the old build at the next load, the new one at the load after, no errors); and a
 // browser with neither WebGPU nor WebGL2 gets the message and no wasm download.
 //
@@ -36,6 +37,7 @@ import { inflateRawSync, inflateSync } from 'node:zlib';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { runScorm } from './web-scorm.mjs';
 import { runWalkthrough } from './web-walkthrough.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -851,6 +853,18 @@ async function walkThrough() {
     }
 }
 
+// The SCORM package in a stand-in LMS (scripts/web-scorm.mjs), on WebGL2.
+async function scormInLms() {
+    const browser = await launch(FLAGS.webgl2);
+    try {
+        await runScorm({ browser, root, dist: DIST, out: OUT, startServer, newContext, openPage, waitForState, screenshot, check, must });
+    } catch (err) {
+        check(false, 'scorm: ran to the end', err instanceof Abort ? err.message : String(err.stack ?? err));
+    } finally {
+        await browser.close();
+    }
+}
+
 async function main() {
     if (!existsSync(join(DIST, 'index.html')) || !existsSync(join(DIST, 'pkg/omnimod_bg.wasm'))) {
         console.error(`web-e2e: ${DIST} has no built page; run scripts/web-build.sh first`);
@@ -892,12 +906,15 @@ async function main() {
     }
     if (args.only === 'walkthrough') {
         await walkThrough();
+    } else if (args.only === 'scorm') {
+        await scormInLms();
     } else {
         for (const backend of BACKENDS) {
             await runBackend(backend);
         }
         if (BACKENDS.includes('webgl2')) {
             await walkThrough();
+            await scormInLms();
         }
         await runUpdate();
         await runUnsupported();

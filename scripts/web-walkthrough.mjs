@@ -110,7 +110,7 @@ async function widgets(page) {
     return JSON.parse(text).map(([role, name, x, y, w, hgt, enabled]) => ({ role, name, x, y, w, h: hgt, enabled }));
 }
 
-async function widgetsReady(page) {
+export async function widgetsReady(page) {
     for (let i = 0; i < 100; i++) {
         if ((await widgets(page)).length > 0) return;
         await page.waitForTimeout(100);
@@ -145,14 +145,14 @@ async function find(page, name, timeoutMs = 15_000) {
     }
 }
 
-async function click(page, name) {
+export async function click(page, name) {
     const w = await find(page, name);
     await page.mouse.click(w.box.x + w.x + w.w / 2, w.box.y + w.y + w.h / 2);
     await frames(page, 2);
 }
 
 // Clicks a number box, selects what it holds, types `text` and presses Enter.
-async function type(page, name, text) {
+export async function type(page, name, text) {
     await click(page, name);
     await page.keyboard.press('Control+A');
     await page.keyboard.type(text);

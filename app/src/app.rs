@@ -4,6 +4,7 @@
 
 mod handle;
 mod layout;
+mod lms;
 mod summary;
 
 use crate::command::Command;

@@ -7,6 +7,7 @@ pub mod memory_storage;
 pub mod page;
 pub mod progress_store;
 pub mod saved;
+pub mod scorm;
 pub mod share;
 pub mod teacher;
 

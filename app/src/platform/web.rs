@@ -3,6 +3,8 @@
 use eframe::wasm_bindgen::JsCast as _;
 
 use crate::app::OmnimodApp;
+use crate::io::scorm;
+use crate::platform::lms::Lms;
 use crate::platform::widget_map::WidgetMap;
 
 const CANVAS_ID: &str = "omnimod_canvas";
@@ -44,7 +46,18 @@ pub fn start() {
                         app.open_exercises_query(query);
                     }
                     app.contact_bench = bench;
-                    Ok(Box::new(Published { app, widgets }))
+                    // The package's launch page asks for an LMS; without one found the
+                    // page is as it always is.
+                    let lms = query
+                        .as_deref()
+                        .filter(|q| scorm::wanted(q))
+                        .and_then(|q| Lms::connect(app.lms_set(q)));
+                    if let Some(lms) = &lms {
+                        let name = lms.get("cmi.core.student_name");
+                        let suspend = lms.get("cmi.suspend_data");
+                        app.lms_start(name.as_deref(), suspend.as_deref());
+                    }
+                    Ok(Box::new(Published { app, widgets, lms }))
                 }),
             )
             .await;
@@ -67,15 +80,21 @@ fn wants_widget_map(query: &str) -> bool {
 }
 
 /// The app, writing its summary (and, for the browser test, its controls' map) into the
-/// page after every frame.
+/// page after every frame, and reporting to the LMS that launched it.
 struct Published {
     app: OmnimodApp,
     widgets: Option<WidgetMap>,
+    lms: Option<Lms>,
 }
 
 impl eframe::App for Published {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.app.ui(ui, frame);
+        if let Some(lms) = &mut self.lms {
+            // Progress changes only when a check is counted (or an answer shown): the
+            // report then differs from the last and goes to the LMS, with a commit.
+            lms.report(self.app.lms_report(&lms.set));
+        }
         publish("data-state", &self.app.summary());
         if let Some(map) = &self.widgets {
             // The previous frame's: this frame's map is made after the frame ends.

@@ -116,6 +116,17 @@ impl Progress {
         *r
     }
 
+    /// Takes in progress kept elsewhere (an LMS's record of this student): the most
+    /// attempts and stars of the two, solved or answer shown if either says so.
+    pub fn absorb(&mut self, id: &str, other: ExerciseRecord) {
+        if let Some(r) = self.entry(id) {
+            r.attempts = r.attempts.max(other.attempts);
+            r.stars = r.stars.max(other.stars.min(3));
+            r.solved |= other.solved;
+            r.answer_shown |= other.answer_shown;
+        }
+    }
+
     /// Marks `id`'s answer as shown: it earns no stars from now on (those earned stay).
     pub fn answer_shown(&mut self, id: &str) {
         if let Some(r) = self.entry(id) {
@@ -282,6 +293,28 @@ mod tests {
         })
         .unwrap_or_default();
         assert!(Progress::read(&text).is_err_and(|w| w.contains("at most")));
+    }
+
+    #[test]
+    fn absorbed_progress_keeps_the_best_of_both() {
+        let mut p = Progress::default();
+        p.checked("lone-rank", true, 2);
+        p.checked("lone-rank", true, 1);
+        let other = ExerciseRecord {
+            attempts: 1,
+            stars: 3,
+            solved: true,
+            answer_shown: true,
+            touched: 99,
+        };
+        p.absorb("lone-rank", other);
+        p.absorb("lone-drive", ExerciseRecord { stars: 9, ..other });
+        let r = p.record("lone-rank");
+        assert_eq!(
+            (r.attempts, r.stars, r.solved, r.answer_shown),
+            (2, 3, true, true)
+        );
+        assert_eq!(p.record("lone-drive").stars, 3, "never more than 3");
     }
 
     #[test]

@@ -13,8 +13,9 @@ use zip::{CompressionMethod, ZipWriter};
 use crate::args::{echo, shown};
 use crate::manifest::{LAUNCH_PAGE, MANIFEST, Package};
 
-/// The most exercises the app's teacher's set holds (`MAX_SET` in the app's exercises tab).
-const MAX_SET: usize = 50;
+/// The most exercises a package holds: the app reports the stars as SCORM 1.2's score,
+/// which goes up to 100 (33 exercises, 99 stars; the app's set would take 50).
+const MAX_SET: usize = 33;
 /// SCORM 1.2 allows titles of at most 200 characters.
 const MAX_TITLE: usize = 200;
 /// The most files copied from the app's folder: a built app has a handful, so more means
@@ -82,7 +83,7 @@ fn set_ids(set: &str) -> Result<(Vec<String>, Vec<String>), String> {
     }
     if ids.len() > MAX_SET {
         return Err(format!(
-            "--set: {} exercises; the app's set holds at most {MAX_SET}",
+            "--set: {} exercises; a package holds at most {MAX_SET} (SCORM 1.2 scores go up to 100, 3 stars each)",
             ids.len()
         ));
     }
