@@ -238,6 +238,23 @@ fn the_same_set_gives_the_same_package() {
     assert_eq!(bytes_a, bytes_b);
     assert!(a["title"].as_str().unwrap().starts_with("Omnimod: "), "{a}");
     assert!(!dir.join("a.zip.part").exists());
+    // Written into the app's own folder, twice: the old package is not packed into the new.
+    let inside = app.join("set.zip");
+    for _ in 0..2 {
+        let args = [
+            "exercise",
+            "scorm",
+            "--set",
+            "order-matters",
+            "--app",
+            app.to_str().unwrap(),
+            "--out",
+            inside.to_str().unwrap(),
+        ];
+        ok(&args);
+    }
+    let names: Vec<String> = unzip(&inside).into_iter().map(|(n, _)| n).collect();
+    assert!(!names.iter().any(|n| n.ends_with(".zip")), "{names:?}");
 }
 
 #[test]

@@ -33,7 +33,11 @@ pub fn run(set: &str, app: &Path, out: &Path, title: Option<&str>) -> Result<Val
         Some(t) => t.trim().to_owned(),
         None => default_title(&titles),
     };
-    let app_files = app_files(app)?;
+    let mut app_files = app_files(app)?;
+    // A package written into the app's folder before is not part of the next one.
+    if let Ok(written) = std::fs::canonicalize(out) {
+        app_files.retain(|(_, path)| std::fs::canonicalize(path).ok().as_ref() != Some(&written));
+    }
     let mut files: Vec<String> = app_files.iter().map(|(name, _)| name.clone()).collect();
     files.push(LAUNCH_PAGE.to_owned());
     files.sort();
