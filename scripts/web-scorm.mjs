@@ -9,7 +9,7 @@
 import { spawnSync } from 'node:child_process';
 import { copyFileSync, existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { click, type, widgetsReady } from './web-walkthrough.mjs';
+import { click, widgetsReady } from './web-walkthrough.mjs';
 
 const SET = ['lone-rank', 'order-matters'];
 const STUDENT = 'Lovelace, Ada';
@@ -35,13 +35,15 @@ window.newSession = function (kept) {
     window.lms.session = session;
     window.lms.sessions++;
 };
-// What the LMS holds now, as it would store it.
+// What the LMS holds now, as it would store it; the write-only elements as last set.
 window.lmsData = function () {
     const c = window.API.cmi;
+    const s = window.lms.session;
+    const last = (element) => s.sets.filter(([e]) => e === element).map(([, v]) => v).pop() ?? null;
     return {
         raw: c.core.score.raw, min: c.core.score.min, max: c.core.score.max,
-        status: c.core.lesson_status, exit: c.core.exit, sessionTime: c.core.session_time,
-        suspend: c.suspend_data, ...window.lms.session,
+        status: c.core.lesson_status, suspend: c.suspend_data,
+        exit: last('cmi.core.exit'), sessionTime: last('cmi.core.session_time'), ...s,
     };
 };
 </script>
@@ -108,8 +110,7 @@ export async function runScorm(h) {
         await solve(view, 'II, I');
         const after2 = await waitForLms(page, (d) => d.raw === '6');
         check(after2 !== null && after2.status === 'passed', 'scorm: both exercises solved: score 6 of 6, "passed"', JSON.stringify(after2));
-        const set = new Map(after2?.sets ?? []);
-        check(set.get('cmi.core.exit') === 'suspend', 'scorm: cmi.core.exit "suspend", so the LMS keeps the data for the next session', JSON.stringify(after2?.sets?.slice(-8)));
+        check(after2?.exit === 'suspend', 'scorm: cmi.core.exit "suspend", so the LMS keeps the data for the next session', JSON.stringify(after2?.sets?.slice(-8)));
 
         // Leaving the page finishes the session.
         await page.evaluate(() => (document.getElementById('sco').src = 'about:blank'));
@@ -140,10 +141,11 @@ export async function runScorm(h) {
     }
 }
 
-// Opens the package's launch page in the LMS's frame; resolves with the app's frame once the
+// Opens the package's launch page in the LMS's frame (with `?e2e`, which it passes on, for the
+// map of the app's controls); resolves with the app's frame once the
 // launch page has sent it on to the app.
 async function launch(page) {
-    await page.evaluate(() => (document.getElementById('sco').src = 'course/scorm.html'));
+    await page.evaluate(() => (document.getElementById('sco').src = 'course/scorm.html?e2e'));
     for (let i = 0; i < 300; i++) {
         const frame = page.frames().find((f) => f.url().includes('course/index.html?exercises='));
         if (frame) return frame;
@@ -164,8 +166,11 @@ function frameView(page, frame) {
     };
 }
 
+// Types the answer into its field (no Enter, which would check it too) and presses Check.
 async function solve(view, answer) {
-    await type(view, 'Your answer', answer);
+    await click(view, 'Your answer');
+    await view.keyboard.press('Control+A');
+    await view.keyboard.type(answer);
     await click(view, 'Check');
 }
 

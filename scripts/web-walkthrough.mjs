@@ -152,7 +152,7 @@ export async function click(page, name) {
 }
 
 // Clicks a number box, selects what it holds, types `text` and presses Enter.
-export async function type(page, name, text) {
+async function type(page, name, text) {
     await click(page, name);
     await page.keyboard.press('Control+A');
     await page.keyboard.type(text);

@@ -38,12 +38,24 @@ impl egui::Plugin for MapPlugin {
         };
         // Node bounds are in points; the page's pixels are points times the zoom.
         let zoom = f64::from(ctx.zoom_factor());
+        // A field named by the label beside it (`labelled_by`, as "Your answer" is) has no
+        // label of its own: it goes by that label's text, as a screen reader reads it.
+        let texts: std::collections::HashMap<_, _> = update
+            .nodes
+            .iter()
+            .filter_map(|(id, node)| Some((*id, node.label().or(node.value())?)))
+            .collect();
         let controls: Vec<_> = update
             .nodes
             .iter()
             .filter(|(_, node)| actionable(node.role()))
             .filter_map(|(_, node)| {
-                let name = node.label()?;
+                let by = || {
+                    node.labelled_by()
+                        .iter()
+                        .find_map(|id| texts.get(id).copied())
+                };
+                let name = node.label().filter(|l| !l.is_empty()).or_else(by)?;
                 let b = node.bounds()?;
                 Some(json!([
                     format!("{:?}", node.role()),
@@ -95,18 +107,32 @@ mod tests {
             let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
                 at = ui.button("Lone II").rect;
                 ui.label("not a control");
+                let label = ui.label("Your answer");
+                ui.text_edit_singleline(&mut String::new())
+                    .labelled_by(label.id);
             });
             // No renderer takes the font atlas here.
             out.textures_delta.clear();
         }
         let controls: serde_json::Value = serde_json::from_str(&map.latest()).unwrap();
         let controls = controls.as_array().unwrap();
-        assert_eq!(controls.len(), 1, "{controls:?}");
-        let c = &controls[0];
+        assert_eq!(controls.len(), 2, "{controls:?}");
+        let named = |role: &str| {
+            controls
+                .iter()
+                .find(|c| c[0].as_str() == Some(role))
+                .and_then(|c| c[1].as_str())
+        };
         assert_eq!(
-            (c[0].as_str(), c[1].as_str()),
-            (Some("Button"), Some("Lone II"))
+            named("TextInput"),
+            Some("Your answer"),
+            "a field goes by the label that names it"
         );
+        assert_eq!(named("Button"), Some("Lone II"));
+        let c = controls
+            .iter()
+            .find(|c| c[0].as_str() == Some("Button"))
+            .unwrap();
         assert!((c[2].as_f64().unwrap() - f64::from(at.min.x)).abs() < 1e-3);
         assert!((c[5].as_f64().unwrap() - f64::from(at.height())).abs() < 1e-3);
     }

@@ -73,7 +73,8 @@ impl Package<'_> {
     }
 
     /// The launch page: it replaces itself with the app, so the app sits in the LMS's frame
-    /// where the launch page was and finds the API as a SCO would.
+    /// where the launch page was and finds the API as a SCO would. Parameters the LMS (or a
+    /// test, `?e2e`) put on the launch page's address pass on to the app.
     pub fn launch_page(&self) -> String {
         let title = xml(self.title);
         // Inside <script> entities are not decoded: the query is plain there (its ids are
@@ -86,7 +87,7 @@ impl Package<'_> {
 <head>
 <meta charset="utf-8">
 <title>{title}</title>
-<script>location.replace("{query}" + location.hash);</script>
+<script>location.replace("{query}" + location.search.replace(/^\?/, "&") + location.hash);</script>
 </head>
 <body>
 <p><a href="{target}">Open {title}</a></p>
