@@ -134,7 +134,7 @@ async function widgets(page) {
     return JSON.parse(text).map(([role, name, x, y, w, hgt, enabled]) => ({ role, name, x, y, w, h: hgt, enabled }));
 }
 
-async function widgetsReady(page) {
+export async function widgetsReady(page) {
     for (let i = 0; i < 100; i++) {
         if ((await widgets(page)).length > 0) return;
         await page.waitForTimeout(100);
@@ -169,7 +169,7 @@ async function find(page, name, timeoutMs = 15_000) {
     }
 }
 
-async function click(page, name) {
+export async function click(page, name) {
     const w = await find(page, name);
     await page.mouse.click(w.box.x + w.x + w.w / 2, w.box.y + w.y + w.h / 2);
     await frames(page, 2);

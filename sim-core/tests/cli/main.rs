@@ -9,6 +9,7 @@ mod commands;
 mod errors;
 mod files;
 mod grade;
+mod scorm;
 
 fn cli(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_omnimod-sim"))

@@ -130,6 +130,17 @@ impl Progress {
         *r
     }
 
+    /// Takes in progress kept elsewhere (an LMS's record of this student): the most
+    /// attempts and stars of the two, solved or answer shown if either says so.
+    pub fn absorb(&mut self, id: &str, other: ExerciseRecord) {
+        if let Some(r) = self.entry(id) {
+            r.attempts = r.attempts.max(other.attempts);
+            r.stars = r.stars.max(other.stars.min(3));
+            r.solved |= other.solved;
+            r.answer_shown |= other.answer_shown;
+        }
+    }
+
     /// Marks `id`'s answer as shown: it earns no stars from now on (those earned stay).
     pub fn answer_shown(&mut self, id: &str) {
         if let Some(r) = self.entry(id) {

@@ -180,3 +180,25 @@ fn kept_attempts_are_bounded_and_the_least_recently_used_go() {
     }
     assert_eq!(p.last_checks().count(), 0);
 }
+
+#[test]
+fn absorbed_progress_keeps_the_best_of_both() {
+    let mut p = Progress::default();
+    p.checked("lone-rank", true, 2);
+    p.checked("lone-rank", true, 1);
+    let other = ExerciseRecord {
+        attempts: 1,
+        stars: 3,
+        solved: true,
+        answer_shown: true,
+        touched: 99,
+    };
+    p.absorb("lone-rank", other);
+    p.absorb("lone-drive", ExerciseRecord { stars: 9, ..other });
+    let r = p.record("lone-rank");
+    assert_eq!(
+        (r.attempts, r.stars, r.solved, r.answer_shown),
+        (2, 3, true, true)
+    );
+    assert_eq!(p.record("lone-drive").stars, 3, "never more than 3");
+}

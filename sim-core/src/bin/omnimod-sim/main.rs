@@ -9,6 +9,8 @@ mod csv_out;
 mod exercise_cmd;
 mod grade_cmd;
 mod grade_csv;
+mod manifest;
+mod scorm;
 
 use std::io::Write;
 use std::process::ExitCode;
