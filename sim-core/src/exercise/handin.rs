@@ -77,6 +77,38 @@ pub struct Graded {
     pub reasons: Vec<String>,
 }
 
+/// The columns of a class's grades as CSV (the CLI's `--csv` and the app's export):
+/// one row per student and exercise.
+pub const GRADES_CSV_HEADER: [&str; 9] = [
+    "student",
+    "file",
+    "exercise",
+    "passed",
+    "stars",
+    "claimed_passed",
+    "claimed_stars",
+    "tampered",
+    "reasons",
+];
+
+impl Graded {
+    /// This exercise's row of the grades CSV, under [`GRADES_CSV_HEADER`].
+    #[must_use]
+    pub fn csv_row(&self, student: &str, file: &str) -> [String; 9] {
+        [
+            student.to_owned(),
+            file.to_owned(),
+            self.id.clone(),
+            self.passed.to_string(),
+            self.stars.to_string(),
+            self.claimed_passed.to_string(),
+            self.claimed_stars.to_string(),
+            self.tampered.to_string(),
+            self.reasons.join("; "),
+        ]
+    }
+}
+
 impl HandIn {
     /// Parses a hand-in file, naming what is wrong with it.
     pub fn from_json(text: &str) -> Result<Self, ScenarioError> {

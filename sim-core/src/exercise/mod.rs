@@ -17,7 +17,9 @@ mod variant;
 
 pub use builtin::{BUILTIN, builtin, builtins};
 pub use check::{REST_HOLD_S, SETTLE_S, Verdict, check};
-pub use handin::{Graded, HAND_IN_KIND, HAND_IN_VERSION, HandIn, Handed, MAX_HANDED};
+pub use handin::{
+    GRADES_CSV_HEADER, Graded, HAND_IN_KIND, HAND_IN_VERSION, HandIn, Handed, MAX_HANDED,
+};
 pub use stars::{STARS_RULE, stars};
 pub use variant::{Param, VARIANTS, variant_of};
 

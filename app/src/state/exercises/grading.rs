@@ -9,18 +9,8 @@ use omnimod_sim::exercise::{Graded, HandIn, Handed};
 /// The most hand-ins graded at once: a few classes' worth.
 pub const MAX_FILES: usize = 300;
 
-/// The CSV's columns, one row per student and exercise.
-pub const CSV_HEADER: [&str; 9] = [
-    "student",
-    "file",
-    "exercise",
-    "passed",
-    "stars",
-    "claimed_passed",
-    "claimed_stars",
-    "tampered",
-    "reasons",
-];
+/// The CSV's columns, one row per student and exercise: the CLI's.
+pub use omnimod_sim::exercise::GRADES_CSV_HEADER as CSV_HEADER;
 
 /// One file opened: its name, and the graded hand-in or why it could not be read.
 #[derive(Clone, Debug, PartialEq)]
@@ -140,23 +130,14 @@ impl Grading {
     /// The CSV's rows after [`CSV_HEADER`]: one per student and exercise handed in; a
     /// file that could not be read gets one row, its error as the reason.
     pub fn csv_rows(&self) -> Vec<[String; 9]> {
-        let yes = |b: bool| if b { "yes" } else { "no" }.to_owned();
         let mut rows = Vec::new();
         for sheet in &self.sheets {
             match &sheet.result {
-                Ok(m) => rows.extend(m.graded.iter().map(|g| {
-                    [
-                        m.hand_in.student.clone(),
-                        sheet.file.clone(),
-                        g.id.clone(),
-                        yes(g.passed),
-                        g.stars.to_string(),
-                        yes(g.claimed_passed),
-                        g.claimed_stars.to_string(),
-                        yes(g.tampered),
-                        g.reasons.join("; "),
-                    ]
-                })),
+                Ok(m) => rows.extend(
+                    m.graded
+                        .iter()
+                        .map(|g| g.csv_row(&m.hand_in.student, &sheet.file)),
+                ),
                 Err(why) => rows.push([
                     String::new(),
                     sheet.file.clone(),
@@ -272,11 +253,21 @@ mod tests {
         assert_eq!(rows.len(), 5);
         assert_eq!(
             rows[0][..8],
-            ["Ana", "ana.json", "lone-rank", "yes", "3", "yes", "3", "no"].map(str::to_owned)
+            [
+                "Ana",
+                "ana.json",
+                "lone-rank",
+                "true",
+                "3",
+                "true",
+                "3",
+                "false"
+            ]
+            .map(str::to_owned)
         );
-        assert_eq!(rows[1][7], "yes");
+        assert_eq!(rows[1][7], "true");
         assert!(rows[1][8].contains("claims 2 stars"), "{}", rows[1][8]);
-        assert_eq!(rows[2][3], "no");
+        assert_eq!(rows[2][3], "false");
         assert!(!rows[2][8].is_empty(), "why it failed");
         assert_eq!(rows[3][1], "broken.json");
         assert!(
