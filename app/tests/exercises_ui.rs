@@ -13,22 +13,7 @@ use omnimod::state::exercises::Feedback;
 use omnimod_sim::exercise::{builtin, builtins, check};
 
 mod support;
-use support::student::{click, harness, type_into, type_name};
-
-/// Runs frames until the checked attempt has played and its verdict shows.
-fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
-    for _ in 0..2000 {
-        if !h.state().state().exercises().is_checking() {
-            break;
-        }
-        h.run_steps(1);
-    }
-    h.run_steps(1);
-    assert!(
-        !h.state().state().exercises().is_checking(),
-        "it played to the end"
-    );
-}
+use support::student::{click, harness, type_into, type_name, wait_for_verdict};
 
 fn type_answer(h: &mut Harness<'static, OmnimodApp>, text: &str) {
     type_into(h, "Your answer", text);

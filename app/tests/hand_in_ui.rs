@@ -18,7 +18,7 @@ use omnimod_sim::exercise::{HAND_IN_KIND, HAND_IN_VERSION, HandIn, Handed, built
 use omnimod_sim::{Attempt, Exercise};
 
 mod support;
-use support::student::{click, type_into, type_name};
+use support::student::{click, type_into, type_name, wait_for_verdict};
 
 /// Answers each dialog with the next paths: an open or a save takes the first.
 #[derive(Debug)]
@@ -62,17 +62,6 @@ fn harness(answers: Vec<Vec<PathBuf>>) -> Harness<'static, OmnimodApp> {
         });
     harness.run_steps(3);
     harness
-}
-
-fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
-    for _ in 0..2000 {
-        if !h.state().state().exercises().is_checking() {
-            break;
-        }
-        h.run_steps(1);
-    }
-    h.run_steps(1);
-    assert!(!h.state().state().exercises().is_checking());
 }
 
 fn notice(h: &Harness<'static, OmnimodApp>) -> String {

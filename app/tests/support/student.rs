@@ -38,3 +38,18 @@ pub fn type_into(h: &mut Harness<'static, OmnimodApp>, label: &str, text: &str) 
 pub fn type_name(h: &mut Harness<'static, OmnimodApp>, name: &str) {
     type_into(h, "Your name", name);
 }
+
+/// Runs frames until the checked attempt has played and its verdict shows.
+pub fn wait_for_verdict(h: &mut Harness<'static, OmnimodApp>) {
+    for _ in 0..2000 {
+        if !h.state().state().exercises().is_checking() {
+            break;
+        }
+        h.run_steps(1);
+    }
+    h.run_steps(1);
+    assert!(
+        !h.state().state().exercises().is_checking(),
+        "it played to the end"
+    );
+}
