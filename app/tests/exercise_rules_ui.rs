@@ -82,7 +82,7 @@ fn a_hidden_panel_stays_hidden_while_its_exercise_is_picked() {
     h.state_mut()
         .command(Command::Edit(WorldEdit::Chain(ChainEdit::Add(
             End::Rear,
-            ModuleType::II,
+            ModuleType::II.into(),
         ))));
     h.run_steps(2);
     assert_eq!(h.state().state().robot().modules().len(), 2);

@@ -45,7 +45,9 @@ fn modules(h: &Harness<'_, OmnimodApp>) -> Vec<ModuleType> {
         .selected()
         .robot
         .modules()
-        .to_vec()
+        .iter()
+        .filter_map(omnimod_sim::ModuleKind::paper)
+        .collect()
 }
 
 #[test]
@@ -130,7 +132,8 @@ fn nothing_undid_an_edit_of_the_robots_the_routine_or_the_floor() {
     h.run_steps(2);
     assert_eq!(modules(&h), [I, II]);
     // A robot put on the floor.
-    h.state_mut().command(Command::Edit(WorldEdit::AddRobot(I)));
+    h.state_mut()
+        .command(Command::Edit(WorldEdit::AddRobot(I.into())));
     h.run_steps(2);
     assert_eq!(h.state().state().bodies().len(), 2);
     // The routine.
@@ -183,7 +186,7 @@ fn messages_counted_modules_from_zero_while_the_panel_said_m1() {
     // in the panel, and so in the message.
     let mut h = harness(vec![I, II, I], 0.1);
     h.state_mut()
-        .command(Command::Edit(WorldEdit::AddRobot(II)));
+        .command(Command::Edit(WorldEdit::AddRobot(II.into())));
     h.run_steps(2);
     h.state_mut()
         .command(Command::Edit(WorldEdit::AutoDock { front: 0, rear: 1 }));
@@ -209,7 +212,7 @@ fn messages_counted_modules_from_zero_while_the_panel_said_m1() {
 fn an_old_refusal_stayed_up_during_the_auto_dock() {
     let mut h = harness(vec![I], 0.1);
     h.state_mut()
-        .command(Command::Edit(WorldEdit::AddRobot(II)));
+        .command(Command::Edit(WorldEdit::AddRobot(II.into())));
     h.run_steps(2);
     h.state_mut()
         .command(Command::Edit(WorldEdit::Dock { front: 0, rear: 1 }));

@@ -154,7 +154,7 @@ fn floor_news_stops_after_4096_events() {
     use omnimod::state::world::WorldEdit;
     let mut world = World::default();
     world
-        .apply(WorldEdit::AddRobot(omnimod_sim::ModuleType::I))
+        .apply(WorldEdit::AddRobot(omnimod_sim::ModuleType::I.into()))
         .expect("room for a lone module");
     for _ in 0..5000 {
         // Refused (not in the capture zone), and logged.

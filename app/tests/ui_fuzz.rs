@@ -101,7 +101,7 @@ fn the_four_module_routine_playing() {
 fn three_robots_on_the_floor() {
     let mut world = World::default();
     for ty in [ModuleType::I, ModuleType::II] {
-        assert_eq!(world.apply(WorldEdit::AddRobot(ty)), Ok(()));
+        assert_eq!(world.apply(WorldEdit::AddRobot(ty.into())), Ok(()));
     }
     let restored = Restored {
         world,

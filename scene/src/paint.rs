@@ -77,10 +77,12 @@ pub mod colors {
     use super::Paint;
     use omnimod_sim::ModuleType;
 
-    pub fn module(ty: ModuleType) -> Paint {
+    /// The paper's type I blue, II orange; any other design green.
+    pub fn module(ty: Option<ModuleType>) -> Paint {
         match ty {
-            ModuleType::I => Paint::srgb(70, 130, 200),
-            ModuleType::II => Paint::srgb(225, 140, 45),
+            Some(ModuleType::I) => Paint::srgb(70, 130, 200),
+            Some(ModuleType::II) => Paint::srgb(225, 140, 45),
+            None => Paint::srgb(60, 150, 110),
         }
     }
     pub fn floor() -> Paint {

@@ -2,9 +2,12 @@
 //! It is built from sim-core's state (poses, wheel and roller phases, contacts)
 //! and holds no behaviour; the renderer never reaches back into the model.
 
+use std::sync::Arc;
+
 use omnimod_sim::glam::DVec2;
 use omnimod_sim::{
-    Chain, Latch, ModuleType, Pose, Rollers, Side, Twist, Wall, Wheel, WheelContact, WheelPhases,
+    Chain, Design, Latch, ModuleKind, ModuleType, Pose, Rollers, Twist, Wall, Wheel, WheelContact,
+    WheelKind, WheelPhases,
 };
 
 use crate::trail::Trail;
@@ -99,9 +102,12 @@ pub struct RobotView {
     pub show_icr: bool,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ModuleView {
-    pub ty: ModuleType,
+    /// The paper's type or a design.
+    pub kind: ModuleKind,
+    /// Its design at the floor's geometry: body, connectors, wheels, castors.
+    pub design: Arc<Design>,
     /// Axle position along `x_R` (mm).
     pub axle_x: f64,
     /// Latch servo angle (rad, 0 unlocked, `Latch::travel` locked).
@@ -114,7 +120,14 @@ pub struct ModuleView {
 pub struct WheelView {
     /// Contact point in R (mm).
     pub position: DVec2,
-    pub side: Side,
+    /// Direction a positive wheel speed drives the contact, in R.
+    pub drive: DVec2,
+    /// Swedish or fixed.
+    pub kind: WheelKind,
+    /// Roller angle (rad).
+    pub gamma: f64,
+    /// Rollers around it (0 for a fixed wheel).
+    pub rollers: u32,
     pub radius: f64,
     /// Direction of the ground roller's axle in R.
     pub roller_axis: DVec2,
@@ -139,8 +152,8 @@ pub struct TrailView {
 pub enum TrailKind {
     /// The chain's reference point R.
     Reference,
-    /// One module's axle centre.
-    Module(ModuleType),
+    /// One module's axle centre, coloured by its paper type (`None`: another design).
+    Module(Option<ModuleType>),
     /// R's path in the kinematic and in the contact model, from a comparison.
     Kinematic,
     Contact,
@@ -175,8 +188,9 @@ impl RobotView {
             .modules()
             .iter()
             .enumerate()
-            .map(|(k, &ty)| ModuleView {
-                ty,
+            .map(|(k, kind)| ModuleView {
+                kind: kind.clone(),
+                design: Arc::clone(&chain.designs()[k]),
                 axle_x: chain.axle_x(k),
                 latch_angle: state.latch_angles.get(k).copied().unwrap_or(0.0),
                 docked_front: k > 0,
@@ -205,7 +219,10 @@ impl RobotView {
 fn wheel_view(w: &Wheel, contact: WheelContact, state: &RobotState<'_>, i: usize) -> WheelView {
     WheelView {
         position: w.position,
-        side: w.side,
+        drive: w.drive_direction(),
+        kind: w.kind,
+        gamma: w.gamma,
+        rollers: w.rollers,
         radius: w.radius,
         roller_axis: w.roller_axis(),
         phase: state.phases.wheel.get(i).copied().unwrap_or(0.0),

@@ -1,10 +1,13 @@
 //! A chain of modules docked one behind the other, and its geometry.
 
-use glam::DVec2;
+use std::sync::Arc;
+
+use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
+use crate::design::{Design, ModuleKind, WheelKind};
 use crate::error::ModelError;
-use crate::module::{ModuleType, Side, Wheel};
+use crate::module::{ModuleType, Wheel};
 
 /// Most modules a chain may have: enough for any classroom, small enough that
 /// the 128 x 3 Jacobian and its null spaces stay cheap.
@@ -53,26 +56,68 @@ impl Default for Geometry {
 }
 
 /// Modules docked front (index 0) to rear, with one geometry. Always valid:
-/// 1 to [`MAX_MODULES`] modules and a geometry inside [`Geometry::RANGE`].
+/// 1 to [`MAX_MODULES`] modules and a geometry inside [`Geometry::RANGE`]. The
+/// paper's types take their lengths from the geometry; other designs keep theirs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Chain {
-    modules: Vec<ModuleType>,
+    modules: Vec<ModuleKind>,
     geometry: Geometry,
+    /// Each module's design, resolved at the geometry.
+    designs: Vec<Arc<Design>>,
+    /// Each module's origin on the `x_R` axis (mm).
+    origins: Vec<f64>,
 }
 
 impl Chain {
     /// Builds a chain, refusing an empty or over-long one and absurd lengths.
-    pub fn new(modules: Vec<ModuleType>, geometry: Geometry) -> Result<Self, ModelError> {
+    pub fn new<K: Into<ModuleKind>>(
+        modules: impl IntoIterator<Item = K>,
+        geometry: Geometry,
+    ) -> Result<Self, ModelError> {
+        let modules: Vec<ModuleKind> = modules.into_iter().map(Into::into).collect();
         if modules.is_empty() || modules.len() > MAX_MODULES {
             return Err(ModelError::ChainLength(modules.len()));
         }
         geometry.validate()?;
-        Ok(Self { modules, geometry })
+        for m in &modules {
+            if let ModuleKind::Design(d) = m {
+                d.validate()
+                    .map_err(|e| ModelError::Design(e.to_string()))?;
+            }
+        }
+        Ok(Self::build(modules, geometry))
+    }
+
+    fn build(modules: Vec<ModuleKind>, geometry: Geometry) -> Self {
+        let designs: Vec<Arc<Design>> = modules.iter().map(|m| m.design(&geometry)).collect();
+        // Each module's front connector on the rear connector of the one ahead.
+        let mut origins = Vec::with_capacity(designs.len());
+        let mut at = 0.0;
+        for (k, d) in designs.iter().enumerate() {
+            if k > 0 {
+                at += designs[k - 1].connectors.rear - d.connectors.front;
+            }
+            origins.push(at);
+        }
+        // R at the mean of the origins: the centroid of the paper's contact points.
+        let mean = origins.iter().sum::<f64>() / origins.len() as f64;
+        origins.iter_mut().for_each(|o| *o -= mean);
+        Self {
+            modules,
+            geometry,
+            designs,
+            origins,
+        }
     }
 
     /// A chain with the paper's geometry.
     pub fn with_types(modules: &[ModuleType]) -> Result<Self, ModelError> {
         Self::new(modules.to_vec(), Geometry::default())
+    }
+
+    /// A lone module of `design`, its origin at R.
+    pub fn of_design(design: Design) -> Result<Self, ModelError> {
+        Self::new([design], Geometry::default())
     }
 
     /// The paper's chain of `n` modules (clamped to 1..=[`MAX_MODULES`]): type I in
@@ -83,23 +128,32 @@ impl Chain {
         let front = n.div_ceil(2);
         let modules = (0..n)
             .map(|k| {
-                if k < front {
+                ModuleKind::Paper(if k < front {
                     ModuleType::I
                 } else {
                     ModuleType::II
-                }
+                })
             })
             .collect();
-        Self {
-            modules,
-            geometry: Geometry::default(),
-        }
+        Self::build(modules, Geometry::default())
     }
 
-    /// Module types, front (index 0) to rear.
+    /// What each module is, front (index 0) to rear.
     #[must_use]
-    pub fn modules(&self) -> &[ModuleType] {
+    pub fn modules(&self) -> &[ModuleKind] {
         &self.modules
+    }
+
+    /// Each module's design at the chain's geometry, front to rear.
+    #[must_use]
+    pub fn designs(&self) -> &[Arc<Design>] {
+        &self.designs
+    }
+
+    /// The paper's types, if every module is one of them.
+    #[must_use]
+    pub fn paper_types(&self) -> Option<Vec<ModuleType>> {
+        self.modules.iter().map(ModuleKind::paper).collect()
     }
 
     /// The chain's lengths (mm).
@@ -120,76 +174,84 @@ impl Chain {
         self.modules.is_empty()
     }
 
-    /// A lone module is nonholonomic and uses the no-lateral-slip closure.
+    /// One module alone.
     #[must_use]
     pub fn is_lone(&self) -> bool {
         self.modules.len() == 1
     }
 
-    /// Axle position of module `k` (0-based) on the `x_R` axis: `((n+1)/2 - (k+1)) p`,
-    /// so that R sits at the centroid of the contact points.
+    /// Origin of module `k` (0-based; its axle midpoint for the paper's) on the `x_R`
+    /// axis: for the paper's chain `((n+1)/2 - (k+1)) p`, so that R sits at the
+    /// centroid of the contact points.
     #[must_use]
     pub fn axle_x(&self, k: usize) -> f64 {
-        let n = self.modules.len() as f64;
-        ((n + 1.0) / 2.0 - (k as f64 + 1.0)) * self.geometry.p
+        self.origins.get(k).copied().unwrap_or(0.0)
     }
 
-    /// All wheels in the Jacobian's row order: (left, module 1), (right, module 1), (left, module 2), ...
+    /// The driven wheels of module `k`, in R, in J's row order.
+    #[must_use]
+    pub fn module_wheels(&self, k: usize) -> Vec<Wheel> {
+        let Some(d) = self.designs.get(k) else {
+            return Vec::new();
+        };
+        d.wheels_at(k, self.axle_x(k))
+    }
+
+    /// All driven wheels in the Jacobian's row order: module 1's in its design's
+    /// order (the paper's: left, right), then module 2's, ...
     #[must_use]
     pub fn wheels(&self) -> Vec<Wheel> {
-        let g = self.geometry;
-        let half_pi = std::f64::consts::FRAC_PI_2;
-        self.modules
+        (0..self.len())
+            .flat_map(|k| self.module_wheels(k))
+            .collect()
+    }
+
+    /// The castors' contact points in R (mm), module by module.
+    #[must_use]
+    pub fn castors(&self) -> Vec<DVec2> {
+        self.designs
             .iter()
             .enumerate()
-            .flat_map(|(k, ty)| {
+            .flat_map(|(k, d)| {
                 let x = self.axle_x(k);
-                let (gamma_left, gamma_right) = ty.roller_angles();
-                [
-                    Wheel {
-                        position: DVec2::new(x, g.w),
-                        beta: -half_pi,
-                        gamma: gamma_left,
-                        radius: g.r,
-                        module: k,
-                        side: Side::Left,
-                    },
-                    Wheel {
-                        position: DVec2::new(x, -g.w),
-                        beta: half_pi,
-                        gamma: gamma_right,
-                        radius: g.r,
-                        module: k,
-                        side: Side::Right,
-                    },
-                ]
+                d.castors().map(move |p| p + DVec2::new(x, 0.0))
             })
             .collect()
     }
 
-    /// Number of wheels, `2n`.
+    /// The sliding constraints of the fixed wheels, `[cos beta, sin beta, x sin beta - y cos beta] . xi = 0`.
     #[must_use]
-    pub fn wheel_count(&self) -> usize {
-        2 * self.modules.len()
+    pub fn sliding_rows(&self) -> Vec<DVec3> {
+        self.wheels()
+            .iter()
+            .filter(|w| w.kind == WheelKind::Fixed)
+            .map(Wheel::sliding_row)
+            .collect()
     }
 
-    /// The point Q of a lone module whose velocity its wheels fix completely,
-    /// where the two roller-axis lines cross; the module is free to turn about it.
-    /// `None` for a chain of several modules.
+    /// Number of driven wheels: the rows of J, `2n` for the paper's chain.
+    #[must_use]
+    pub fn wheel_count(&self) -> usize {
+        self.designs.iter().map(|d| d.driven_count()).sum()
+    }
+
+    /// Index in J's rows of module `k`'s first wheel.
+    #[must_use]
+    pub fn first_wheel(&self, k: usize) -> usize {
+        self.designs.iter().take(k).map(|d| d.driven_count()).sum()
+    }
+
+    /// The point Q whose velocity the wheels of an underactuated robot fix
+    /// completely, which it is free to turn about: for a lone module of the paper,
+    /// where its two roller-axis lines cross. `None` when the free motion is no turn
+    /// or there is none.
     #[must_use]
     pub fn free_rotation_point(&self) -> Option<DVec2> {
-        let [_] = self.modules.as_slice() else {
-            return None;
-        };
-        let wheels = self.wheels();
-        let (a, b) = (wheels[0], wheels[1]);
-        // Lines through each contact along its roller axis: a.pos + s a.axis = b.pos + t b.axis.
-        let (da, db) = (a.roller_axis(), b.roller_axis());
-        let det = da.perp_dot(db);
-        if det.abs() < 1e-12 {
+        if !self.is_lone() {
             return None;
         }
-        let s = (b.position - a.position).perp_dot(db) / det;
-        Some(a.position + da * s)
+        let k = crate::Kinematics::new(self.clone());
+        let (q, _) = k.free_motion()?;
+        Some(q)
     }
 }

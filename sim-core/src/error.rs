@@ -39,6 +39,9 @@ pub enum ModelError {
     /// A segment duration that is not positive and finite (s).
     #[error("a segment lasts a positive, finite time, got {0} s")]
     Duration(f64),
+    /// A module design that cannot be built (the message names the field).
+    #[error("{0}")]
+    Design(String),
     /// A run that would take more than `limits::STEPS` steps.
     #[error("the run would take {steps:.0} steps; at most {max:.0}", max = crate::limits::STEPS)]
     TooManySteps {

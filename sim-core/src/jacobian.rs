@@ -9,6 +9,8 @@ use crate::linalg::{self, Svd};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Jacobian {
     rows: Vec<DVec3>,
+    /// The fixed wheels' sliding constraints (`row . xi = 0`).
+    sliding: Vec<DVec3>,
     /// Singular values of J itself, for display.
     sigma: [f64; 3],
     /// The length L (mm) that balances the omega column, and the SVD of the balanced J.
@@ -28,13 +30,73 @@ pub struct Mobility {
     pub null_j: Vec<[f64; 3]>,
     /// Wheel-speed combinations no rigid motion produces (each of length 2n).
     pub null_jt: Vec<Vec<f64>>,
+    /// The fixed wheels' sliding constraints, `[cos beta, sin beta, x sin beta - y cos beta]`.
+    pub sliding_rows: Vec<[f64; 3]>,
+    /// Rank of the sliding constraints.
+    pub sliding_rank: usize,
+}
+
+/// What a robot's wheels let it do, in words a student reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RobotKind {
+    /// Degree of mobility 3 and J of rank 3: any twist, at once.
+    Holonomic,
+    /// A fixed wheel's sliding constraint removes a direction of motion.
+    Nonholonomic,
+    /// Nothing forbids a direction, but no wheel drives it.
+    Underactuated,
+}
+
+impl RobotKind {
+    /// The word.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Holonomic => "holonomic",
+            Self::Nonholonomic => "nonholonomic",
+            Self::Underactuated => "underactuated",
+        }
+    }
+
+    /// Why, in a sentence.
+    #[must_use]
+    pub fn explanation(self) -> &'static str {
+        match self {
+            Self::Holonomic => "the wheels drive every planar twist and no wheel forbids one",
+            Self::Nonholonomic => {
+                "a fixed wheel cannot slip along its axle: that sliding constraint removes a direction of motion"
+            }
+            Self::Underactuated => {
+                "no wheel forbids a direction, but no wheel drives it either: the robot can be pushed that way but cannot go"
+            }
+        }
+    }
 }
 
 impl Mobility {
-    /// Holonomic: every planar twist can be commanded.
+    /// Holonomic: every planar twist can be commanded, and no wheel forbids one.
     #[must_use]
     pub fn holonomic(&self) -> bool {
-        self.rank == 3
+        self.rank == 3 && self.sliding_rank == 0
+    }
+
+    /// Siegwart's degree of mobility, `3 - rank` of the sliding constraints.
+    #[must_use]
+    pub fn degree_of_mobility(&self) -> usize {
+        3 - self.sliding_rank.min(3)
+    }
+
+    /// Holonomic, nonholonomic or underactuated.
+    #[must_use]
+    pub fn kind(&self) -> RobotKind {
+        if self.sliding_rank > 0 {
+            RobotKind::Nonholonomic
+        } else if self.rank < 3 {
+            RobotKind::Underactuated
+        } else {
+            RobotKind::Holonomic
+        }
     }
 }
 
@@ -46,16 +108,37 @@ impl Mobility {
 pub const RANK_TOLERANCE: f64 = 1e-9;
 
 impl Jacobian {
-    /// Stacks the wheels' rows in the chain's wheel order.
+    /// Stacks the wheels' rows in the chain's wheel order, with the fixed wheels'
+    /// sliding constraints.
     #[must_use]
     pub fn of(chain: &Chain) -> Self {
-        Self::from_rows(
+        let mut j = Self::from_rows(
             chain
                 .wheels()
                 .iter()
                 .map(crate::Wheel::jacobian_row)
                 .collect(),
-        )
+        );
+        j.sliding = chain.sliding_rows();
+        j
+    }
+
+    /// The fixed wheels' sliding constraints.
+    #[must_use]
+    pub fn sliding(&self) -> &[DVec3] {
+        &self.sliding
+    }
+
+    /// Rank of the sliding constraints, on the same balanced units as J's.
+    #[must_use]
+    pub fn sliding_rank(&self) -> usize {
+        balanced_rank(&self.sliding, self.length)
+    }
+
+    /// Length (mm) that balances the omega column against the others.
+    #[must_use]
+    pub fn balance_length(&self) -> f64 {
+        self.length
     }
 
     /// A Jacobian from explicit rows (one per wheel).
@@ -77,6 +160,7 @@ impl Jacobian {
             .collect();
         Self {
             rows,
+            sliding: Vec::new(),
             sigma,
             length,
             balanced: linalg::svd(&balanced),
@@ -121,6 +205,8 @@ impl Jacobian {
             singular_values: self.sigma,
             null_j: null_j.iter().map(DVec3::to_array).collect(),
             null_jt,
+            sliding_rows: self.sliding.iter().map(DVec3::to_array).collect(),
+            sliding_rank: self.sliding_rank(),
         }
     }
 
@@ -134,4 +220,24 @@ impl Jacobian {
             .sum();
         DVec3::new(xi.x, xi.y, xi.z / self.length)
     }
+}
+
+/// Rank of `rows` with their omega column divided by `length`, against [`RANK_TOLERANCE`].
+#[must_use]
+pub fn balanced_rank(rows: &[DVec3], length: f64) -> usize {
+    if rows.is_empty() {
+        return 0;
+    }
+    let balanced: Vec<DVec3> = rows
+        .iter()
+        .map(|r| {
+            let b = DVec3::new(r.x, r.y, r.z / length);
+            b / b.length().max(f64::MIN_POSITIVE)
+        })
+        .collect();
+    let s = linalg::svd(&balanced).sigma;
+    if s[0] <= 0.0 {
+        return 0;
+    }
+    s.iter().filter(|x| **x > RANK_TOLERANCE * s[0]).count()
 }

@@ -24,6 +24,7 @@
 
 mod chain;
 pub mod compare;
+pub mod design;
 mod error;
 pub mod exercise;
 #[cfg(not(target_arch = "wasm32"))]
@@ -47,6 +48,7 @@ mod twist;
 
 pub use chain::{Chain, Geometry, MAX_MODULES};
 pub use compare::{Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor};
+pub use design::{Design, ModuleKind, WheelKind, WheelSpec};
 pub use error::ModelError;
 pub use exercise::{Attempt, Exercise, Verdict};
 pub use floor::{
@@ -54,10 +56,10 @@ pub use floor::{
     Model, Wall, WallTouch,
 };
 pub use integrate::Integrator;
-pub use jacobian::{Jacobian, Mobility, RANK_TOLERANCE};
-pub use kinematics::{ForwardResult, Kinematics, WheelCommand};
+pub use jacobian::{Jacobian, Mobility, RANK_TOLERANCE, RobotKind};
+pub use kinematics::{Closure, ForwardResult, Kinematics, WheelCommand};
 pub use latch::Latch;
-pub use module::{ModuleType, Side, Wheel};
+pub use module::{ModuleType, Wheel};
 pub use motor::{MotorLimit, Saturation};
 pub use roller::{Rollers, WheelContact, WheelPhases, roller_rates};
 pub use routine::{Command, PAPER_SEGMENT_S, Preset, Segment};

@@ -3,6 +3,8 @@
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
+use crate::design::WheelKind;
+
 /// The two module types of the paper. Their rollers are mirror images, which is
 /// what lets a coupled pair move sideways.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -58,16 +60,7 @@ impl std::fmt::Display for ModuleType {
     }
 }
 
-/// Which side of its module a wheel is on (paper: wheel 1 left, wheel 2 right).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum Side {
-    /// The wheel at `y = +w`, at `beta = -90` deg.
-    Left,
-    /// The wheel at `y = -w`, at `beta = +90` deg.
-    Right,
-}
-
-/// One Mecanum wheel in the robot frame R, with the paper's angle conventions.
+/// One driven wheel (Swedish or fixed) in the robot frame R, with the paper's angle conventions.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Wheel {
     /// Contact point in R (mm): x forward, y left.
@@ -80,8 +73,12 @@ pub struct Wheel {
     pub radius: f64,
     /// Index of the module (0-based, front first) this wheel belongs to.
     pub module: usize,
-    /// Which side of its module the wheel is on.
-    pub side: Side,
+    /// Index among its module's driven wheels (the paper's: 0 left, 1 right).
+    pub index: usize,
+    /// Swedish or fixed.
+    pub kind: WheelKind,
+    /// Rollers around it (0 for a fixed wheel).
+    pub rollers: u32,
 }
 
 impl Wheel {
@@ -91,6 +88,24 @@ impl Wheel {
     pub fn roller_axis(&self) -> DVec2 {
         let a = self.beta + self.gamma;
         DVec2::new(a.sin(), -a.cos())
+    }
+
+    /// Direction a positive wheel speed drives the contact point, in R: `(-sin beta,
+    /// cos beta)`. The paper's mirrored motors send a left wheel (`beta = -90` deg)
+    /// forward and a right wheel (`+90` deg) backward.
+    #[must_use]
+    pub fn drive_direction(&self) -> DVec2 {
+        let (s, c) = self.beta.sin_cos();
+        DVec2::new(-s, c)
+    }
+
+    /// A fixed wheel's sliding constraint, `[cos beta, sin beta, x sin beta - y cos beta] . xi = 0`:
+    /// the contact point does not move along the wheel's axle.
+    #[must_use]
+    pub fn sliding_row(&self) -> DVec3 {
+        let (s, c) = self.beta.sin_cos();
+        let p = self.position;
+        DVec3::new(c, s, p.x * s - p.y * c)
     }
 
     /// Row of the inverse Jacobian: `phidot = row . xi_R`, i.e.

@@ -10,7 +10,8 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use crate::chain::Chain;
-use crate::module::{Side, Wheel};
+use crate::design::WheelKind;
+use crate::module::Wheel;
 use crate::twist::Twist;
 
 /// The rollers around one Mecanum wheel.
@@ -47,16 +48,6 @@ pub struct WheelContact {
 }
 
 impl Wheel {
-    /// Direction a positive wheel speed drives the wheel's centre, in R: the paper's
-    /// mirrored motors send a left wheel forward and a right wheel backward.
-    #[must_use]
-    pub fn drive_direction(&self) -> DVec2 {
-        match self.side {
-            Side::Left => DVec2::X,
-            Side::Right => DVec2::NEG_X,
-        }
-    }
-
     /// How this wheel meets the ground when the body moves with `twist` and the wheel turns at `speed` (rad/s).
     #[must_use]
     pub fn contact(&self, twist: Twist, speed: f64, rollers: &Rollers) -> WheelContact {
@@ -68,6 +59,15 @@ impl Wheel {
         // A roller spinning at rate s about `axis` moves its bottom point by s * radius * (z x axis);
         // rolling without slip cancels the slip's component across the axle.
         let across = DVec2::new(-axis.y, axis.x);
+        if self.kind == WheelKind::Fixed {
+            // No rollers: all the slip is the tyre's, along or across.
+            return WheelContact {
+                ground_velocity,
+                slip,
+                axle_slip: slip.length(),
+                roller_rate: 0.0,
+            };
+        }
         WheelContact {
             ground_velocity,
             slip,

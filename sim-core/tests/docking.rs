@@ -70,7 +70,13 @@ fn an_aligned_approach_docks_locks_the_pin_and_lifts_both_casters() {
         }
         // Centred: the rear module sits one pitch behind, in line.
         let (a, b) = (f.modules()[0].pose, f.modules()[1].pose);
-        let c = measure(a, glam::DVec2::ZERO, b, glam::DVec2::ZERO, P / 2.0);
+        let c = measure(
+            a,
+            glam::DVec2::ZERO,
+            b,
+            glam::DVec2::ZERO,
+            (-P / 2.0, P / 2.0),
+        );
         assert!(
             c.gap.abs() < 0.5 && c.lateral.abs() < 0.5,
             "{model:?} {c:?}"

@@ -61,7 +61,7 @@ proptest! {
         let e = builtin("fighting-wheels").unwrap();
         let v = check(&e, &Attempt { answer: Some(Answer::Numbers(wheels.clone())), ..Attempt::default() });
         if v.passed {
-            let t = Kinematics::new(Chain::with_types(&e.start.chain).unwrap()).forward(&wheels).unwrap().twist;
+            let t = Kinematics::new(e.start_scenario().unwrap().chain).forward(&wheels).unwrap().twist;
             let size = wheels.iter().map(|w| w * w).sum::<f64>().sqrt();
             // Within 2 deg of null(J^T): the twist is at most sin(2 deg) of what the speeds could give.
             prop_assert!(t.vx.hypot(t.vy) <= 0.035 * size * 27.3 + 1e-9, "{:?}", t);

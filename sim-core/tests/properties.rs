@@ -80,7 +80,7 @@ proptest! {
         // v(x_k) = v + omega z x (x_k, 0): its rows are the lone module's rows composed with it.
         let j = omnimod_sim::Jacobian::of(&chain);
         for (k, ty) in chain.modules().iter().enumerate() {
-            let lone = Chain::new(vec![*ty], chain.geometry()).unwrap();
+            let lone = Chain::new(vec![ty.clone()], chain.geometry()).unwrap();
             let lone_rows = omnimod_sim::Jacobian::of(&lone);
             let x = chain.axle_x(k);
             for side in 0..2 {

@@ -76,8 +76,8 @@ type Edit = Box<dyn FnOnce(&mut serde_json::Value)>;
 fn each_bad_value_is_named_with_its_field() {
     let cases: Vec<(Edit, &str)> = vec![
         (
-            Box::new(|v| v["version"] = 3.into()),
-            "version: this build reads versions 1 to 2, the file is version 3",
+            Box::new(|v| v["version"] = 4.into()),
+            "version: this build reads versions 1 to 3, the file is version 4",
         ),
         (
             Box::new(|v| v["chain"] = serde_json::json!([])),
@@ -89,7 +89,7 @@ fn each_bad_value_is_named_with_its_field() {
         ),
         (
             Box::new(|v| v["chain"][1] = "III".into()),
-            "chain[1]: unknown variant `III`",
+            "chain[1]: no module called \"III\": use I, II, a design of the gallery (omni,",
         ),
         (
             Box::new(|v| v["geometry"]["r"] = 0.0.into()),

@@ -5,7 +5,8 @@
 //! half-used: the app starts from the defaults, and the record is kept aside under
 //! [`UNREADABLE_KEY`] when the first new one replaces it, so nothing is lost with it.
 
-use omnimod_sim::{MAX_MODULES, ModuleType, Pose, Preset, Scenario, Segment, Twist, limits};
+use omnimod_sim::design::{designs_of, kind_named};
+use omnimod_sim::{Design, MAX_MODULES, Pose, Preset, Scenario, Segment, Twist, limits};
 use serde::{Deserialize, Serialize};
 
 use crate::state::chain_model::ChainModel;
@@ -30,8 +31,11 @@ pub const MAX_RECORD_BYTES: usize = 8 << 20;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Saved {
     pub version: u32,
-    /// Each robot's modules front to rear, and its pose.
-    pub robots: Vec<(Vec<ModuleType>, Pose)>,
+    /// Each robot's modules front to rear (named: `I`, `II` or a design), and its pose.
+    pub robots: Vec<(Vec<String>, Pose)>,
+    /// The designs the robots use besides the paper's.
+    #[serde(default)]
+    pub designs: Vec<Design>,
     pub selected: usize,
     pub routine: Vec<Segment>,
     pub input: DriveInput,
@@ -91,8 +95,12 @@ impl Saved {
             robots: world
                 .bodies
                 .iter()
-                .map(|b| (b.robot.modules().to_vec(), b.track.pose()))
+                .map(|b| {
+                    let names = b.robot.modules().iter().map(|m| m.name().to_owned());
+                    (names.collect(), b.track.pose())
+                })
                 .collect(),
+            designs: designs_of(world.bodies.iter().flat_map(|b| b.robot.modules())),
             selected: world.selected,
             routine: routine.to_vec(),
             input: input.clone(),
@@ -149,7 +157,12 @@ impl Saved {
             return Err(format!("{} robots", self.robots.len()));
         }
         let mut bodies = Vec::new();
-        for (modules, pose) in self.robots {
+        let g = omnimod_sim::Geometry::default();
+        for (names, pose) in self.robots {
+            let modules = names
+                .iter()
+                .map(|n| kind_named(n, &self.designs, &g).ok_or_else(|| format!("no module {n:?}")))
+                .collect::<Result<Vec<_>, _>>()?;
             let robot = ChainModel::new(modules).map_err(|e| e.to_string())?;
             if !pose.is_finite()
                 || pose.x.abs() > limits::POSITION
@@ -218,6 +231,7 @@ impl eframe::Storage for OneRecord<'_> {
 #[cfg(test)]
 mod tests {
     use eframe::Storage as _;
+    use omnimod_sim::ModuleType;
 
     use super::*;
 
@@ -232,7 +246,9 @@ mod tests {
             Pose::new(5.0, 6.0, 0.7),
         );
         assert_eq!(
-            world.apply(crate::state::world::WorldEdit::AddRobot(ModuleType::I)),
+            world.apply(crate::state::world::WorldEdit::AddRobot(
+                ModuleType::I.into()
+            )),
             Ok(())
         );
         let mut input = DriveInput::default();
@@ -295,7 +311,7 @@ mod tests {
             Tab::Drive,
         );
         old.version = 1;
-        old.robots[0].0 = vec![ModuleType::I];
+        old.robots[0].0 = vec!["I".to_owned()];
         old.store(&mut storage);
         assert_eq!(
             Saved::restore(Some(&storage))
@@ -317,7 +333,9 @@ mod tests {
         let mut storage = MemoryStorage::default();
         let mut world = World::default();
         assert_eq!(
-            world.apply(crate::state::world::WorldEdit::AddRobot(ModuleType::II)),
+            world.apply(crate::state::world::WorldEdit::AddRobot(
+                ModuleType::II.into()
+            )),
             Ok(())
         );
         let routine = Preset::Paper4.routine(3.0);

@@ -94,7 +94,7 @@ fn matrix(ui: &mut Ui, robot: &ChainModel) {
                         let colour = modules
                             .get(wheel.module)
                             .map_or(ui.visuals().text_color(), |ty| {
-                                Palette::current(ui.ctx()).module_text(*ty)
+                                Palette::current(ui.ctx()).module_text(ty)
                             });
                         ui.label(RichText::new(wheel_label(wheel, true)).color(colour));
                         for v in row.to_array() {
@@ -113,7 +113,11 @@ fn mobility_words(robot: &ChainModel) -> String {
         return "holonomic: this chain can move in any direction and turn at the same time"
             .to_owned();
     }
-    if let Some((q, _)) = robot.kinematics().free_motion() {
+    if let Some((q, _)) = robot
+        .kinematics()
+        .free_motion()
+        .filter(|_| robot.chain().is_lone())
+    {
         let y = if q.y.abs() > 0.05 {
             format!(", y = {} mm", num(q.y, 1))
         } else {

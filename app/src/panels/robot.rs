@@ -2,7 +2,7 @@
 //! to rear, a palette of modules to drag onto its connectors, and docking.
 
 use egui::{Button, Frame, RichText, Stroke, Ui};
-use omnimod_sim::{MAX_MODULES, ModuleType};
+use omnimod_sim::{MAX_MODULES, ModuleKind, ModuleType};
 
 use super::view::View;
 use crate::command::Command;
@@ -39,7 +39,7 @@ impl View for RobotPanel {
     }
 }
 
-fn chip(ty: ModuleType, theme: Theme) -> Button<'static> {
+fn chip(ty: &ModuleKind, theme: Theme) -> Button<'static> {
     let (fill, ink) = palette::module_chip(ty, theme);
     Button::new(RichText::new(format!("Module {ty}")).strong().color(ink))
         .fill(fill)
@@ -67,15 +67,16 @@ fn robots(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
 fn palette_row(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
     ui.label("Palette: drag a module onto a connector of the chain below.");
     ui.horizontal(|ui| {
-        for ty in [ModuleType::I, ModuleType::II] {
+        for ty in [ModuleType::I, ModuleType::II].map(ModuleKind::Paper) {
             let id = egui::Id::unique(("palette", ty.name()));
-            ui.dnd_drag_source(id, ty, |ui| ui.add(chip(ty, palette::theme(ui.ctx()))));
+            let theme = palette::theme(ui.ctx());
+            ui.dnd_drag_source(id, ty.clone(), |ui| ui.add(chip(&ty, theme)));
         }
     });
     let room = world.bodies.len() < MAX_ROBOTS;
     ui.horizontal_wrapped(|ui| {
         ui.label("Or put one on the floor alone:");
-        for ty in [ModuleType::I, ModuleType::II] {
+        for ty in [ModuleType::I, ModuleType::II].map(ModuleKind::Paper) {
             let add = ui
                 .add_enabled(room, Button::new(format!("Lone {ty}")))
                 .on_disabled_hover_text(format!("The floor holds at most {MAX_ROBOTS} robots"));
@@ -106,7 +107,7 @@ fn chain(ui: &mut Ui, world: &World, module: &mut usize, edit: &mut Option<World
             } else {
                 Stroke::NONE
             };
-            let (fill, ink) = palette::module_chip(*ty, palette::theme(ui.ctx()));
+            let (fill, ink) = palette::module_chip(ty, palette::theme(ui.ctx()));
             let text = RichText::new(ty.name()).strong().color(ink);
             let button = ui
                 .add(
@@ -123,7 +124,10 @@ fn chain(ui: &mut Ui, world: &World, module: &mut usize, edit: &mut Option<World
         drop_zone(ui, "drop at rear", room, End::Rear, edit);
     });
 
-    let ty = modules.get(*module).copied().unwrap_or(ModuleType::I);
+    let ty = modules
+        .get(*module)
+        .cloned()
+        .unwrap_or(ModuleKind::Paper(ModuleType::I));
     ui.horizontal_wrapped(|ui| {
         ui.label(format!("M{} (type {ty}):", *module + 1));
         if ui
@@ -156,7 +160,7 @@ fn chain(ui: &mut Ui, world: &World, module: &mut usize, edit: &mut Option<World
     });
     egui::Grid::new("chain_add").num_columns(2).show(ui, |ui| {
         for end in [End::Front, End::Rear] {
-            for ty in [ModuleType::I, ModuleType::II] {
+            for ty in [ModuleType::I, ModuleType::II].map(ModuleKind::Paper) {
                 let at = if end == End::Front { "front" } else { "rear" };
                 let add = ui
                     .add_enabled(room, Button::new(format!("Add {ty} at {at}")))
@@ -176,13 +180,16 @@ fn drop_zone(ui: &mut Ui, label: &str, room: bool, end: End, edit: &mut Option<W
         .inner_margin(6.0)
         .stroke(Stroke::new(1.0, ui.visuals().weak_text_color()))
         .corner_radius(4.0);
-    let (_, dropped) = ui.dnd_drop_zone::<ModuleType, ()>(frame, |ui| {
+    let (_, dropped) = ui.dnd_drop_zone::<ModuleKind, ()>(frame, |ui| {
         ui.weak(label);
     });
     if let Some(ty) = dropped
         && room
     {
-        *edit = Some(WorldEdit::Chain(ChainEdit::Add(end, *ty)));
+        *edit = Some(WorldEdit::Chain(ChainEdit::Add(
+            end,
+            ModuleKind::clone(&ty),
+        )));
     }
 }
 

@@ -4,8 +4,8 @@
 //! changes; every frame merely evaluates it for the current twist.
 
 use omnimod_sim::{
-    Chain, Command, Geometry, Kinematics, MAX_MODULES, Mobility, ModelError, ModuleType, Motion,
-    MotorLimit, Side, Twist, Wheel,
+    Chain, Command, Geometry, Kinematics, MAX_MODULES, Mobility, ModelError, ModuleKind, Motion,
+    MotorLimit, Twist, Wheel,
 };
 
 /// The prototype's 30 rpm gear motors. Not enforced: the app shows what the
@@ -22,9 +22,9 @@ pub enum End {
 }
 
 /// One change a user can make to the chain.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum ChainEdit {
-    Add(End, ModuleType),
+    Add(End, ModuleKind),
     Remove(usize),
     Swap(usize),
     /// Move module `k` one place towards the front.
@@ -49,7 +49,7 @@ pub struct ChainModel {
 }
 
 impl ChainModel {
-    pub fn new(modules: Vec<ModuleType>) -> Result<Self, ModelError> {
+    pub fn new<K: Into<ModuleKind>>(modules: Vec<K>) -> Result<Self, ModelError> {
         Ok(Self::from_chain(Chain::new(modules, Geometry::default())?))
     }
 
@@ -69,7 +69,7 @@ impl ChainModel {
         }
     }
 
-    pub fn modules(&self) -> &[ModuleType] {
+    pub fn modules(&self) -> &[ModuleKind] {
         self.kin.chain().modules()
     }
 
@@ -92,7 +92,7 @@ impl ChainModel {
     /// Applies an edit. One the chain cannot take (beyond its length limits)
     /// leaves the robot unchanged and returns `false`.
     pub fn edit(&mut self, edit: ChainEdit) -> bool {
-        let Some(modules) = edited(self.modules(), edit) else {
+        let Some(modules) = edited(self.modules(), edit.clone()) else {
             return false;
         };
         // An edit keeps the chain's geometry (a loaded scenario may have its own r, w, p).
@@ -124,7 +124,7 @@ impl ChainModel {
 }
 
 /// The module list after an edit, or `None` when the edit would leave 1..=64.
-pub fn edited(modules: &[ModuleType], edit: ChainEdit) -> Option<Vec<ModuleType>> {
+pub fn edited(modules: &[ModuleKind], edit: ChainEdit) -> Option<Vec<ModuleKind>> {
     let mut out = modules.to_vec();
     match edit {
         ChainEdit::Add(end, ty) => {
@@ -154,13 +154,18 @@ pub fn edited(modules: &[ModuleType], edit: ChainEdit) -> Option<Vec<ModuleType>
     Some(out)
 }
 
-/// "M1 left" (long) or "M1 L" (short), numbering modules from 1 at the front.
+/// "M1 left" (long) or "M1 L" (short) for a wheel of the paper's layout, whose
+/// first wheel is on the left; "M1 w3" for the third wheel of another design.
+/// Modules are numbered from 1 at the front.
 pub fn wheel_label(wheel: &Wheel, short: bool) -> String {
-    let side = match (wheel.side, short) {
-        (Side::Left, false) => "left",
-        (Side::Right, false) => "right",
-        (Side::Left, true) => "L",
-        (Side::Right, true) => "R",
+    let paper_left = wheel.index == 0 && (wheel.beta + std::f64::consts::FRAC_PI_2).abs() < 1e-9;
+    let paper_right = wheel.index == 1 && (wheel.beta - std::f64::consts::FRAC_PI_2).abs() < 1e-9;
+    let side = match (paper_left, paper_right, short) {
+        (true, _, false) => "left".to_owned(),
+        (true, _, true) => "L".to_owned(),
+        (_, true, false) => "right".to_owned(),
+        (_, true, true) => "R".to_owned(),
+        _ => format!("w{}", wheel.index + 1),
     };
     format!("M{} {side}", wheel.module + 1)
 }
@@ -168,38 +173,47 @@ pub fn wheel_label(wheel: &Wheel, short: bool) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use ModuleType::{I, II};
+    fn i() -> ModuleKind {
+        ModuleKind::Paper(ModuleType::I)
+    }
+
+    fn ii() -> ModuleKind {
+        ModuleKind::Paper(ModuleType::II)
+    }
 
     #[test]
     fn edits_change_the_chain_at_the_right_place() {
-        let chain = [I, II];
+        let chain = [i(), ii()];
         assert_eq!(
-            edited(&chain, ChainEdit::Add(End::Front, II)),
-            Some(vec![II, I, II])
+            edited(&chain, ChainEdit::Add(End::Front, ii())),
+            Some(vec![ii(), i(), ii()])
         );
         assert_eq!(
-            edited(&chain, ChainEdit::Add(End::Rear, I)),
-            Some(vec![I, II, I])
+            edited(&chain, ChainEdit::Add(End::Rear, i())),
+            Some(vec![i(), ii(), i()])
         );
-        assert_eq!(edited(&chain, ChainEdit::Remove(0)), Some(vec![II]));
-        assert_eq!(edited(&chain, ChainEdit::Swap(1)), Some(vec![I, I]));
-        assert_eq!(edited(&chain, ChainEdit::MoveForward(1)), Some(vec![II, I]));
+        assert_eq!(edited(&chain, ChainEdit::Remove(0)), Some(vec![ii()]));
+        assert_eq!(edited(&chain, ChainEdit::Swap(1)), Some(vec![i(), i()]));
+        assert_eq!(
+            edited(&chain, ChainEdit::MoveForward(1)),
+            Some(vec![ii(), i()])
+        );
         assert_eq!(edited(&chain, ChainEdit::MoveForward(0)), None);
     }
 
     #[test]
     fn edits_stay_within_the_length_limits() {
-        assert_eq!(edited(&[I], ChainEdit::Remove(0)), None);
-        assert_eq!(edited(&[I, II], ChainEdit::Remove(2)), None);
-        assert_eq!(edited(&[I, II], ChainEdit::Swap(5)), None);
-        let full = vec![I; MAX_MODULES];
-        assert_eq!(edited(&full, ChainEdit::Add(End::Rear, II)), None);
-        assert_eq!(edited(&full, ChainEdit::Add(End::Front, II)), None);
+        assert_eq!(edited(&[i()], ChainEdit::Remove(0)), None);
+        assert_eq!(edited(&[i(), ii()], ChainEdit::Remove(2)), None);
+        assert_eq!(edited(&[i(), ii()], ChainEdit::Swap(5)), None);
+        let full = vec![i(); MAX_MODULES];
+        assert_eq!(edited(&full, ChainEdit::Add(End::Rear, ii())), None);
+        assert_eq!(edited(&full, ChainEdit::Add(End::Front, ii())), None);
     }
 
     #[test]
     fn a_lone_module_turns_when_told_to_strafe() -> Result<(), ModelError> {
-        let robot = ChainModel::new(vec![I])?;
+        let robot = ChainModel::new(vec![i()])?;
         let drive = robot.drive(Twist::new(0.0, 100.0, 0.0))?;
         assert!(drive.achieved.vy.abs() < 1e-9);
         assert!(drive.achieved.omega.abs() > 0.1);

@@ -46,7 +46,7 @@ impl Track {
             .modules()
             .iter()
             .zip(&self.modules)
-            .map(|(&ty, t)| TrailView::new(TrailKind::Module(ty), t))
+            .map(|(ty, t)| TrailView::new(TrailKind::Module(ty.paper()), t))
             .collect();
         views.push(TrailView::new(TrailKind::Reference, &self.reference));
         views

@@ -4,26 +4,29 @@
 //! the high-contrast one (a projector washes colours out).
 
 use egui::Color32;
-use omnimod_sim::ModuleType;
+use omnimod_sim::{ModuleKind, ModuleType};
 
 use crate::state::settings::Theme;
 
-/// A module type's fill (the robot panel's chips, under white text).
-pub fn module(ty: ModuleType) -> Color32 {
-    match ty {
-        ModuleType::I => Color32::from_rgb(70, 130, 200),
-        ModuleType::II => Color32::from_rgb(225, 140, 45),
+/// A module's fill (the robot panel's chips, under white text): the paper's type I
+/// blue, II orange, any other design green.
+pub fn module(kind: &ModuleKind) -> Color32 {
+    match kind.paper() {
+        Some(ModuleType::I) => Color32::from_rgb(70, 130, 200),
+        Some(ModuleType::II) => Color32::from_rgb(225, 140, 45),
+        None => Color32::from_rgb(50, 140, 95),
     }
 }
 
 /// A module type's chip in the robot panel: its fill, lighter in the high-contrast
 /// theme so that dark ink on it reaches 7:1, and the ink (black or white, whichever
 /// reads better on it).
-pub fn module_chip(ty: ModuleType, theme: Theme) -> (Color32, Color32) {
-    let fill = match (theme, ty) {
-        (Theme::HighContrast, ModuleType::I) => Color32::from_rgb(125, 175, 240),
-        (Theme::HighContrast, ModuleType::II) => Color32::from_rgb(245, 170, 80),
-        _ => module(ty),
+pub fn module_chip(kind: &ModuleKind, theme: Theme) -> (Color32, Color32) {
+    let fill = match (theme, kind.paper()) {
+        (Theme::HighContrast, Some(ModuleType::I)) => Color32::from_rgb(125, 175, 240),
+        (Theme::HighContrast, Some(ModuleType::II)) => Color32::from_rgb(245, 170, 80),
+        (Theme::HighContrast, None) => Color32::from_rgb(110, 215, 150),
+        _ => module(kind),
     };
     (fill, ink_on(fill))
 }
@@ -48,6 +51,8 @@ pub struct Palette {
     /// A type I module's name ("M1 L" in the Jacobian's table).
     pub module_i: Color32,
     pub module_ii: Color32,
+    /// A module of any other design.
+    pub module_design: Color32,
     /// A check that passed.
     pub passed: Color32,
     /// Errors and wheels asked to spin faster than the motors can.
@@ -63,6 +68,7 @@ const DARK: Palette = Palette {
     strong: Color32::WHITE,
     module_i: Color32::from_rgb(110, 165, 235),
     module_ii: Color32::from_rgb(235, 155, 70),
+    module_design: Color32::from_rgb(100, 200, 140),
     passed: Color32::from_rgb(80, 190, 110),
     over_limit: Color32::from_rgb(255, 110, 100),
     warning: Color32::from_rgb(255, 160, 40),
@@ -76,6 +82,7 @@ const LIGHT: Palette = Palette {
     strong: Color32::BLACK,
     module_i: Color32::from_rgb(30, 90, 170),
     module_ii: Color32::from_rgb(160, 80, 0),
+    module_design: Color32::from_rgb(20, 110, 60),
     passed: Color32::from_rgb(20, 120, 50),
     over_limit: Color32::from_rgb(190, 30, 30),
     warning: Color32::from_rgb(160, 70, 0),
@@ -89,6 +96,7 @@ const HIGH_CONTRAST: Palette = Palette {
     strong: Color32::WHITE,
     module_i: Color32::from_rgb(130, 190, 255),
     module_ii: Color32::from_rgb(255, 180, 90),
+    module_design: Color32::from_rgb(120, 230, 160),
     passed: Color32::from_rgb(90, 230, 120),
     over_limit: Color32::from_rgb(255, 130, 130),
     warning: Color32::from_rgb(255, 200, 80),
@@ -110,21 +118,23 @@ impl Palette {
     }
 
     /// A module type's name written on the panel.
-    pub fn module_text(&self, ty: ModuleType) -> Color32 {
-        match ty {
-            ModuleType::I => self.module_i,
-            ModuleType::II => self.module_ii,
+    pub fn module_text(&self, kind: &ModuleKind) -> Color32 {
+        match kind.paper() {
+            Some(ModuleType::I) => self.module_i,
+            Some(ModuleType::II) => self.module_ii,
+            None => self.module_design,
         }
     }
 
     /// The text colours with their names, for checking them against `panel`.
-    pub fn texts(&self) -> [(&'static str, Color32); 9] {
+    pub fn texts(&self) -> [(&'static str, Color32); 10] {
         [
             ("text", self.text),
             ("weak", self.weak),
             ("strong", self.strong),
             ("module I", self.module_i),
             ("module II", self.module_ii),
+            ("module of another design", self.module_design),
             ("passed", self.passed),
             ("over limit", self.over_limit),
             ("warning", self.warning),

@@ -107,7 +107,7 @@ mod tests {
         // White on the orange fill was 2.6:1, on the blue 4.0:1.
         for theme in [Theme::Dark, Theme::Light, Theme::HighContrast] {
             for ty in [omnimod_sim::ModuleType::I, omnimod_sim::ModuleType::II] {
-                let (fill, ink) = palette::module_chip(ty, theme);
+                let (fill, ink) = palette::module_chip(&ty.into(), theme);
                 let ratio = palette::contrast(ink, fill);
                 assert!(
                     ratio >= palette::required_contrast(theme),

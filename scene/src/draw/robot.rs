@@ -2,7 +2,7 @@
 //! with its caster, and the Mecanum wheels with their rollers.
 
 use omnimod_sim::glam::{DQuat, DVec3};
-use omnimod_sim::{Latch, Rollers, Side};
+use omnimod_sim::{Latch, Rollers};
 
 use super::{Builder, Frame};
 use crate::body;
@@ -24,7 +24,7 @@ pub(super) fn draw(b: &mut Builder<'_>, robot: &RobotView, rollers: &Rollers, la
 
 fn draw_module(b: &mut Builder<'_>, f: &Frame, m: &ModuleView, latch: &Latch) {
     let ax = m.axle_x;
-    let colour = colors::module(m.ty);
+    let colour = colors::module(m.kind.paper());
     let part =
         |b: &mut Builder<'_>, kind: Kind, centre: DVec3, rot: DQuat, size: DVec3, paint: Paint| {
             b.push(
@@ -57,7 +57,7 @@ fn draw_module(b: &mut Builder<'_>, f: &Frame, m: &ModuleView, latch: &Latch) {
     );
     let deck_top = f.point(DVec3::new(ax + 8.0, 0.0, body::TOP + body::DECK + 0.4));
     b.label_on(
-        m.ty.name(),
+        m.kind.name(),
         deck_top,
         LabelKind::Module,
         colors::label(),
@@ -169,10 +169,8 @@ fn draw_latch(b: &mut Builder<'_>, f: &Frame, m: &ModuleView, latch: &Latch, col
 fn draw_wheel(b: &mut Builder<'_>, f: &Frame, w: &WheelView, rollers: &Rollers) {
     let centre = DVec3::new(w.position.x, w.position.y, w.radius);
     // Spin about the body's +y axis: a positive speed rolls a left wheel forward and a right wheel backward.
-    let spin = match w.side {
-        Side::Left => w.phase,
-        Side::Right => -w.phase,
-    };
+    // The wheel is drawn with its axle along y: a wheel driving towards -x turns backwards.
+    let spin = if w.drive.x >= 0.0 { w.phase } else { -w.phase };
     let wheel_rot = f.yaw * DQuat::from_rotation_y(spin);
     let along_y = DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2);
     let hub_paint = if w.over_limit {

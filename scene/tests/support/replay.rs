@@ -87,7 +87,7 @@ pub fn snapshot_at(scenario: &Scenario, t: f64) -> Result<SceneSnapshot, ModelEr
         .modules()
         .iter()
         .zip(&modules)
-        .map(|(&ty, trail)| TrailView::new(TrailKind::Module(ty), trail))
+        .map(|(ty, trail)| TrailView::new(TrailKind::Module(ty.paper()), trail))
         .collect();
     trails.push(TrailView::new(TrailKind::Reference, &reference));
     Ok(SceneSnapshot {

@@ -92,8 +92,9 @@ pub struct Exercise {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Start {
-    /// The main chain's module types, front to rear.
-    pub chain: Vec<ModuleType>,
+    /// The main chain's modules, front to rear, named as in a scenario file: `I`,
+    /// `II`, a gallery design's name or one of the floor's `designs`.
+    pub chain: Vec<String>,
     /// Where R of the main chain starts (mm, rad).
     #[serde(default)]
     pub pose: Pose,

@@ -131,17 +131,18 @@ pub fn check(c: &Capture, p: &DockingParams) -> Result<(), DockRefusal> {
 }
 
 /// The capture of a rear module (pose, world velocity of its male tip) behind a front
-/// module, with connectors `half_pitch` mm from each axle.
+/// module, the front's socket `socket` mm along its x axis (negative: behind its
+/// origin) and the rear's tip `tip` mm along its own.
 #[must_use]
 pub fn measure(
     front: Pose,
     front_tip_velocity: DVec2,
     rear: Pose,
     rear_tip_velocity: DVec2,
-    half_pitch: f64,
+    (socket, tip): (f64, f64),
 ) -> Capture {
-    let socket = front.transform_point(DVec2::new(-half_pitch, 0.0));
-    let tip = rear.transform_point(DVec2::new(half_pitch, 0.0));
+    let socket = front.transform_point(DVec2::new(socket, 0.0));
+    let tip = rear.transform_point(DVec2::new(tip, 0.0));
     let to_front = DVec2::from_angle(-front.theta);
     let offset = to_front.rotate(tip - socket);
     let closing = to_front.rotate(rear_tip_velocity - front_tip_velocity).x;
@@ -211,7 +212,7 @@ mod tests {
             -2.0 * p * 0.3f64.sin() - 5.0 * 0.3f64.sin(),
             0.3,
         );
-        let c = measure(front, DVec2::ZERO, rear, DVec2::ZERO, p);
+        let c = measure(front, DVec2::ZERO, rear, DVec2::ZERO, (-p, p));
         assert!((c.gap - 5.0).abs() < 1e-9 && c.lateral.abs() < 1e-9 && c.heading.abs() < 1e-9);
         assert_eq!(check(&c, &DockingParams::default()), Ok(()));
     }

@@ -94,7 +94,7 @@ impl Floor {
                     .filter(move |&o| owner.get(o) != Some(&i))
                     .filter(move |&o| (self.modules[o].pose.position() - at).length() <= reach)
                     .filter(move |&o| self.solid_pair(m, o))
-                    .map(move |o| (m, off, Some(o), self.body_at(self.modules[o].pose)))
+                    .map(move |o| (m, off, Some(o), self.body_at(o, self.modules[o].pose)))
             })
             .collect();
         for &(m, off) in &offsets {
@@ -108,9 +108,9 @@ impl Floor {
         // Each pair's overlap with the robot a fraction `s` along its step.
         let depths = |s: f64| {
             let pose = lerp(from, to, s);
-            pairs.iter().map(move |(_, off, _, theirs)| {
+            pairs.iter().map(move |(m, off, _, theirs)| {
                 let at = pose.transform_point(*off);
-                let mine = self.body_at(Pose::new(at.x, at.y, pose.theta));
+                let mine = self.body_at(*m, Pose::new(at.x, at.y, pose.theta));
                 separation(&mine, theirs).map_or(0.0, |s| (-s.distance).max(0.0))
             })
         };
@@ -177,25 +177,30 @@ impl Floor {
             let state = &mut self.modules[m];
             state.pose = Pose::new(at.x, at.y, pose.theta);
             state.velocity = (world.truncate() + world.z * arm.perp()).extend(world.z);
-            let mut phases = WheelPhases {
-                wheel: state.wheel_angle.to_vec(),
-                roller: state.roller_angle.to_vec(),
-            };
-            let mut rates = [0.0; 2];
-            for (side, rate) in rates.iter_mut().enumerate() {
-                let j = 2 * k + side;
+            let first = robot.chain().first_wheel(k);
+            let n = state.wheel_speed.len();
+            let mut rates = vec![0.0; n];
+            for (w, rate) in rates.iter_mut().enumerate() {
+                let j = first + w;
                 let speed = robot.wheel_speeds.get(j).copied().unwrap_or(0.0);
-                let contact = wheels[j].contact(twist, speed, &self.params.rollers);
+                let Some(wheel) = wheels.get(j) else {
+                    continue;
+                };
+                let contact = wheel.contact(twist, speed, &self.params.rollers);
                 *rate = contact.roller_rate;
-                state.wheel_speed[side] = speed;
-                state.wheel_command[side] = speed;
-                state.encoder[side] += dt * speed;
-                state.axle_slip[side] = contact.axle_slip;
+                state.wheel_speed[w] = speed;
+                state.wheel_command[w] = speed;
+                state.encoder[w] += dt * speed;
+                state.axle_slip[w] = contact.axle_slip;
             }
+            let mut phases = WheelPhases {
+                wheel: std::mem::take(&mut state.wheel_angle),
+                roller: std::mem::take(&mut state.roller_angle),
+            };
             phases.advance(&state.wheel_speed, &rates, dt);
             state.roller_rate = rates;
-            state.wheel_angle = [phases.wheel[0], phases.wheel[1]];
-            state.roller_angle = [phases.roller[0], phases.roller[1]];
+            state.wheel_angle = phases.wheel;
+            state.roller_angle = phases.roller;
         }
     }
 }

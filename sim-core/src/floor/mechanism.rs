@@ -53,9 +53,10 @@ impl Floor {
     /// from it.
     #[must_use]
     pub fn socket_axis(&self, m: usize) -> Option<SocketAxis> {
-        let tail = self.modules[self.robot_of(m)?.tail()].pose;
+        let t = self.robot_of(m)?.tail();
+        let tail = self.modules[t].pose;
         Some(SocketAxis {
-            origin: tail.transform_point(DVec2::new(-self.params.geometry.p / 2.0, 0.0)),
+            origin: tail.transform_point(DVec2::new(self.connectors(t).0, 0.0)),
             direction: -DVec2::from_angle(tail.theta),
         })
     }
@@ -77,23 +78,34 @@ impl Floor {
         Ok(turn_drive_turn(
             &c,
             Body {
-                half_pitch: self.params.geometry.p / 2.0,
-                half_length: self.params.body_half_length(),
-                half_width: self.params.body_half_width(),
+                half_pitch: self.connectors(r).1,
+                half_length: self.modules[r].design.body.length / 2.0,
+                half_width: self.modules[r].design.body.width / 2.0,
             },
         ))
     }
 
     /// The capture of module `r`'s male connector behind module `f`'s female one.
     pub(super) fn capture_of(&self, f: usize, r: usize) -> Capture {
-        let half = self.params.geometry.p / 2.0;
+        let (socket, tip) = (self.connectors(f).0, self.connectors(r).1);
         let (mf, mr) = (&self.modules[f], &self.modules[r]);
         measure(
             mf.pose,
-            mf.point_velocity(DVec2::new(-half, 0.0)),
+            mf.point_velocity(DVec2::new(socket, 0.0)),
             mr.pose,
-            mr.point_velocity(DVec2::new(half, 0.0)),
-            half,
+            mr.point_velocity(DVec2::new(tip, 0.0)),
+            (socket, tip),
+        )
+    }
+
+    /// Module `m`'s connectors on its x axis (mm): the rear socket (negative) and the front tip.
+    pub(super) fn connectors(&self, m: usize) -> (f64, f64) {
+        self.modules.get(m).map_or_else(
+            || {
+                let half = self.params.geometry.p / 2.0;
+                (-half, half)
+            },
+            |s| (s.design.connectors.rear, s.design.connectors.front),
         )
     }
 
@@ -165,13 +177,14 @@ impl Floor {
 
     /// The rear robot's R pose now and once aligned exactly behind module `f`.
     fn centring_path(&self, f: usize, r: usize) -> (Pose, Pose) {
-        let p = self.params.geometry.p;
         let front = self.modules[f].pose;
         let Some(rear) = self.robot_of(r) else {
             return (front, front);
         };
         let head_x = rear.chain().axle_x(0);
-        let target = front.transform_point(DVec2::new(-p - head_x, 0.0));
+        // The rear's cone tip on the front's socket.
+        let gap = self.connectors(f).0 - self.connectors(r).1;
+        let target = front.transform_point(DVec2::new(gap - head_x, 0.0));
         // The heading nearest the rear robot's, so the path does not spin a whole turn.
         let d = front.theta - rear.pose.theta;
         let theta =

@@ -28,10 +28,7 @@ pub const FOOTPRINT_LENGTH: f64 = 143.5;
 /// Width of a module's footprint (mm).
 pub const FOOTPRINT_WIDTH: f64 = 176.0;
 
-/// The drawn chassis' half length over the pitch: 64 mm of 132.
-const BODY_LENGTH_RATIO: f64 = 64.0 / 132.0;
-/// Half a wheel's width with its side plates (mm): 176 mm across at the 66 mm half-track.
-const WHEEL_HALF_WIDTH: f64 = 22.0;
+use crate::design::{BODY_LENGTH_RATIO, WHEEL_HALF_WIDTH};
 
 /// Admissible rollers per wheel ([`Rollers::count`]).
 pub const ROLLER_COUNT: RangeInclusive<u32> = 4..=16;

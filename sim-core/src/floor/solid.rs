@@ -22,24 +22,32 @@ impl Floor {
     /// front left corner (world, mm).
     #[must_use]
     pub fn footprint(&self, m: usize) -> Option<[DVec2; 4]> {
-        Some(self.body_at(self.modules.get(m)?.pose))
+        Some(self.body_at(m, self.modules.get(m)?.pose))
     }
 
-    /// A module's footprint were its axle at `pose`.
-    pub(super) fn body_at(&self, pose: Pose) -> [DVec2; 4] {
-        rectangle(
-            pose.position(),
-            pose.theta,
-            self.params.body_half_length(),
-            self.params.body_half_width(),
-        )
+    /// Module `m`'s footprint were its origin (the paper's axle) at `pose`.
+    pub(super) fn body_at(&self, m: usize, pose: Pose) -> [DVec2; 4] {
+        let (l, w) = self.modules.get(m).map_or(
+            (
+                self.params.body_half_length(),
+                self.params.body_half_width(),
+            ),
+            |s| (s.design.body.length / 2.0, s.design.body.width / 2.0),
+        );
+        rectangle(pose.position(), pose.theta, l, w)
     }
 
-    /// Radius of the circle about its axle that holds a module's footprint (mm).
+    /// Radius of the circle about its origin that holds any module's footprint (mm).
     pub(super) fn body_radius(&self) -> f64 {
-        self.params
-            .body_half_length()
-            .hypot(self.params.body_half_width())
+        self.modules
+            .iter()
+            .map(|s| (s.design.body.length / 2.0).hypot(s.design.body.width / 2.0))
+            .fold(
+                self.params
+                    .body_half_length()
+                    .hypot(self.params.body_half_width()),
+                f64::max,
+            )
     }
 
     /// Whether modules `a` and `b` are solid to each other: in different robots and
@@ -73,7 +81,7 @@ impl Floor {
         if (pa.position() - pb.position()).length() > 2.0 * self.body_radius() + reach {
             return None;
         }
-        separation(&self.body_at(pa), &self.body_at(pb))
+        separation(&self.body_at(a, pa), &self.body_at(b, pb))
     }
 
     /// Logs `Bumped` for each pair of solid modules that touch now and did not in the

@@ -1,6 +1,8 @@
 //! The floor's state: each module's pose, velocity, wheels and latch; the robots the
 //! locked couplings make of them; and the bookkeeping that regroups them.
 
+use std::sync::Arc;
+
 use glam::{DVec2, DVec3};
 use serde::Serialize;
 
@@ -8,6 +10,7 @@ use super::contact::BandCholesky;
 use super::docking::{Link, Stage};
 use super::{Floor, FloorError, FloorParams, Model};
 use crate::chain::{Chain, MAX_MODULES};
+use crate::design::{Design, ModuleKind};
 use crate::kinematics::Kinematics;
 use crate::module::ModuleType;
 use crate::routine::Command;
@@ -16,46 +19,57 @@ use crate::twist::{Pose, Twist};
 /// One module's state.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ModuleState {
-    /// The module's type (its rollers' handedness).
-    pub ty: ModuleType,
+    /// What the module is: one of the paper's types or a design.
+    pub kind: ModuleKind,
+    /// Its design at the floor's geometry: wheels, body, connectors.
+    #[serde(skip)]
+    pub design: Arc<Design>,
     /// Pose of the axle midpoint.
     pub pose: Pose,
     /// World velocity of the axle midpoint (mm/s) and turn rate (rad/s).
     pub velocity: DVec3,
-    /// Wheel speeds (rad/s, left then right, mirrored-motor convention).
-    pub wheel_speed: [f64; 2],
+    /// Wheel speeds (rad/s, one per driven wheel in its design's order; the paper's: left then right).
+    pub wheel_speed: Vec<f64>,
     /// The speeds the wheels are told (rad/s, left then right).
-    pub wheel_command: [f64; 2],
+    pub wheel_command: Vec<f64>,
     /// Wheel angles (rad, wrapped to one turn, left then right).
-    pub wheel_angle: [f64; 2],
+    pub wheel_angle: Vec<f64>,
     /// What the wheel encoders read: the angle each wheel has turned since the
     /// start (rad, not wrapped), left then right, in the wheel-speed convention.
-    pub encoder: [f64; 2],
+    pub encoder: Vec<f64>,
     /// Angles of the ground rollers about their axles (rad, wrapped).
-    pub roller_angle: [f64; 2],
+    pub roller_angle: Vec<f64>,
     /// The ground rollers' spin rates (rad/s).
-    pub roller_rate: [f64; 2],
+    pub roller_rate: Vec<f64>,
     /// Slip of each wheel's contact along its roller's axle (mm/s): zero when rolling cleanly.
-    pub axle_slip: [f64; 2],
+    pub axle_slip: Vec<f64>,
     /// Latch servo angle (rad): 0 unlocked with the caster down, `Latch::travel` locked.
     pub latch: f64,
 }
 
 impl ModuleState {
-    fn new(ty: ModuleType, pose: Pose) -> Self {
+    fn new(kind: ModuleKind, design: Arc<Design>, pose: Pose) -> Self {
+        let n = design.driven_count();
         Self {
-            ty,
+            kind,
+            design,
             pose,
             velocity: DVec3::ZERO,
-            wheel_speed: [0.0; 2],
-            wheel_command: [0.0; 2],
-            wheel_angle: [0.0; 2],
-            encoder: [0.0; 2],
-            roller_angle: [0.0; 2],
-            roller_rate: [0.0; 2],
-            axle_slip: [0.0; 2],
+            wheel_speed: vec![0.0; n],
+            wheel_command: vec![0.0; n],
+            wheel_angle: vec![0.0; n],
+            encoder: vec![0.0; n],
+            roller_angle: vec![0.0; n],
+            roller_rate: vec![0.0; n],
+            axle_slip: vec![0.0; n],
             latch: 0.0,
         }
+    }
+
+    /// The paper's type, if the module is one.
+    #[must_use]
+    pub fn paper(&self) -> Option<ModuleType> {
+        self.kind.paper()
     }
 
     /// World velocity of the module's point `local` (mm/s).
@@ -158,9 +172,13 @@ impl Floor {
         })
     }
 
-    /// Places a robot of `types` (front first) with R at `pose`, its couplings locked.
-    /// Returns its front module's number.
-    pub fn add_robot(&mut self, types: &[ModuleType], pose: Pose) -> Result<usize, FloorError> {
+    /// Places a robot of `types` (the paper's types or designs, front first) with R
+    /// at `pose`, its couplings locked. Returns its front module's number.
+    pub fn add_robot<K: Clone + Into<ModuleKind>>(
+        &mut self,
+        types: &[K],
+        pose: Pose,
+    ) -> Result<usize, FloorError> {
         if !pose.is_finite() {
             return Err(FloorError::Pose);
         }
@@ -169,9 +187,10 @@ impl Floor {
             return Err(FloorError::Full);
         }
         let first = self.modules.len();
-        for (k, ty) in types.iter().enumerate() {
+        for (k, kind) in chain.modules().iter().enumerate() {
             let at = pose.transform_point(DVec2::new(chain.axle_x(k), 0.0));
-            let mut m = ModuleState::new(*ty, Pose::new(at.x, at.y, pose.theta));
+            let design = Arc::clone(&chain.designs()[k]);
+            let mut m = ModuleState::new(kind.clone(), design, Pose::new(at.x, at.y, pose.theta));
             if types.len() > 1 {
                 m.latch = self.params.latch.travel;
             }
@@ -243,7 +262,7 @@ impl Floor {
                 r.modules
                     .iter()
                     .filter_map(|&k| self.modules.get(k))
-                    .flat_map(|s| s.encoder)
+                    .flat_map(|s| s.encoder.iter().copied())
                     .collect()
             })
             .unwrap_or_default()
@@ -307,14 +326,17 @@ impl Floor {
                 modules.push(next);
                 at = next;
             }
-            let types: Vec<ModuleType> = modules.iter().map(|&m| self.modules[m].ty).collect();
+            let types: Vec<ModuleKind> = modules
+                .iter()
+                .map(|&m| self.modules[m].kind.clone())
+                .collect();
             let Ok(chain) = Chain::new(types, self.params.geometry) else {
                 continue;
             };
             let kept = old.iter().find(|r| r.modules == modules);
             let pose = kept.map_or_else(|| self.mean_pose(&modules), |r| r.pose);
             let (twist, wheel_speeds) = kept.map_or_else(
-                || (Twist::ZERO, vec![0.0; 2 * modules.len()]),
+                || (Twist::ZERO, vec![0.0; chain.wheel_count()]),
                 |r| (r.twist, r.wheel_speeds.clone()),
             );
             if kept.is_none() {

@@ -79,7 +79,7 @@ impl Floor {
         if (pose.position() - wall.centre).length() > wall.radius() + self.body_radius() + reach {
             return None;
         }
-        separation(&wall.corners(), &self.body_at(pose))
+        separation(&wall.corners(), &self.body_at(m, pose))
     }
 
     /// The walls that a body within `reach` of `at` (an axle, mm) could meet.
@@ -110,7 +110,7 @@ impl Floor {
             if before.contains(&(m, w)) {
                 continue;
             }
-            let body = self.body_at(self.modules[m].pose);
+            let body = self.body_at(m, self.modules[m].pose);
             let point = touch_point(&self.walls[w].corners(), &body);
             let touch = WallTouch { wall: w, point };
             self.log_wall(m, touch);

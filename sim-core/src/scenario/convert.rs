@@ -1,6 +1,7 @@
 //! From the file's raw form to a [`Scenario`] (checking every value on the way, in the
 //! file's order, so the first problem is the one named) and back.
 
+use super::designs;
 use super::raw::{After, Pair, RawEvent, RawRobot, RawScenario, RawSegment, RawWall};
 use super::validate::{self, check_range, invalid};
 use super::{Action, Event, FloorSetup, SCENARIO_VERSION, Scenario, ScenarioError};
@@ -14,7 +15,10 @@ impl RawScenario {
     /// The scenario this file describes, or the first field it gets wrong.
     pub(super) fn into_scenario(mut self) -> Result<Scenario, ScenarioError> {
         validate::header(&self)?;
-        let wheels = 2 * self.chain.len();
+        designs::check(&self.designs)?;
+        let g = self.geometry;
+        let chain = designs::chain(&self.chain, &self.designs, g, "chain")?;
+        let wheels = chain.wheel_count();
         let routine = self
             .routine
             .into_iter()
@@ -22,16 +26,13 @@ impl RawScenario {
             .map(|(i, s)| s.into_segment(&format!("routine[{i}]"), wheels))
             .collect::<Result<Vec<_>, _>>()?;
         let total = validate::routine(&routine, self.dt)?;
-        let g = self.geometry;
-        let chain = Chain::new(self.chain, g).map_err(|e| invalid("chain", e.to_string()))?;
         let mut modules = chain.len();
         let mut robots = Vec::with_capacity(self.robots.len());
         for (i, r) in self.robots.into_iter().enumerate() {
             let at = format!("robots[{i}]");
             modules += r.chain.len();
             validate::robot(&r, &at, modules)?;
-            let c = Chain::new(r.chain, g)
-                .map_err(|e| invalid(format!("{at}.chain"), e.to_string()))?;
+            let c = designs::chain(&r.chain, &self.designs, g, &format!("{at}.chain"))?;
             robots.push((c, r.pose));
         }
         validate::event_count(self.events.len())?;
@@ -181,7 +182,10 @@ impl Scenario {
     pub(super) fn to_raw(&self) -> RawScenario {
         RawScenario {
             version: SCENARIO_VERSION,
-            chain: self.chain.modules().to_vec(),
+            chain: designs::names(&self.chain),
+            designs: designs::used(
+                std::iter::once(&self.chain).chain(self.floor.robots.iter().map(|(c, _)| c)),
+            ),
             geometry: self.chain.geometry(),
             start_pose: self.start_pose,
             routine: self.routine.iter().map(RawSegment::from_segment).collect(),
@@ -193,7 +197,7 @@ impl Scenario {
                 .robots
                 .iter()
                 .map(|(c, p)| RawRobot {
-                    chain: c.modules().to_vec(),
+                    chain: designs::names(c),
                     pose: *p,
                 })
                 .collect(),

@@ -1,11 +1,13 @@
 //! Scenario files: a chain, its geometry, a start pose, a routine and a motor limit,
-//! and (version 2) other robots, docking events, walls and the physical model.
+//! and (version 2) other robots, docking events, walls and the physical model, and
+//! (version 3) the module designs its chains name besides the paper's I and II.
 //!
 //! Reading goes through a permissive "raw" form that serde fills (`raw`), then every
 //! value is checked (`validate`) while the raw form becomes a [`Scenario`] (`convert`);
 //! the first problem is reported with the field's path.
 
 mod convert;
+mod designs;
 mod raw;
 mod validate;
 
@@ -21,13 +23,16 @@ use crate::run::RunConfig;
 use crate::text::one_line;
 use crate::twist::Pose;
 
+pub use designs::MAX_DESIGNS;
 use raw::{RawScenario, VersionOnly};
 use validate::check_version;
 
 /// The file format this build writes. It reads this one and version 1, which had
 /// no other robots, events or physical parameters. Walls came later as an optional
 /// field of version 2: a file without them reads in any build that reads version 2.
-pub const SCENARIO_VERSION: u32 = 2;
+/// Version 3 names modules by design (`"omni"`, or one of its own `designs`) as well
+/// as `I` and `II`; a version 1 or 2 file reads unchanged.
+pub const SCENARIO_VERSION: u32 = 3;
 const OLDEST_VERSION: u32 = 1;
 
 /// Most docking events a scenario may hold.

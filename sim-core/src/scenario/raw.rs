@@ -6,10 +6,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::chain::Geometry;
+use crate::design::Design;
 use crate::floor::{ContactParams, DockingParams, Model};
 use crate::integrate::Integrator;
 use crate::latch::Latch;
-use crate::module::ModuleType;
 use crate::motor::MotorLimit;
 use crate::roller::Rollers;
 use crate::run::RunConfig;
@@ -19,7 +19,10 @@ use crate::twist::{Pose, Twist};
 #[serde(deny_unknown_fields)]
 pub(super) struct RawScenario {
     pub version: u32,
-    pub chain: Vec<ModuleType>,
+    /// Each module's name: `I`, `II`, a gallery design's or one of `designs`.
+    pub chain: Vec<String>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub designs: Vec<Design>,
     #[serde(default)]
     pub geometry: Geometry,
     #[serde(default)]
@@ -53,7 +56,7 @@ pub(super) struct RawScenario {
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawRobot {
-    pub chain: Vec<ModuleType>,
+    pub chain: Vec<String>,
     #[serde(default)]
     pub pose: Pose,
 }

@@ -6,7 +6,7 @@ use super::{MAX_EVENTS, OLDEST_VERSION, SCENARIO_VERSION, ScenarioError};
 use crate::chain::{Chain, Geometry, MAX_MODULES};
 use crate::floor::collide::{rectangle, separation};
 use crate::floor::params::{CASTER_LIFT, ROLLER_COUNT, ROLLER_RADIUS};
-use crate::floor::{ContactParams, DockingParams, FloorParams, Model, ParamError, Wall};
+use crate::floor::{ContactParams, DockingParams, Model, ParamError, Wall};
 use crate::latch::Latch;
 use crate::limits;
 use crate::roller::Rollers;
@@ -228,17 +228,13 @@ pub(super) fn wall(raw: &RawWall, at: &str) -> Result<(), ScenarioError> {
 pub(super) fn walls_clear(walls: &[Wall], starts: &[(&Chain, Pose)]) -> Result<(), ScenarioError> {
     let mut bodies = Vec::new();
     for (chain, pose) in starts {
-        let params = FloorParams {
-            geometry: chain.geometry(),
-            ..FloorParams::default()
-        };
-        for k in 0..chain.len() {
+        for (k, d) in chain.designs().iter().enumerate() {
             let at = pose.transform_point(glam::DVec2::new(chain.axle_x(k), 0.0));
             bodies.push(rectangle(
                 at,
                 pose.theta,
-                params.body_half_length(),
-                params.body_half_width(),
+                d.body.length / 2.0,
+                d.body.width / 2.0,
             ));
         }
     }

@@ -296,7 +296,7 @@ fn random_floor(rng: &mut Rng, scenario: &mut Scenario) {
     let geometry = scenario.chain.geometry();
     scenario.floor.robots = (0..others)
         .filter_map(|_| {
-            let modules = (0..=rng.below(3))
+            let modules: Vec<ModuleType> = (0..=rng.below(3))
                 .map(|_| *rng.pick(&[ModuleType::I, ModuleType::II]))
                 .collect();
             let pose = Pose::new(

@@ -46,7 +46,12 @@ fn written(scenario: &Scenario, title: &str, end: Pose) -> Result<Exercise, Stri
         ..Attempt::default()
     };
     let start = Start {
-        chain: scenario.chain.modules().to_vec(),
+        chain: scenario
+            .chain
+            .modules()
+            .iter()
+            .map(|m| m.name().to_owned())
+            .collect(),
         pose: scenario.start_pose,
         floor: floor_of(scenario)?,
     };

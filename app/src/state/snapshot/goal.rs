@@ -4,7 +4,7 @@
 use omnimod_scene::snapshot::{GoalView, RobotState, RobotView};
 use omnimod_sim::exercise::{Goal, Reach};
 use omnimod_sim::glam::DVec2;
-use omnimod_sim::{Attempt, Chain, Exercise, ModuleType, Pose, Rollers, Twist, WheelPhases};
+use omnimod_sim::{Attempt, Chain, Exercise, ModuleKind, Pose, Rollers, Twist, WheelPhases};
 
 use crate::state::{AppState, Tab};
 
@@ -82,9 +82,9 @@ fn goal_chain(exercise: &Exercise, reach: &Reach) -> Option<Chain> {
             .dot(b.1.position())
             .total_cmp(&along.dot(a.1.position()))
     });
-    let types: Vec<ModuleType> = parts
+    let types: Vec<ModuleKind> = parts
         .iter()
-        .flat_map(|(c, _)| c.modules().iter().copied())
+        .flat_map(|(c, _)| c.modules().iter().cloned())
         .collect();
     Chain::new(types, main.geometry()).ok()
 }
@@ -92,7 +92,7 @@ fn goal_chain(exercise: &Exercise, reach: &Reach) -> Option<Chain> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use ModuleType::{I, II};
+    use omnimod_sim::ModuleType::{I, II};
 
     fn target(id: &str) -> GoalView {
         let Some(exercise) = omnimod_sim::exercise::builtin(id) else {
@@ -114,7 +114,12 @@ mod tests {
         assert!((heading - 5f64.to_radians()).abs() < 1e-12);
         // A lone II docks behind the I in front of it: the ghost is I then II.
         for id in ["dock-alignment", "couple-and-strafe"] {
-            let types: Vec<_> = target(id).ghost.modules.iter().map(|m| m.ty).collect();
+            let types: Vec<_> = target(id)
+                .ghost
+                .modules
+                .iter()
+                .map(|m| m.kind.clone())
+                .collect();
             assert_eq!(types, [I, II], "{id}");
         }
         let Some(question) = omnimod_sim::exercise::builtin("lone-rank") else {

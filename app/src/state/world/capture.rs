@@ -71,7 +71,7 @@ mod tests {
             ChainModel::new(vec![I]).unwrap_or_else(|_| ChainModel::paper()),
             Pose::ORIGIN,
         );
-        assert_eq!(world.apply(WorldEdit::AddRobot(II)), Ok(()));
+        assert_eq!(world.apply(WorldEdit::AddRobot(II.into())), Ok(()));
         assert!(world.capture_zones().is_empty(), "beside is not behind");
         world.place_selected(Pose::new(-140.0, 2.0, 0.02));
         let zones = world.capture_zones();

@@ -5,7 +5,7 @@
 
 use omnimod_sim::floor::{AutoDockPhase, FloorEvent, Stage};
 use omnimod_sim::glam::DVec2;
-use omnimod_sim::{Command, Floor, FloorParams, Model, ModuleType, Pose, Twist, Wall, WheelPhases};
+use omnimod_sim::{Command, Floor, FloorParams, Model, ModuleKind, Pose, Twist, Wall, WheelPhases};
 
 use crate::state::chain_model::{ChainEdit, ChainModel};
 use crate::state::track::{MAX_DT, Track};
@@ -32,12 +32,12 @@ impl Body {
 }
 
 /// One change to what is on the floor.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum WorldEdit {
     /// Change the selected robot's chain.
     Chain(ChainEdit),
     /// Put a lone module of this type on the floor, beside the others.
-    AddRobot(ModuleType),
+    AddRobot(ModuleKind),
     Select(usize),
     /// Take robot `i` off the floor (the last one stays).
     RemoveRobot(usize),
@@ -245,7 +245,7 @@ impl World {
         }
     }
 
-    fn add_robot(&mut self, ty: ModuleType) -> Result<(), String> {
+    fn add_robot(&mut self, ty: ModuleKind) -> Result<(), String> {
         if self.bodies.len() >= MAX_ROBOTS {
             return Err(format!("the floor holds at most {MAX_ROBOTS} robots"));
         }
@@ -363,11 +363,11 @@ impl World {
             return;
         }
         for (body, robot) in self.bodies.iter_mut().zip(robots) {
-            let mut phases = WheelPhases::new(2 * robot.modules().len());
-            for (k, &m) in robot.modules().iter().enumerate() {
+            let mut phases = WheelPhases::default();
+            for &m in robot.modules() {
                 let s = &self.floor.modules()[m];
-                phases.wheel[2 * k..2 * k + 2].copy_from_slice(&s.wheel_angle);
-                phases.roller[2 * k..2 * k + 2].copy_from_slice(&s.roller_angle);
+                phases.wheel.extend_from_slice(&s.wheel_angle);
+                phases.roller.extend_from_slice(&s.roller_angle);
             }
             body.track.follow(robot.chain(), robot.pose(), phases, dt);
         }
@@ -419,7 +419,7 @@ pub fn module_position(body: &Body, k: usize) -> DVec2 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use ModuleType::{I, II};
+    use omnimod_sim::ModuleType::{I, II};
 
     fn positions(world: &World) -> Vec<DVec2> {
         world
@@ -441,7 +441,7 @@ mod tests {
             ChainModel::new(vec![I]).unwrap_or_else(|_| ChainModel::paper()),
             Pose::ORIGIN,
         );
-        assert_eq!(world.apply(WorldEdit::AddRobot(II)), Ok(()));
+        assert_eq!(world.apply(WorldEdit::AddRobot(II.into())), Ok(()));
         let before = positions(&world);
         let Err(why) = world.apply(WorldEdit::Dock { front: 0, rear: 1 }) else {
             panic!("docked from 400 mm away");
@@ -463,7 +463,7 @@ mod tests {
                 Pose::new(100.0, 50.0, 0.4),
             );
             world.set_model(model);
-            assert_eq!(world.apply(WorldEdit::AddRobot(II)), Ok(()));
+            assert_eq!(world.apply(WorldEdit::AddRobot(II.into())), Ok(()));
             let front_before = module_position(&world.bodies[0], 0);
             assert_eq!(
                 world.apply(WorldEdit::AutoDock { front: 0, rear: 1 }),
@@ -521,13 +521,13 @@ mod tests {
             WorldEdit::Select(4),
             WorldEdit::RemoveRobot(0),
         ] {
-            assert!(world.apply(edit).is_err(), "{edit:?}");
+            assert!(world.apply(edit.clone()).is_err(), "{edit:?}");
             assert_eq!(world.bodies.len(), 1);
             assert_eq!(world.selected().robot.modules(), [I, II]);
         }
         for _ in 0..MAX_ROBOTS - 1 {
-            assert_eq!(world.apply(WorldEdit::AddRobot(I)), Ok(()));
+            assert_eq!(world.apply(WorldEdit::AddRobot(I.into())), Ok(()));
         }
-        assert!(world.apply(WorldEdit::AddRobot(I)).is_err());
+        assert!(world.apply(WorldEdit::AddRobot(I.into())).is_err());
     }
 }

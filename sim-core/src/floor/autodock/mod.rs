@@ -96,9 +96,10 @@ impl AutoDock {
 
     fn scene(&self, floor: &Floor) -> Option<Scene> {
         let (fr, rr) = (floor.robot_of(self.front)?, floor.robot_of(self.rear)?);
-        let half = floor.params.geometry.p / 2.0;
+        let (rear_socket, _) = floor.connectors(self.front);
+        let (_, tip) = floor.connectors(self.rear);
         let tail = floor.modules[self.front].pose;
-        let socket = tail.transform_point(DVec2::new(-half, 0.0));
+        let socket = tail.transform_point(DVec2::new(rear_socket, 0.0));
         let local = |p: DVec2| DVec2::from_angle(-tail.theta).rotate(p - socket);
         let body = Box2::around(
             fr.modules
@@ -116,7 +117,7 @@ impl AutoDock {
         Some(Scene {
             at: local(pose.position()),
             heading: wrap(pose.theta - tail.theta),
-            staging: DVec2::new(-(STAGING + half + chain.axle_x(0)), 0.0),
+            staging: DVec2::new(-(STAGING + tip + chain.axle_x(0)), 0.0),
             body,
             turn_room: body.inflate(reach + ROOM),
         })

@@ -1,5 +1,7 @@
-//! The contact model's step: every module a planar rigid body with two motor-driven
-//! wheels, friction at each roller and at the caster, and spring-damper couplings.
+//! The contact model's step: every module a planar rigid body with its design's
+//! motor-driven wheels, friction at each roller (a fixed wheel's tyre grips across
+//! as well as along), load on the castors and the latch's caster, and spring-damper
+//! couplings.
 //!
 //! Velocities are advanced implicitly: friction (a regularised Coulomb law, taken
 //! with its secant so it never overshoots), the motors' torque-speed lines and the
@@ -25,12 +27,14 @@ use glam::DVec2;
 use super::events::FloorEventKind;
 use super::params::{ContactParams, GRAVITY};
 use super::{Floor, Model, Stage};
-use crate::module::Side;
+use crate::design::WheelKind;
+use crate::module::Wheel;
 use crate::routine::Command;
 use crate::twist::Twist;
 
-/// Unknowns per module: vx, vy, omega (world frame) and the two wheel speeds.
-const DOF: usize = 5;
+/// Unknowns of a module's body: vx, vy, omega (world frame). Its wheel speeds follow,
+/// as many per module as the group's module with the most driven wheels has.
+const BODY_DOF: usize = 3;
 /// Stiffness of a coupling while the cone centres it, relative to the locked pin.
 const CENTRING_STIFFNESS: f64 = 0.05;
 /// Damping ratio of the couplings (and of the bodies' contacts).
@@ -54,7 +58,7 @@ impl Floor {
             };
             let speeds = modules
                 .iter()
-                .flat_map(|&m| self.modules[m].wheel_speed)
+                .flat_map(|&m| self.modules[m].wheel_speed.iter().copied())
                 .collect();
             let r = &mut self.robots[i];
             r.pose = pose;
@@ -81,11 +85,13 @@ impl Floor {
                     vec![0.0; self.robots[i].chain().wheel_count()]
                 }
             };
-            for (k, &m) in self.robots[i].modules.iter().enumerate() {
-                self.modules[m].wheel_command = [
-                    speeds.get(2 * k).copied().unwrap_or(0.0),
-                    speeds.get(2 * k + 1).copied().unwrap_or(0.0),
-                ];
+            let mut at = 0;
+            for &m in &self.robots[i].modules {
+                let cmd = &mut self.modules[m].wheel_command;
+                for c in cmd.iter_mut() {
+                    *c = speeds.get(at).copied().unwrap_or(0.0);
+                    at += 1;
+                }
             }
         }
     }
@@ -148,50 +154,57 @@ impl Floor {
         dt: f64,
     ) {
         let c = self.params.contact;
-        let g = self.params.geometry;
         let latch = self.params.latch;
-        let rollers = self.params.rollers;
-        let n = group.len() * DOF;
-        let joints = if group.len() > 1 { DOF + 2 } else { DOF - 1 };
-        let bw = joints.max(push::bandwidth(group, contacts, DOF));
+        let dof = self.group_dof(group);
+        let n = group.len() * dof;
+        let joints = if group.len() > 1 { dof + 2 } else { dof - 1 };
+        let bw = joints.max(push::bandwidth(group, contacts, dof));
         let mut solver = std::mem::replace(&mut self.solver, BandCholesky::zeros(0, 0));
         solver.reset(n, bw);
         let mut u = vec![0.0; n];
         let mut rhs = vec![0.0; n];
-        let (mass, inertia, jw) = (c.module_mass, c.module_inertia(), c.wheel_inertia);
+        let jw = c.wheel_inertia;
         let (w0, ts) = (c.no_load_speed(), c.stall_torque());
         let eps = c.slip_speed;
 
         for (k, &m) in group.iter().enumerate() {
-            let b = k * DOF;
+            let b = k * dof;
+            let (mass, inertia) = self.mass_of(m);
             let s = &self.modules[m];
-            let state = [
-                s.velocity.x,
-                s.velocity.y,
-                s.velocity.z,
-                s.wheel_speed[0],
-                s.wheel_speed[1],
-            ];
-            let inertias = [mass, mass, inertia, jw, jw];
-            for d in 0..DOF {
-                u[b + d] = state[d];
-                solver.add(b + d, b + d, inertias[d]);
-                rhs[b + d] = inertias[d] * state[d];
+            let wheels = s.design.wheels_at(0, 0.0);
+            let castors: Vec<DVec2> = s.design.castors().collect();
+            let body = [s.velocity.x, s.velocity.y, s.velocity.z];
+            for (d, (v, inertia)) in body.into_iter().zip([mass, mass, inertia]).enumerate() {
+                u[b + d] = v;
+                solver.add(b + d, b + d, inertia);
+                rhs[b + d] = inertia * v;
+            }
+            for w in 0..dof - BODY_DOF {
+                let v = s.wheel_speed.get(w).copied().unwrap_or(0.0);
+                u[b + BODY_DOF + w] = v;
+                solver.add(b + BODY_DOF + w, b + BODY_DOF + w, jw);
+                rhs[b + BODY_DOF + w] = jw * v;
             }
             let lift = latch.caster_lift(s.latch);
             let caster_share = c.caster_load * (1.0 - lift / CASTER_CLEARANCE).clamp(0.0, 1.0);
             let weight = mass * GRAVITY;
-            let wheel_load = weight * (1.0 - caster_share) / 2.0;
+            let supports = (wheels.len() + castors.len()).max(1) as f64;
+            let wheel_load = weight * (1.0 - caster_share) / supports;
             let rot = DVec2::from_angle(s.pose.theta);
-            for side in 0..2 {
-                let local = wheels_of(s.ty, g.w, g.r)[side];
+            for (w, local) in wheels.iter().enumerate() {
                 let rho = rot.rotate(local.position);
                 let drive = rot.rotate(local.drive_direction());
                 let axis = rot.rotate(local.roller_axis());
                 let across = axis.perp();
-                let radius = rolling_radius(g.r, &c, &rollers, s.wheel_angle[side]);
-                let wi = b + 3 + side;
-                for (dir, coeff) in [(axis, c.friction), (across, c.roller_resistance)] {
+                let radius = rolling_radius(local, &c, s.wheel_angle[w]);
+                let wi = b + BODY_DOF + w;
+                // A fixed wheel's tyre grips across as well as along; rollers spin freely across.
+                let sideways = if local.kind == WheelKind::Fixed {
+                    c.friction
+                } else {
+                    c.roller_resistance
+                };
+                for (dir, coeff) in [(axis, c.friction), (across, sideways)] {
                     let row = [
                         (b, dir.x),
                         (b + 1, dir.y),
@@ -205,25 +218,27 @@ impl Floor {
                 // The motor: a speed loop of stiffness k, whose torque the torque-speed
                 // line caps. The cap moves the loop's set point, not its stiffness, so the
                 // implicit step can never carry the wheel past what it was told.
-                let (cmd, speed) = (s.wheel_command[side], s.wheel_speed[side]);
+                let (cmd, speed) = (s.wheel_command[w], s.wheel_speed[w]);
                 let k = ts / w0 * (1.0 + c.motor_gain);
                 let torque =
                     (k * (cmd - speed)).clamp(-ts * (1.0 + speed / w0), ts * (1.0 - speed / w0));
                 solver.add(wi, wi, dt * k);
                 rhs[wi] += dt * k * (speed + torque / k);
             }
-            if caster_share > 0.0 {
-                let rho = rot.rotate(DVec2::new(latch.caster_x(s.latch), 0.0));
-                let v = s.point_velocity(DVec2::new(latch.caster_x(s.latch), 0.0));
-                let damping = c.caster_resistance * weight * caster_share
-                    / (v.length_squared() + eps * eps).sqrt();
+            let caster = DVec2::new(latch.caster_x(s.latch), 0.0);
+            let loads = std::iter::once((caster, weight * caster_share))
+                .chain(castors.iter().map(|&p| (p, wheel_load)));
+            for (at, load) in loads.filter(|(_, l)| *l > 0.0) {
+                let rho = rot.rotate(at);
+                let v = s.point_velocity(at);
+                let damping = c.caster_resistance * load / (v.length_squared() + eps * eps).sqrt();
                 solver.add_outer(&[(b, 1.0), (b + 2, -rho.y)], dt * damping);
                 solver.add_outer(&[(b + 1, 1.0), (b + 2, rho.x)], dt * damping);
             }
         }
-        self.add_joints(group, &mut solver, &mut rhs, dt);
-        self.add_pushes(group, contacts, &mut solver, &mut rhs, dt);
-        self.add_wall_pushes(group, walls, &mut solver, &mut rhs, dt);
+        self.add_joints(group, &mut solver, &mut rhs, dt, dof);
+        self.add_pushes(group, contacts, &mut solver, &mut rhs, dt, dof);
+        self.add_wall_pushes(group, walls, &mut solver, &mut rhs, dt, dof);
 
         if !solver.solve(&mut rhs) || rhs.iter().any(|v| !v.is_finite()) {
             // Cannot happen for admissible parameters (the matrix is positive definite);
@@ -238,16 +253,22 @@ impl Floor {
             );
         }
         self.solver = solver;
-        self.integrate_group(group, &rhs, dt);
+        self.integrate_group(group, &rhs, dt, dof);
     }
 
-    fn add_joints(&self, group: &[usize], solver: &mut BandCholesky, rhs: &mut [f64], dt: f64) {
+    fn add_joints(
+        &self,
+        group: &[usize],
+        solver: &mut BandCholesky,
+        rhs: &mut [f64],
+        dt: f64,
+        dof: usize,
+    ) {
         let c = self.params.contact;
-        let half = self.params.geometry.p / 2.0;
-        let meff = c.module_mass / 2.0;
-        let ieff = c.module_inertia() / 2.0;
         for k in 1..group.len() {
             let (f, r) = (group[k - 1], group[k]);
+            let ((mf, jf), (mr, jr)) = (self.mass_of(f), self.mass_of(r));
+            let (meff, ieff) = (reduced(mf, mr), reduced(jf, jr));
             let Some(link) = self
                 .links
                 .iter()
@@ -265,10 +286,12 @@ impl Floor {
             let ct = 2.0 * JOINT_DAMPING * (kt * meff).sqrt();
             let kr = c.joint_torsion * 1e6 * scale;
             let cr = 2.0 * JOINT_DAMPING * (kr * ieff).sqrt();
-            let (bf, br) = ((k - 1) * DOF, k * DOF);
+            let (bf, br) = ((k - 1) * dof, k * dof);
             let (mf, mr) = (&self.modules[f], &self.modules[r]);
-            let rf = DVec2::from_angle(mf.pose.theta).rotate(DVec2::new(-half, 0.0));
-            let rr = DVec2::from_angle(mr.pose.theta).rotate(DVec2::new(half, 0.0));
+            let socket = DVec2::new(mf.design.connectors.rear, 0.0);
+            let cone = DVec2::new(mr.design.connectors.front, 0.0);
+            let rf = DVec2::from_angle(mf.pose.theta).rotate(socket);
+            let rr = DVec2::from_angle(mr.pose.theta).rotate(cone);
             let e = (mf.pose.position() + rf) - (mr.pose.position() + rr);
             for axis in 0..2 {
                 let row = [
@@ -299,40 +322,44 @@ impl Floor {
     }
 
     /// Moves a group's modules with their new velocities and updates wheels and rollers.
-    fn integrate_group(&mut self, group: &[usize], u: &[f64], dt: f64) {
+    fn integrate_group(&mut self, group: &[usize], u: &[f64], dt: f64, dof: usize) {
         let c = self.params.contact;
-        let g = self.params.geometry;
         let rollers = self.params.rollers;
         let tau = std::f64::consts::TAU;
         for (k, &m) in group.iter().enumerate() {
-            let b = k * DOF;
+            let b = k * dof;
             let s = &mut self.modules[m];
             s.velocity = glam::DVec3::new(u[b], u[b + 1], u[b + 2]);
-            s.wheel_speed = [u[b + 3], u[b + 4]];
+            let wheels = s.design.wheels_at(0, 0.0);
+            for (w, speed) in s.wheel_speed.iter_mut().enumerate() {
+                *speed = u[b + BODY_DOF + w];
+            }
             s.pose.x += dt * u[b];
             s.pose.y += dt * u[b + 1];
             s.pose.theta += dt * u[b + 2];
             let rot = DVec2::from_angle(s.pose.theta);
-            for side in 0..2 {
-                let local = wheels_of(s.ty, g.w, g.r)[side];
+            for (w, local) in wheels.iter().enumerate() {
                 let rho = rot.rotate(local.position);
                 let axis = rot.rotate(local.roller_axis());
                 let drive = rot.rotate(local.drive_direction());
-                let radius = rolling_radius(g.r, &c, &rollers, s.wheel_angle[side]);
+                let radius = rolling_radius(local, &c, s.wheel_angle[w]);
                 let point = s.velocity.truncate() + s.velocity.z * rho.perp();
-                let slip = point - drive * (radius * s.wheel_speed[side]);
-                s.axle_slip[side] = slip.dot(axis);
-                s.roller_rate[side] = -slip.dot(axis.perp()) / rollers.radius;
-                s.wheel_angle[side] =
-                    (s.wheel_angle[side] + dt * s.wheel_speed[side]).rem_euclid(tau);
-                s.encoder[side] += dt * s.wheel_speed[side];
-                s.roller_angle[side] =
-                    (s.roller_angle[side] + dt * s.roller_rate[side]).rem_euclid(tau);
+                let slip = point - drive * (radius * s.wheel_speed[w]);
+                if local.kind == WheelKind::Fixed {
+                    s.axle_slip[w] = slip.length();
+                    s.roller_rate[w] = 0.0;
+                } else {
+                    s.axle_slip[w] = slip.dot(axis);
+                    s.roller_rate[w] = -slip.dot(axis.perp()) / rollers.radius;
+                }
+                s.wheel_angle[w] = (s.wheel_angle[w] + dt * s.wheel_speed[w]).rem_euclid(tau);
+                s.encoder[w] += dt * s.wheel_speed[w];
+                s.roller_angle[w] = (s.roller_angle[w] + dt * s.roller_rate[w]).rem_euclid(tau);
             }
             if !(s.pose.is_finite() && s.velocity.is_finite()) {
                 // Never reached for admissible inputs (tested); a safeguard against carrying NaN.
                 s.velocity = glam::DVec3::ZERO;
-                s.wheel_speed = [0.0; 2];
+                s.wheel_speed.iter_mut().for_each(|w| *w = 0.0);
                 if !s.pose.is_finite() {
                     s.pose = crate::twist::Pose::ORIGIN;
                 }
@@ -342,26 +369,35 @@ impl Floor {
 }
 
 /// The wheel's rolling radius at wheel angle `angle`: it dips by the ripple between
-/// two rollers, once per roller as the wheel turns.
-fn rolling_radius(r: f64, c: &ContactParams, rollers: &crate::roller::Rollers, angle: f64) -> f64 {
-    let phase = f64::from(rollers.count) * angle;
-    r - c.roller_ripple * 0.5 * (1.0 - phase.cos())
+/// two rollers, once per roller as the wheel turns (a fixed wheel's tyre is round).
+fn rolling_radius(wheel: &Wheel, c: &ContactParams, angle: f64) -> f64 {
+    let phase = f64::from(wheel.rollers) * angle;
+    wheel.radius - c.roller_ripple * 0.5 * (1.0 - phase.cos())
 }
 
-/// A module's two wheels in its own frame (axle midpoint at the origin).
-fn wheels_of(ty: crate::module::ModuleType, w: f64, r: f64) -> [crate::module::Wheel; 2] {
-    let (gl, gr) = ty.roller_angles();
-    let half_pi = std::f64::consts::FRAC_PI_2;
-    let wheel = |y: f64, beta: f64, gamma: f64, side: Side| crate::module::Wheel {
-        position: DVec2::new(0.0, y),
-        beta,
-        gamma,
-        radius: r,
-        module: 0,
-        side,
-    };
-    [
-        wheel(w, -half_pi, gl, Side::Left),
-        wheel(-w, half_pi, gr, Side::Right),
-    ]
+/// The reduced mass (or inertia) of two bodies joined by a spring.
+pub(super) fn reduced(a: f64, b: f64) -> f64 {
+    a * b / (a + b).max(f64::MIN_POSITIVE)
+}
+
+impl Floor {
+    /// Unknowns per module in `group`: the body's and the most driven wheels any has.
+    fn group_dof(&self, group: &[usize]) -> usize {
+        BODY_DOF
+            + group
+                .iter()
+                .map(|&m| self.modules[m].wheel_speed.len())
+                .max()
+                .unwrap_or(0)
+    }
+
+    /// Module `m`'s mass (kg) and moment of inertia about its origin (kg mm^2): the
+    /// physics panel's for the paper's modules, a design's own for the others.
+    pub(super) fn mass_of(&self, m: usize) -> (f64, f64) {
+        let c = self.params.contact;
+        match self.modules.get(m) {
+            Some(s) if s.kind.paper().is_none() => (s.design.body.mass, s.design.body.inertia()),
+            _ => (c.module_mass, c.module_inertia()),
+        }
+    }
 }

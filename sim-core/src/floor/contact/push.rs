@@ -13,7 +13,7 @@
 use glam::DVec2;
 
 use super::band::BandCholesky;
-use super::{DOF, JOINT_DAMPING};
+use super::{JOINT_DAMPING, reduced};
 use crate::floor::Floor;
 use crate::floor::collide::contact_points;
 
@@ -53,7 +53,10 @@ impl Floor {
                 if sep.distance >= 0.0 {
                     continue;
                 }
-                let (wall, body) = (self.walls[w].corners(), self.body_at(self.modules[m].pose));
+                let (wall, body) = (
+                    self.walls[w].corners(),
+                    self.body_at(m, self.modules[m].pose),
+                );
                 // Where none of either's corners is inside (a body across a thin wall),
                 // contact_points gives the middle of the overlap.
                 contacts.extend(contact_points(&wall, &body, &sep).into_iter().map(|p| {
@@ -77,18 +80,19 @@ impl Floor {
         solver: &mut BandCholesky,
         rhs: &mut [f64],
         dt: f64,
+        dof: usize,
     ) {
         let k = STIFFNESS * 1000.0;
         // Against an immovable wall the whole module's mass bounces on the spring.
-        let damping = 2.0 * JOINT_DAMPING * (k * self.params.contact.module_mass).sqrt();
         for c in contacts {
             let Some(i) = group.iter().position(|&m| m == c.m) else {
                 continue;
             };
+            let damping = 2.0 * JOINT_DAMPING * (k * self.mass_of(c.m).0).sqrt();
             let r = c.point - self.modules[c.m].pose.position();
             let n = c.normal;
             // The row gives the speed at which the body leaves the wall at the point.
-            let b = i * DOF;
+            let b = i * dof;
             let row = [(b, n.x), (b + 1, n.y), (b + 2, n.dot(r.perp()))];
             solver.add_outer(&row, dt * (damping + dt * k));
             for (i, v) in row {
@@ -119,8 +123,8 @@ impl Floor {
                     continue;
                 }
                 let (ba, bb) = (
-                    self.body_at(self.modules[a].pose),
-                    self.body_at(self.modules[b].pose),
+                    self.body_at(a, self.modules[a].pose),
+                    self.body_at(b, self.modules[b].pose),
                 );
                 contacts.extend(
                     contact_points(&ba, &bb, &sep)
@@ -146,10 +150,13 @@ impl Floor {
         solver: &mut BandCholesky,
         rhs: &mut [f64],
         dt: f64,
+        dof: usize,
     ) {
         let k = STIFFNESS * 1000.0;
-        let damping = 2.0 * JOINT_DAMPING * (k * self.params.contact.module_mass / 2.0).sqrt();
         for c in contacts {
+            let damping = 2.0
+                * JOINT_DAMPING
+                * (k * reduced(self.mass_of(c.a).0, self.mass_of(c.b).0)).sqrt();
             let (Some(ia), Some(ib)) = (
                 group.iter().position(|&m| m == c.a),
                 group.iter().position(|&m| m == c.b),
@@ -160,7 +167,7 @@ impl Floor {
             let rb = c.point - self.modules[c.b].pose.position();
             let n = c.normal;
             // The row gives the speed at which the two bodies part at the point.
-            let (ba, bb) = (ia * DOF, ib * DOF);
+            let (ba, bb) = (ia * dof, ib * dof);
             let row = [
                 (ba, -n.x),
                 (ba + 1, -n.y),
