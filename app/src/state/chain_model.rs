@@ -173,6 +173,7 @@ pub fn wheel_label(wheel: &Wheel, short: bool) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use omnimod_sim::ModuleType;
     fn i() -> ModuleKind {
         ModuleKind::Paper(ModuleType::I)
     }
