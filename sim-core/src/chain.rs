@@ -3,57 +3,16 @@
 use std::sync::Arc;
 
 use glam::{DVec2, DVec3};
-use serde::{Deserialize, Serialize};
 
 use crate::design::{Design, ModuleKind, WheelKind};
 use crate::error::ModelError;
+use crate::geometry::Geometry;
+use crate::linalg;
 use crate::module::{ModuleType, Wheel};
 
 /// Most modules a chain may have: enough for any classroom, small enough that
 /// the 128 x 3 Jacobian and its null spaces stay cheap.
 pub const MAX_MODULES: usize = 64;
-
-/// Lengths of the robot (mm). Defaults are the paper's: `r = 27.3`, `w = d = 66`, `p = 2d = 132`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Geometry {
-    /// Wheel radius.
-    pub r: f64,
-    /// Half-track: each wheel sits at `y = +-w` from the module's centre line.
-    pub w: f64,
-    /// Pitch: the distance between the axles of two docked modules.
-    pub p: f64,
-}
-
-impl Geometry {
-    /// The range every length must fall in (mm). Outside it the robot is not a
-    /// physical version of the paper's (a 0.1 mm wheel, a 100 m module) and
-    /// the arithmetic gains nothing from allowing it.
-    pub const RANGE: std::ops::RangeInclusive<f64> = 1.0..=5000.0;
-
-    /// Checks every length, naming the first that is wrong.
-    pub fn validate(&self) -> Result<(), ModelError> {
-        for (name, v) in [("r", self.r), ("w", self.w), ("p", self.p)] {
-            if !v.is_finite() || !Self::RANGE.contains(&v) {
-                return Err(ModelError::Geometry {
-                    field: name,
-                    value: v,
-                });
-            }
-        }
-        Ok(())
-    }
-}
-
-impl Default for Geometry {
-    fn default() -> Self {
-        Self {
-            r: 27.3,
-            w: 66.0,
-            p: 132.0,
-        }
-    }
-}
 
 /// Modules docked front (index 0) to rear, with one geometry. Always valid:
 /// 1 to [`MAX_MODULES`] modules and a geometry inside [`Geometry::RANGE`]. The
@@ -241,17 +200,17 @@ impl Chain {
         self.designs.iter().take(k).map(|d| d.driven_count()).sum()
     }
 
-    /// The point Q whose velocity the wheels of an underactuated robot fix
-    /// completely, which it is free to turn about: for a lone module of the paper,
-    /// where its two roller-axis lines cross. `None` when the free motion is no turn
-    /// or there is none.
+    /// The point Q of a lone module whose velocity its wheels fix completely, which
+    /// it is free to turn about: for the paper's module, where its two roller-axis
+    /// lines cross. `None` for a chain of several modules, or a module whose free
+    /// motion is no turn (omni wheels all driving along x) or that has none.
     #[must_use]
     pub fn free_rotation_point(&self) -> Option<DVec2> {
         if !self.is_lone() {
             return None;
         }
-        let k = crate::Kinematics::new(self.clone());
-        let (q, _) = k.free_motion()?;
-        Some(q)
+        let mut rows: Vec<DVec3> = self.wheels().iter().map(Wheel::jacobian_row).collect();
+        rows.extend(self.sliding_rows());
+        linalg::free_turn_centre(&rows)
     }
 }

@@ -189,22 +189,11 @@ impl Kinematics {
         Ok((result.twist, command))
     }
 
-    /// For a robot free to turn about a point Q its wheels do not drive (a lone
-    /// module of the paper), Q and that free twist (turning about Q at 1 rad/s).
+    /// For a lone module free to turn about a point Q its wheels do not drive (the
+    /// paper's), Q and that free twist (turning about Q at 1 rad/s).
     #[must_use]
     pub fn free_motion(&self) -> Option<(DVec2, Twist)> {
-        let mut rows = self.jacobian.rows().to_vec();
-        rows.extend_from_slice(self.jacobian.sliding());
-        let free = Jacobian::from_rows(rows).mobility().null_j;
-        let [n] = free.as_slice() else {
-            return None;
-        };
-        let [vx, vy, omega] = *n;
-        // Q is where the free twist's velocity vanishes: (vx - omega y, vy + omega x) = 0.
-        if omega.abs() <= 1e-6 * DVec2::new(vx, vy).length() {
-            return None;
-        }
-        let q = DVec2::new(-vy / omega, vx / omega);
+        let q = self.chain.free_rotation_point()?;
         Some((q, Twist::new(q.y, -q.x, 1.0)))
     }
 }

@@ -30,6 +30,7 @@ pub mod exercise;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod files;
 pub mod floor;
+mod geometry;
 mod integrate;
 mod jacobian;
 mod kinematics;
@@ -46,7 +47,7 @@ pub mod scenario;
 pub mod text;
 mod twist;
 
-pub use chain::{Chain, Geometry, MAX_MODULES};
+pub use chain::{Chain, MAX_MODULES};
 pub use compare::{Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor};
 pub use design::{Design, ModuleKind, WheelKind, WheelSpec};
 pub use error::ModelError;
@@ -55,6 +56,7 @@ pub use floor::{
     ContactParams, DockRefusal, DockingParams, Floor, FloorEvent, FloorEventKind, FloorParams,
     Model, Wall, WallTouch,
 };
+pub use geometry::Geometry;
 pub use integrate::Integrator;
 pub use jacobian::{Jacobian, Mobility, RANK_TOLERANCE, RobotKind};
 pub use kinematics::{Closure, ForwardResult, Kinematics, WheelCommand};

@@ -123,3 +123,31 @@ pub fn orthogonal_complement(basis: &[Vec<f64>], m: usize) -> Vec<Vec<f64>> {
     }
     out
 }
+
+/// Where the one free twist of constraint `rows` (each `row . (vx, vy, omega) = 0`, in
+/// mm and rad) turns: the point whose velocity it leaves at zero. `None` unless the
+/// rows, balanced so the omega column weighs as the others, have rank exactly 2, or
+/// when the free twist is a translation.
+#[must_use]
+pub fn free_turn_centre(rows: &[DVec3]) -> Option<glam::DVec2> {
+    let length = rows
+        .iter()
+        .map(|r| r.z.abs() / r.truncate().length().max(f64::MIN_POSITIVE))
+        .fold(1.0, f64::max);
+    let balanced: Vec<DVec3> = rows
+        .iter()
+        .map(|r| DVec3::new(r.x, r.y, r.z / length))
+        .collect();
+    let s = svd(&balanced);
+    let rank = s.sigma.iter().filter(|x| **x > 1e-9 * s.sigma[0]).count();
+    if rank != 2 {
+        return None;
+    }
+    let n = s.v[2];
+    let (vx, vy, omega) = (n.x, n.y, n.z / length);
+    // Q is where the free twist's velocity vanishes: (vx - omega y, vy + omega x) = 0.
+    if omega.abs() <= 1e-6 * vx.hypot(vy) {
+        return None;
+    }
+    Some(glam::DVec2::new(-vy / omega, vx / omega))
+}

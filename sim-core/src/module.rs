@@ -1,9 +1,31 @@
-//! One module of the paper: a differential-drive robot with two Mecanum wheels.
+//! The paper's two module types, and one driven wheel of any design in the robot frame.
 
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
-use crate::design::WheelKind;
+/// What sort of wheel a design's wheel is, without its numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WheelKind {
+    /// Driven, with free rollers.
+    Swedish,
+    /// Driven, no sideways slip.
+    Fixed,
+    /// Free, support only.
+    Castor,
+}
+
+impl WheelKind {
+    /// The word a student reads.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Swedish => "Swedish",
+            Self::Fixed => "fixed",
+            Self::Castor => "castor",
+        }
+    }
+}
 
 /// The two module types of the paper. Their rollers are mirror images, which is
 /// what lets a coupled pair move sideways.

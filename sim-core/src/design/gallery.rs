@@ -4,7 +4,7 @@
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 
 use super::{Body, Connectors, DEFAULT_ROLLERS, Design, WheelSpec};
-use crate::chain::Geometry;
+use crate::geometry::Geometry;
 use crate::module::ModuleType;
 
 /// The paper's body half length, axle to face (64 mm at the 132 mm pitch), as a share of the pitch.

@@ -14,8 +14,9 @@ use std::sync::Arc;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use crate::chain::Geometry;
+use crate::geometry::Geometry;
 use crate::module::ModuleType;
+pub use crate::module::WheelKind;
 
 pub use file::{ROBOT_FILE_VERSION, RobotFile};
 pub(crate) use gallery::{BODY_LENGTH_RATIO, WHEEL_HALF_WIDTH};
@@ -72,30 +73,6 @@ pub enum WheelSpec {
 
 fn default_rollers() -> u32 {
     DEFAULT_ROLLERS
-}
-
-/// What sort of wheel a [`WheelSpec`] is, without its numbers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum WheelKind {
-    /// Driven, with free rollers.
-    Swedish,
-    /// Driven, no sideways slip.
-    Fixed,
-    /// Free, support only.
-    Castor,
-}
-
-impl WheelKind {
-    /// The word a student reads.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Swedish => "Swedish",
-            Self::Fixed => "fixed",
-            Self::Castor => "castor",
-        }
-    }
 }
 
 impl WheelSpec {

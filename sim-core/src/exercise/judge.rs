@@ -5,8 +5,9 @@
 use glam::{DVec2, DVec3};
 
 use super::{Answer, Exercise, Question};
-use crate::chain::{Chain, Geometry};
+use crate::chain::Chain;
 use crate::compare::{Runner, compare};
+use crate::geometry::Geometry;
 use crate::kinematics::Kinematics;
 use crate::motor::MotorLimit;
 use crate::scenario::Scenario;

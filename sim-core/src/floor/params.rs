@@ -13,7 +13,7 @@ use std::ops::RangeInclusive;
 use serde::{Deserialize, Serialize};
 
 use super::FloorError;
-use crate::chain::Geometry;
+use crate::geometry::Geometry;
 use crate::integrate::Integrator;
 use crate::latch::Latch;
 use crate::motor::MotorLimit;

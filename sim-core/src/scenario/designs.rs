@@ -3,8 +3,9 @@
 
 use super::ScenarioError;
 use super::validate::invalid;
-use crate::chain::{Chain, Geometry};
+use crate::chain::Chain;
 use crate::design::{Design, GALLERY, ModuleKind, designs_of, kind_named};
+use crate::geometry::Geometry;
 use crate::module::ModuleType;
 use crate::text::one_line_within;
 

@@ -5,9 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::chain::Geometry;
 use crate::design::Design;
 use crate::floor::{ContactParams, DockingParams, Model};
+use crate::geometry::Geometry;
 use crate::integrate::Integrator;
 use crate::latch::Latch;
 use crate::motor::MotorLimit;

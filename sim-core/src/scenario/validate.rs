@@ -3,10 +3,11 @@
 
 use super::raw::{RawRobot, RawScenario, RawSegment, RawWall};
 use super::{MAX_EVENTS, OLDEST_VERSION, SCENARIO_VERSION, ScenarioError};
-use crate::chain::{Chain, Geometry, MAX_MODULES};
+use crate::chain::{Chain, MAX_MODULES};
 use crate::floor::collide::{rectangle, separation};
 use crate::floor::params::{CASTER_LIFT, ROLLER_COUNT, ROLLER_RADIUS};
 use crate::floor::{ContactParams, DockingParams, Model, ParamError, Wall};
+use crate::geometry::Geometry;
 use crate::latch::Latch;
 use crate::limits;
 use crate::roller::Rollers;
