@@ -42,7 +42,9 @@ pub enum Closure {
 }
 
 impl Closure {
-    fn row(self) -> DVec3 {
+    /// The row it adds to the forward map: `row . xi = 0`.
+    #[must_use]
+    pub fn row(self) -> DVec3 {
         match self {
             Self::NoLateralSlip => DVec3::Y,
             Self::NoTurn => DVec3::Z,

@@ -25,8 +25,16 @@ pub(super) fn check(designs: &[Design]) -> Result<(), ScenarioError> {
     }
     for (i, d) in designs.iter().enumerate() {
         let at = format!("designs[{i}]");
-        d.validate()
-            .map_err(|e| invalid(at.clone(), e.to_string()))?;
+        d.validate().map_err(|e| {
+            // "wheels[1].gamma: ..." becomes "designs[0].wheels[1].gamma: ...".
+            let message = e.to_string();
+            match message.split_once(": ") {
+                Some((field, problem)) if !field.contains(' ') => {
+                    invalid(format!("{at}.{field}"), problem.to_owned())
+                }
+                _ => invalid(at.clone(), message),
+            }
+        })?;
         if ModuleType::parse(&d.name).is_some() {
             return Err(invalid(
                 format!("{at}.name"),

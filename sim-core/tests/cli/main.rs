@@ -9,6 +9,7 @@ mod commands;
 mod errors;
 mod files;
 mod grade;
+mod robots;
 mod scorm;
 
 fn cli(args: &[&str]) -> std::process::Output {

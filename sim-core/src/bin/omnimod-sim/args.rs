@@ -1,9 +1,10 @@
-//! What the flags' text means: chains, lists of numbers, the geometry, the motor
-//! limit. Each refusal names its flag and quotes the text through `echo`.
+//! What the flags' text means: chains, robot files, lists of numbers, the geometry,
+//! the motor limit. Each refusal names its flag and quotes the text through `echo`.
 
 use std::path::Path;
 
-use omnimod_sim::{Chain, Geometry, ModuleType, MotorLimit, Twist};
+use omnimod_sim::design::{GALLERY, RobotFile, kind_named};
+use omnimod_sim::{Chain, Geometry, MotorLimit, Twist};
 
 pub use crate::cli::echo;
 use crate::cli::{ChainArgs, GeometryArgs};
@@ -52,22 +53,49 @@ pub fn geometry_given(flags: &GeometryArgs) -> bool {
     flags.r.is_some() || flags.w.is_some() || flags.p.is_some()
 }
 
-/// `--chain I,II,...` with the geometry flags.
+/// The robot `--chain` or `--robot` names, with the geometry flags.
 pub fn chain(flags: &ChainArgs) -> Result<Chain, String> {
-    let types = flags
-        .chain
+    match (&flags.chain, &flags.robot) {
+        (Some(names), None) => named_chain(names, &flags.geometry),
+        (None, Some(path)) => {
+            if geometry_given(&flags.geometry) {
+                return Err(GEOMETRY_WITH_ROBOT.to_owned());
+            }
+            robot(path)
+        }
+        // clap takes exactly one of the two.
+        _ => Err("give --chain TYPES or --robot FILE, not both".to_owned()),
+    }
+}
+
+/// Why `--r`, `--w`, `--p` do not go with `--robot`.
+pub const GEOMETRY_WITH_ROBOT: &str =
+    "--r, --w and --p size the paper's modules; a robot file gives its own lengths";
+
+/// `--chain I,II,omni,...` at the geometry the flags give.
+fn named_chain(names: &str, flags: &GeometryArgs) -> Result<Chain, String> {
+    let g = geometry(flags, Geometry::default())?;
+    let kinds = names
         .split(',')
         .map(|t| {
-            ModuleType::parse(t).ok_or_else(|| {
+            kind_named(t.trim(), &[], &g).ok_or_else(|| {
                 format!(
-                    "--chain: unknown module type '{}' (use I or II)",
-                    echo(t.trim())
+                    "--chain: unknown module type '{}' (use I, II or a design of the gallery: {})",
+                    echo(t.trim()),
+                    GALLERY[2..].join(", ")
                 )
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    Chain::new(types, geometry(&flags.geometry, Geometry::default())?)
-        .map_err(|e| format!("--chain: {e}"))
+    Chain::new(kinds, g).map_err(|e| format!("--chain: {e}"))
+}
+
+/// `--robot FILE`: the robot file's wheels as a lone module, its origin at R.
+pub fn robot(path: &Path) -> Result<Chain, String> {
+    let refuse = |e: String| format!("--robot {}: {e}", shown(path));
+    let text = omnimod_sim::files::read_capped(path).map_err(|e| refuse(e.to_string()))?;
+    let file = RobotFile::parse(&text).map_err(refuse)?;
+    Chain::of_design(file.design("robot")).map_err(|e| refuse(e.to_string()))
 }
 
 /// `--twist VX,VY,OMEGA`.

@@ -7,13 +7,34 @@ use std::path::PathBuf;
 use clap::error::{ContextKind, ContextValue};
 use clap::{ArgGroup, Args, CommandFactory, Parser, Subcommand};
 
+/// The robot file's format, which `--help` of every command that reads one ends with.
+macro_rules! robot_file_help {
+    () => {
+        "A robot file (--robot) lists wheels in the robot frame R (mm, rad; x forward, y left):
+  {\"version\": 1, \"wheels\": [
+    {\"kind\": \"swedish\", \"x\": 0, \"y\": 66, \"beta\": -1.5707963267948966, \"gamma\": 0.7854, \"radius\": 27.3},
+    {\"kind\": \"fixed\", \"x\": 0, \"y\": -66, \"beta\": 1.5707963267948966, \"radius\": 27.3},
+    {\"kind\": \"castor\", \"x\": -80, \"y\": 0}]}
+gamma is the roller angle, strictly inside (-90, 90) deg (0: an omni wheel; a Swedish
+wheel may add \"rollers\": 3 to 24); a fixed wheel does not slip along its axle; a
+castor only carries load."
+    };
+}
+
+/// The end of `--help` for the commands that take `--robot`.
+const ROBOT_FILE_HELP: &str = robot_file_help!();
+
 /// The examples and conventions `--help` ends with.
-const AFTER_HELP: &str = "\
+const AFTER_HELP: &str = concat!(
+    "\
 Examples:
   omnimod-sim jacobian --chain I,II,II
+  omnimod-sim jacobian --chain omni-x,omni-x
+  omnimod-sim jacobian --robot robot.json
   omnimod-sim ik  --chain I,II --twist VX,VY,OMEGA [--max-rpm R]
   omnimod-sim fk  --chain I,II --wheels W1,W2,W3,W4
   omnimod-sim run --preset paper-2 --compare
+  omnimod-sim run --preset paper-1 --robot robot.json --model contact
   omnimod-sim run --scenario dock.json --model contact --csv run.csv
   omnimod-sim exercise list
   omnimod-sim exercise check FILE_OR_ID --attempt ATTEMPT.json
@@ -23,10 +44,15 @@ Examples:
 Every command prints one JSON object on stdout; bad input prints one line on stderr
 and exits 2. Wheel speeds are rad/s in the order (left, module 1), (right, module 1),
 (left, module 2), ...; a positive speed drives a left wheel forward and a right wheel
-backward (mirrored motors). Scenario files may hold other robots and dock, undock and
-auto_dock events (see README).";
+backward (mirrored motors). A design's wheels, or a robot file's, come in their own
+order, castors skipped; a positive speed drives a wheel's contact point along
+(-sin beta, cos beta). Scenario files may hold other robots and dock, undock and
+auto_dock events (see README).\n\n",
+    robot_file_help!()
+);
 
-/// omnimod-sim: kinematics of chains of coupled Mecanum-wheel modules (units mm, s, rad).
+/// omnimod-sim: kinematics of chains of coupled wheeled modules, the paper's Mecanum
+/// modules and any design of Swedish, fixed and castor wheels (units mm, s, rad).
 #[derive(Debug, Parser)]
 #[command(
     name = "omnimod-sim",
@@ -45,13 +71,19 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Cmd {
-    /// The chain's inverse Jacobian J, its rank, singular values, null(J) and null(J^T).
+    /// The robot's inverse Jacobian J, its rank, singular values, null(J) and null(J^T),
+    /// the fixed wheels' sliding rows, the degree of mobility, the kind (holonomic,
+    /// nonholonomic or underactuated) and the closure the kinematic model adds.
+    #[command(after_help = ROBOT_FILE_HELP)]
     Jacobian(ChainArgs),
     /// Wheel speeds for a twist; a command beyond the motor limit is scaled down uniformly.
+    #[command(after_help = ROBOT_FILE_HELP)]
     Ik(IkArgs),
     /// The least-squares twist for wheel speeds, and the residual no rigid motion produces.
+    #[command(after_help = ROBOT_FILE_HELP)]
     Fk(FkArgs),
     /// Integrates a routine (a scenario file or one of the paper's presets).
+    #[command(after_help = ROBOT_FILE_HELP)]
     Run(RunArgs),
     /// The built-in exercises, grading a student's attempt, and grading a class's hand-ins.
     #[command(subcommand)]
@@ -72,13 +104,19 @@ pub struct GeometryArgs {
     pub p: Option<String>,
 }
 
-/// A chain and its geometry.
+/// A robot: a chain of modules, or a robot file, and the geometry of the paper's modules.
 #[derive(Debug, Args)]
+#[command(group(ArgGroup::new("robot_source").required(true).args(["chain", "robot"])))]
 pub struct ChainArgs {
-    /// Module types front to rear, comma-separated (I or II), e.g. I,II,II.
+    /// Modules front to rear, comma-separated: I, II or a design of the gallery (omni,
+    /// omni-x, mecanum-30, mecanum-60, differential, omni-3), e.g. I,II,II or omni-x,omni-x.
     #[arg(long, value_name = "TYPES", allow_hyphen_values = true)]
-    pub chain: String,
-    /// The chain's geometry.
+    pub chain: Option<String>,
+    /// A robot file (JSON): its wheels in the robot frame R, in J's order (see below).
+    #[arg(long, value_name = "FILE")]
+    pub robot: Option<PathBuf>,
+    /// The geometry of the paper's modules and the gallery's (not a robot file's, which
+    /// gives its own lengths).
     #[command(flatten)]
     pub geometry: GeometryArgs,
 }
@@ -103,7 +141,7 @@ pub struct FkArgs {
     /// The chain.
     #[command(flatten)]
     pub chain: ChainArgs,
-    /// Wheel speeds (rad/s), one per wheel in the Jacobian's order.
+    /// Wheel speeds (rad/s), one per driven wheel in the Jacobian's order (castors skipped).
     #[arg(long, value_name = "W1,W2,...", allow_hyphen_values = true)]
     pub wheels: String,
 }
@@ -118,6 +156,10 @@ pub struct RunArgs {
     /// One of the paper's routines: paper-1, paper-2, paper-3 or paper-4.
     #[arg(long, value_name = "NAME")]
     pub preset: Option<String>,
+    /// Drives the robot of a robot file (JSON), alone on the floor, through the preset's
+    /// twists instead of the paper's chain (a scenario file names its own chains).
+    #[arg(long, value_name = "FILE")]
+    pub robot: Option<PathBuf>,
     /// Length of each of a preset's segments (s, default 5).
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub segment_s: Option<String>,

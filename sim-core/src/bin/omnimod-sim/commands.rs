@@ -25,12 +25,22 @@ fn jacobian(flags: &ChainArgs) -> Result<Value, String> {
     let m = kin.mobility();
     // A lone module also says where Q is and the free twist (turning about Q at 1 rad/s).
     let free = kin.free_motion();
+    let kind = m.kind();
     Ok(json!({
         "chain": kin.chain().modules(),
         "rows": kin.jacobian().rows().iter().map(glam::DVec3::to_array).collect::<Vec<_>>(),
         "rank": m.rank,
         "singular_values": m.singular_values,
+        "sliding_rows": m.sliding_rows,
+        "degree_of_mobility": m.degree_of_mobility(),
         "holonomic": m.holonomic(),
+        "kind": kind.name(),
+        "kind_explanation": kind.explanation(),
+        "closure": kin.closure().iter().map(|c| json!({
+            "name": c,
+            "row": c.row().to_array(),
+            "equation": c.equation(),
+        })).collect::<Vec<_>>(),
         "null_j": m.null_j,
         "null_jt": m.null_jt,
         "free_rotation_point": free.map(|(q, _)| q.to_array()),
@@ -62,6 +72,9 @@ fn fk(flags: &FkArgs) -> Result<Value, String> {
 
 /// The scenario `run` simulates: the file or the preset, with the flags applied.
 pub fn load_scenario(flags: &RunArgs) -> Result<Scenario, String> {
+    if flags.robot.is_some() && flags.scenario.is_some() {
+        return Err("--robot drives a robot file's robot through a preset's twists; a scenario file names its own chains (put the design in its \"designs\")".to_owned());
+    }
     let mut scenario = match (&flags.scenario, &flags.preset) {
         (Some(path), _) => {
             if flags.segment_s.is_some() {
@@ -94,7 +107,13 @@ pub fn load_scenario(flags: &RunArgs) -> Result<Scenario, String> {
             );
         }
     };
-    if args::geometry_given(&flags.geometry) {
+    if let Some(path) = &flags.robot {
+        if args::geometry_given(&flags.geometry) {
+            return Err(args::GEOMETRY_WITH_ROBOT.to_owned());
+        }
+        // A lone module of the file's design, where the preset's chain would start.
+        scenario.chain = args::robot(path)?;
+    } else if args::geometry_given(&flags.geometry) {
         let geometry = args::geometry(&flags.geometry, scenario.chain.geometry())?;
         scenario.chain = omnimod_sim::Chain::new(scenario.chain.modules().to_vec(), geometry)
             .map_err(|e| e.to_string())?;
@@ -200,7 +219,7 @@ fn run_on_floor(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> {
     let mut csv = flags
         .csv
         .as_deref()
-        .map(|path| CsvOut::floor(path, scenario.module_count()))
+        .map(|path| CsvOut::floor(path, floor_wheels(scenario)))
         .transpose()?;
     let run = omnimod_sim::run_floor(scenario, scenario.floor.model, |_, floor| {
         if let Some(w) = csv.as_mut() {
@@ -216,4 +235,15 @@ fn run_on_floor(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> {
         "events": run.events,
         "unreached_events": run.unreached_events,
     }))
+}
+
+/// The driven wheels of every module on the floor: the most one robot can have.
+fn floor_wheels(scenario: &Scenario) -> usize {
+    scenario.chain.wheel_count()
+        + scenario
+            .floor
+            .robots
+            .iter()
+            .map(|(c, _)| c.wheel_count())
+            .sum::<usize>()
 }

@@ -5,8 +5,9 @@
 //! events or the contact model) writes one row per step and robot:
 //! `t,robot,modules,x,y,theta,vx,vy,omega,wheel_1..wheel_N`, where `robot` is its
 //! front module's name (M1 is module 0), `modules` its modules front to rear
-//! ("M1 M2"), and N twice the modules on the floor, the most wheels one robot can
-//! have; a robot with fewer wheels leaves the rest empty.
+//! ("M1 M2"), and N the driven wheels of all the modules on the floor (twice the
+//! modules for the paper's), the most one robot can have; a robot with fewer wheels
+//! leaves the rest empty.
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
@@ -50,9 +51,8 @@ impl CsvOut {
         Self::create(path, &header, wheels)
     }
 
-    /// A floor run with `modules` modules on the floor.
-    pub fn floor(path: &Path, modules: usize) -> Result<Self, String> {
-        let wheels = 2 * modules;
+    /// A floor run with `wheels` driven wheels on the floor, the most one robot can have.
+    pub fn floor(path: &Path, wheels: usize) -> Result<Self, String> {
         let mut header: Vec<String> = [
             "t", "robot", "modules", "x", "y", "theta", "vx", "vy", "omega",
         ]
