@@ -12,7 +12,12 @@ impl OmnimodApp {
         let state = &self.state;
         let body = state.world().selected();
         let pose = body.track.pose();
-        let modules: Vec<&str> = body.robot.modules().iter().map(|m| m.name()).collect();
+        let modules: Vec<&str> = body
+            .robot
+            .modules()
+            .iter()
+            .map(omnimod_sim::ModuleKind::name)
+            .collect();
         let error = state.notice().filter(|n| n.error).map(|n| n.text.clone());
         let (exercise, exercise_progress) = exercise_summary(state);
         let player = state.player();

@@ -51,7 +51,7 @@ fn robots(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
         ui.label("Robots on the floor (click one to drive it):");
         ui.horizontal_wrapped(|ui| {
             for (i, body) in world.bodies.iter().enumerate() {
-                let names: Vec<&str> = body.robot.modules().iter().map(|m| m.name()).collect();
+                let names: Vec<&str> = body.robot.modules().iter().map(ModuleKind::name).collect();
                 let text = format!("{}: {}", i + 1, names.join(" "));
                 if ui.selectable_label(world.selected == i, text).clicked() {
                     *edit = Some(WorldEdit::Select(i));

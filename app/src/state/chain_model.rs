@@ -92,7 +92,8 @@ impl ChainModel {
     /// Applies an edit. One the chain cannot take (beyond its length limits)
     /// leaves the robot unchanged and returns `false`.
     pub fn edit(&mut self, edit: ChainEdit) -> bool {
-        let Some(modules) = edited(self.modules(), edit.clone()) else {
+        let what = format!("{edit:?}");
+        let Some(modules) = edited(self.modules(), edit) else {
             return false;
         };
         // An edit keeps the chain's geometry (a loaded scenario may have its own r, w, p).
@@ -102,7 +103,7 @@ impl ChainModel {
                 true
             }
             Err(err) => {
-                log::warn!("chain edit {edit:?} refused: {err}");
+                log::warn!("chain edit {what} refused: {err}");
                 false
             }
         }

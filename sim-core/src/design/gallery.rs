@@ -104,7 +104,13 @@ pub fn gallery_design(name: &str, g: &Geometry) -> Option<Design> {
                     }
                 })
                 .to_vec();
-            d.body.length = 2.0 * (g.w + WHEEL_HALF_WIDTH);
+            let half = g.w + WHEEL_HALF_WIDTH;
+            d.body.length = 2.0 * half;
+            // As the paper's, the connectors reach 2 mm past the body's faces.
+            d.connectors = Connectors {
+                front: half + 2.0,
+                rear: -half - 2.0,
+            };
             d
         }
         _ => return None,

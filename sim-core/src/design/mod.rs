@@ -261,9 +261,18 @@ impl Design {
     /// `x` on the chain's axis.
     #[must_use]
     pub fn wheels_at(&self, module: usize, x: f64) -> Vec<crate::module::Wheel> {
+        self.driven_wheels(module, x).collect()
+    }
+
+    /// [`Design::wheels_at`] without collecting them.
+    pub fn driven_wheels(
+        &self,
+        module: usize,
+        x: f64,
+    ) -> impl Iterator<Item = crate::module::Wheel> + '_ {
         self.driven()
             .enumerate()
-            .map(|(index, w)| crate::module::Wheel {
+            .map(move |(index, w)| crate::module::Wheel {
                 position: w.position() + DVec2::new(x, 0.0),
                 beta: w.beta(),
                 gamma: w.gamma(),
@@ -273,7 +282,6 @@ impl Design {
                 kind: w.kind(),
                 rollers: w.rollers(),
             })
-            .collect()
     }
 
     /// The castors' contact points (mm, module frame).

@@ -28,6 +28,7 @@ use super::events::FloorEventKind;
 use super::params::{ContactParams, GRAVITY};
 use super::{Floor, Model, Stage};
 use crate::design::WheelKind;
+use crate::floor::state::ModuleState;
 use crate::module::Wheel;
 use crate::routine::Command;
 use crate::twist::Twist;
@@ -155,6 +156,7 @@ impl Floor {
     ) {
         let c = self.params.contact;
         let latch = self.params.latch;
+        let rollers = self.params.rollers;
         let dof = self.group_dof(group);
         let n = group.len() * dof;
         let joints = if group.len() > 1 { dof + 2 } else { dof - 1 };
@@ -171,8 +173,6 @@ impl Floor {
             let b = k * dof;
             let (mass, inertia) = self.mass_of(m);
             let s = &self.modules[m];
-            let wheels = s.design.wheels_at(0, 0.0);
-            let castors: Vec<DVec2> = s.design.castors().collect();
             let body = [s.velocity.x, s.velocity.y, s.velocity.z];
             for (d, (v, inertia)) in body.into_iter().zip([mass, mass, inertia]).enumerate() {
                 u[b + d] = v;
@@ -188,15 +188,20 @@ impl Floor {
             let lift = latch.caster_lift(s.latch);
             let caster_share = c.caster_load * (1.0 - lift / CASTER_CLEARANCE).clamp(0.0, 1.0);
             let weight = mass * GRAVITY;
-            let supports = (wheels.len() + castors.len()).max(1) as f64;
+            let supports = s.design.wheels.len().max(1) as f64;
             let wheel_load = weight * (1.0 - caster_share) / supports;
             let rot = DVec2::from_angle(s.pose.theta);
-            for (w, local) in wheels.iter().enumerate() {
+            for (w, local) in s.design.driven_wheels(0, 0.0).enumerate() {
                 let rho = rot.rotate(local.position);
                 let drive = rot.rotate(local.drive_direction());
                 let axis = rot.rotate(local.roller_axis());
                 let across = axis.perp();
-                let radius = rolling_radius(local, &c, s.wheel_angle[w]);
+                let radius = rolling_radius(
+                    &local,
+                    &c,
+                    roller_count(s, &local, &rollers),
+                    s.wheel_angle[w],
+                );
                 let wi = b + BODY_DOF + w;
                 // A fixed wheel's tyre grips across as well as along; rollers spin freely across.
                 let sideways = if local.kind == WheelKind::Fixed {
@@ -227,7 +232,7 @@ impl Floor {
             }
             let caster = DVec2::new(latch.caster_x(s.latch), 0.0);
             let loads = std::iter::once((caster, weight * caster_share))
-                .chain(castors.iter().map(|&p| (p, wheel_load)));
+                .chain(s.design.castors().map(|p| (p, wheel_load)));
             for (at, load) in loads.filter(|(_, l)| *l > 0.0) {
                 let rho = rot.rotate(at);
                 let v = s.point_velocity(at);
@@ -330,7 +335,6 @@ impl Floor {
             let b = k * dof;
             let s = &mut self.modules[m];
             s.velocity = glam::DVec3::new(u[b], u[b + 1], u[b + 2]);
-            let wheels = s.design.wheels_at(0, 0.0);
             for (w, speed) in s.wheel_speed.iter_mut().enumerate() {
                 *speed = u[b + BODY_DOF + w];
             }
@@ -338,11 +342,17 @@ impl Floor {
             s.pose.y += dt * u[b + 1];
             s.pose.theta += dt * u[b + 2];
             let rot = DVec2::from_angle(s.pose.theta);
-            for (w, local) in wheels.iter().enumerate() {
+            let design = std::sync::Arc::clone(&s.design);
+            for (w, local) in design.driven_wheels(0, 0.0).enumerate() {
                 let rho = rot.rotate(local.position);
                 let axis = rot.rotate(local.roller_axis());
                 let drive = rot.rotate(local.drive_direction());
-                let radius = rolling_radius(local, &c, s.wheel_angle[w]);
+                let radius = rolling_radius(
+                    &local,
+                    &c,
+                    roller_count(s, &local, &rollers),
+                    s.wheel_angle[w],
+                );
                 let point = s.velocity.truncate() + s.velocity.z * rho.perp();
                 let slip = point - drive * (radius * s.wheel_speed[w]);
                 if local.kind == WheelKind::Fixed {
@@ -370,9 +380,18 @@ impl Floor {
 
 /// The wheel's rolling radius at wheel angle `angle`: it dips by the ripple between
 /// two rollers, once per roller as the wheel turns (a fixed wheel's tyre is round).
-fn rolling_radius(wheel: &Wheel, c: &ContactParams, angle: f64) -> f64 {
-    let phase = f64::from(wheel.rollers) * angle;
+fn rolling_radius(wheel: &Wheel, c: &ContactParams, count: u32, angle: f64) -> f64 {
+    let phase = f64::from(count) * angle;
     wheel.radius - c.roller_ripple * 0.5 * (1.0 - phase.cos())
+}
+
+/// Rollers on a wheel of module `s`: the physics panel's count for the paper's
+/// modules, a design's own for the others (none on a fixed wheel).
+fn roller_count(s: &ModuleState, wheel: &Wheel, rollers: &crate::roller::Rollers) -> u32 {
+    match (s.kind.paper(), wheel.kind) {
+        (Some(_), WheelKind::Swedish) => rollers.count,
+        _ => wheel.rollers,
+    }
 }
 
 /// The reduced mass (or inertia) of two bodies joined by a spring.
