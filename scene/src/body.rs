@@ -21,6 +21,15 @@ pub const FEMALE_LIP: f64 = 3.0;
 pub const CONNECTOR_Z: f64 = 58.0;
 /// The latch arm's pivot, behind the axle.
 pub const LATCH_PIVOT_X: f64 = -38.0;
+/// How far the latch's pivot sits inside the rear face (the paper's: 64 - 38 mm).
+pub const LATCH_PIVOT_INSET: f64 = HALF_LENGTH + LATCH_PIVOT_X;
+/// How far a connector's face is inside the point where two modules' connectors meet:
+/// the paper's 66 mm half pitch against its 64 mm half length.
+pub const CONNECTOR_INSET: f64 = 2.0;
+/// Clearance between the chassis and a wheel (the paper's: 66 - 22 - 40 mm).
+pub const WHEEL_GAP: f64 = 4.0;
+/// A conventional wheel's tyre, across.
+pub const TYRE_WIDTH: f64 = 26.0;
 
 #[cfg(test)]
 mod tests {

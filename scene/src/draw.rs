@@ -42,12 +42,14 @@ impl DrawList {
     }
 }
 
+mod chassis;
 mod docking;
 mod floor;
 mod goal;
 mod overlays;
 mod robot;
 mod walls;
+mod wheel;
 
 /// How far arrows reach: the distance covered in this many seconds.
 pub const ARROW_SECONDS: f64 = 1.0;
@@ -217,7 +219,7 @@ pub fn build_themed(
         docking::guide(&mut b, guide);
     }
     if let Some(goal) = &snapshot.goal {
-        goal::draw(&mut b, goal);
+        goal::draw(&mut b, goal, &snapshot.rollers);
     }
     for robot in &snapshot.robots {
         robot::draw(&mut b, robot, &snapshot.rollers, &snapshot.latch);

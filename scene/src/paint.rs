@@ -100,6 +100,10 @@ pub mod colors {
     pub fn roller() -> Paint {
         Paint::srgb(150, 154, 160)
     }
+    /// A conventional wheel's rubber tyre.
+    pub fn tyre() -> Paint {
+        Paint::srgb(30, 31, 34)
+    }
     pub fn hub() -> Paint {
         Paint::srgb(238, 196, 50)
     }

@@ -118,6 +118,8 @@ pub struct ModuleView {
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WheelView {
+    /// The module it belongs to (an index into `RobotView::modules`).
+    pub module: usize,
     /// Contact point in R (mm).
     pub position: DVec2,
     /// Direction a positive wheel speed drives the contact, in R.
@@ -126,7 +128,8 @@ pub struct WheelView {
     pub kind: WheelKind,
     /// Roller angle (rad).
     pub gamma: f64,
-    /// Rollers around it (0 for a fixed wheel).
+    /// Rollers around it, as its design has them (0 for a fixed wheel); the scene
+    /// draws the paper's modules with the floor's `Rollers::count`.
     pub rollers: u32,
     pub radius: f64,
     /// Direction of the ground roller's axle in R.
@@ -218,6 +221,7 @@ impl RobotView {
 
 fn wheel_view(w: &Wheel, contact: WheelContact, state: &RobotState<'_>, i: usize) -> WheelView {
     WheelView {
+        module: w.module,
         position: w.position,
         drive: w.drive_direction(),
         kind: w.kind,

@@ -57,6 +57,9 @@ pub struct ScreenshotArgs {
     pub height: u32,
     pub out: PathBuf,
     pub camera: Projection,
+    /// How much closer than the framing of the whole path (1 frames it; 3 comes three
+    /// times as close, near enough to see a wheel's rollers).
+    pub zoom: f64,
 }
 
 /// The largest screenshot side (pixels); the GPU may allow less.
@@ -206,6 +209,9 @@ struct Shot {
     /// orbit, or top: a top-down orthographic view
     #[arg(long, value_name = "VIEW", value_parser = camera, default_value = "orbit")]
     camera: Projection,
+    /// Come this many times closer than the view of the whole path (e.g. 3 to see rollers)
+    #[arg(long, value_name = "FACTOR", value_parser = zoom, default_value = "1")]
+    zoom: f64,
 }
 
 impl Line {
@@ -221,6 +227,7 @@ impl Line {
                 height: shot.size.1,
                 out: shot.out,
                 camera: shot.camera,
+                zoom: shot.zoom,
             }),
             None => {
                 let w = self.window;
@@ -280,6 +287,13 @@ fn size(value: &str) -> Result<(u32, u32), String> {
 
 fn camera(value: &str) -> Result<Projection, String> {
     Projection::parse(value).ok_or_else(|| "must be orbit or top".to_owned())
+}
+
+fn zoom(value: &str) -> Result<f64, String> {
+    match value.parse::<f64>() {
+        Ok(z) if (0.1..=20.0).contains(&z) => Ok(z),
+        _ => Err("needs a factor from 0.1 to 20".to_owned()),
+    }
 }
 
 fn frames(value: &str) -> Result<u64, String> {

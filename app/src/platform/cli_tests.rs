@@ -136,6 +136,7 @@ fn help_and_version_for_every_command_exit_zero_on_stdout() {
         "--t",
         "--size",
         "--camera",
+        "--zoom",
     ] {
         assert!(help.text.contains(flag), "{flag} is missing: {}", help.text);
     }
@@ -201,6 +202,8 @@ fn a_screenshot_with_every_option() {
         "a.png",
         "--camera",
         "top",
+        "--zoom",
+        "2.5",
     ]);
     assert_eq!(
         parsed,
@@ -211,6 +214,7 @@ fn a_screenshot_with_every_option() {
             height: 360,
             out: PathBuf::from("a.png"),
             camera: Projection::Top,
+            zoom: 2.5,
         }))
     );
 }
@@ -223,6 +227,7 @@ fn a_screenshot_has_defaults_but_needs_an_output() {
     assert_eq!((s.width, s.height, s.t), (1280, 720, None));
     assert_eq!(s.source, Source::Preset(Preset::Paper2));
     assert_eq!(s.camera, Projection::Orbit);
+    assert!((s.zoom - 1.0).abs() < 1e-12);
     refused(&["screenshot"], "--out");
 }
 
@@ -240,6 +245,8 @@ fn bad_screenshot_arguments_are_refused() {
         (&["--size", "100000x10"], "each 1 to 8192"),
         (&["--size", "big"], "'big'"),
         (&["--camera", "side"], "orbit or top"),
+        (&["--zoom", "0"], "0.1 to 20"),
+        (&["--zoom", "NaN"], "0.1 to 20"),
         (&["--preset", "paper-9"], "paper-1, paper-2"),
         (
             &["--preset", "paper-1", "--scenario", "f.json"],

@@ -25,7 +25,8 @@ pub fn run(args: &ScreenshotArgs) -> Result<String, String> {
     let gpu = Headless::new().map_err(|e| e.to_string())?;
     let mut renderer = SceneRenderer::new(&gpu.device, &gpu.adapter);
     let aspect = f64::from(args.width) / f64::from(args.height);
-    let camera = framed(&snapshot, args.camera, aspect);
+    let mut camera = framed(&snapshot, args.camera, aspect);
+    camera.zoom(args.zoom);
     let (image, stats) = render_image(
         &gpu,
         &mut renderer,
@@ -99,6 +100,22 @@ mod tests {
             Ok(s) => s,
             Err(e) => panic!("the scenario is refused: {e}"),
         }
+    }
+
+    #[test]
+    fn the_readmes_omni_3_scenario_shows_three_wheels_whose_rollers_turned() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/scenarios/omni-3.json");
+        let scenario = match read_scenario(&path) {
+            Ok(s) => s,
+            Err(e) => panic!("{e}"),
+        };
+        let end = scenario.duration();
+        let robot = &snapshot_at(scenario, end).robots[0];
+        assert_eq!(robot.modules[0].kind.name(), "omni-3");
+        assert_eq!(robot.wheels.len(), 3);
+        // The strafe turned the rollers, and the picture ends standing still.
+        assert!(robot.wheels.iter().any(|w| w.roller_phase.abs() > 0.1));
+        assert!(robot.twist.vx.abs() + robot.twist.vy.abs() < 1e-9);
     }
 
     #[test]

@@ -6,6 +6,9 @@ use std::f64::consts::TAU;
 
 use omnimod_sim::glam::{DVec2, DVec3};
 
+use omnimod_sim::Rollers;
+
+use super::wheel::WheelPlane;
 use super::{Builder, Frame};
 use crate::body;
 use crate::paint::{Paint, colors};
@@ -18,7 +21,7 @@ const WEDGE: f64 = 300.0;
 const LINE: f64 = 3.0;
 const Z: f64 = 2.4;
 
-pub(super) fn draw(b: &mut Builder<'_>, goal: &GoalView) {
+pub(super) fn draw(b: &mut Builder<'_>, goal: &GoalView, rollers: &Rollers) {
     let pose = goal.ghost.pose;
     if !pose.is_finite() {
         return;
@@ -31,7 +34,7 @@ pub(super) fn draw(b: &mut Builder<'_>, goal: &GoalView) {
     }
     match goal.heading.filter(|h| h.is_finite() && *h >= 0.0) {
         Some(tolerance) => {
-            ghost(b, &f, &goal.ghost, paint);
+            ghost(b, &f, &goal.ghost, rollers, paint);
             wedge(b, centre, pose.theta, tolerance, paint);
         }
         // Any heading will do: a cross marks the position instead of a ghost.
@@ -80,11 +83,13 @@ fn wedge(b: &mut Builder<'_>, centre: DVec2, heading: f64, tolerance: f64, paint
     }
 }
 
-/// Each module's chassis as a wire box, its male connector, and each wheel's rim.
-fn ghost(b: &mut Builder<'_>, f: &Frame, robot: &RobotView, paint: Paint) {
-    let (l, w) = (body::HALF_LENGTH, body::HALF_WIDTH);
+/// Each module's chassis as a wire box, its male connector, and each wheel's rim in
+/// its plane.
+fn ghost(b: &mut Builder<'_>, f: &Frame, robot: &RobotView, rollers: &Rollers, paint: Paint) {
     let (bottom, top) = (body::BOTTOM, body::TOP + body::DECK);
     for m in &robot.modules {
+        let chassis = super::robot::chassis(m, rollers);
+        let (l, w) = (chassis.half.x, chassis.half.y);
         let ax = m.axle_x;
         let corner = |x: f64, y: f64, z: f64| f.point(DVec3::new(ax + x, y, z));
         for z in [bottom, top] {
@@ -97,9 +102,9 @@ fn ghost(b: &mut Builder<'_>, f: &Frame, robot: &RobotView, paint: Paint) {
         for (x, y) in [(l, w), (-l, w), (-l, -w), (l, -w)] {
             b.beam(corner(x, y, bottom), corner(x, y, top), LINE, LINE, paint);
         }
-        let nose = l + body::MALE_BLOCK + body::MALE_CONE;
+        let nose = chassis.front + body::MALE_BLOCK + body::MALE_CONE;
         b.beam(
-            corner(l, 0.0, body::CONNECTOR_Z),
+            corner(chassis.front.min(l), 0.0, body::CONNECTOR_Z),
             corner(nose, 0.0, body::CONNECTOR_Z),
             LINE * 2.0,
             LINE * 2.0,
@@ -108,14 +113,11 @@ fn ghost(b: &mut Builder<'_>, f: &Frame, robot: &RobotView, paint: Paint) {
     }
     for wheel in &robot.wheels {
         let segments = 16;
+        let along = WheelPlane::of(wheel.drive).along();
         let rim = |i: i32| {
             let (s, c) = (TAU * f64::from(i) / f64::from(segments)).sin_cos();
-            let p = wheel.position;
-            f.point(DVec3::new(
-                p.x + c * wheel.radius,
-                p.y,
-                wheel.radius + s * wheel.radius,
-            ))
+            let p = wheel.position + along * (c * wheel.radius);
+            f.point(DVec3::new(p.x, p.y, wheel.radius + s * wheel.radius))
         };
         for i in 0..segments {
             b.beam(rim(i), rim(i + 1), LINE, LINE, paint);
