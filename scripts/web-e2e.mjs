@@ -27,7 +27,7 @@
 // browser with neither WebGPU nor WebGL2 gets the message and no wasm download.
 //
 // The app's state is the JSON the app writes into the canvas's data-state attribute every
-// frame it draws: {"frame", "modules", "rank", "pose": [x_mm, y_mm, theta], "link": "#scenario=...",
+// frame it draws: {"frame", "modules", "rank", "kind", "wheels", "pose": [x_mm, y_mm, theta], "link": "#scenario=...",
 // "error": null | "..."}. Screenshots and timings go to target/web-e2e/.
 
 import { spawn } from 'node:child_process';
@@ -371,7 +371,7 @@ function isState(s) {
         Number.isInteger(s.frame) &&
         Array.isArray(s.modules) &&
         s.modules.length > 0 &&
-        s.modules.every((m) => m === 'I' || m === 'II') &&
+        s.modules.every((m) => typeof m === 'string' && m.length > 0) &&
         Number.isInteger(s.rank) &&
         Array.isArray(s.pose) &&
         s.pose.length === 3 &&
@@ -556,6 +556,29 @@ async function runBackend(backend) {
             await linked.goto(new URL(crafted, server.url).href, { waitUntil: 'load' });
             const s = await waitForState(linked, linkedRecord);
             check(sameModules(s.modules, scenario.chain), `${backend}: a link with chain II,I,II opens modules II,I,II`, JSON.stringify(s.modules));
+            check(s.error === null, `${backend}: that link opens without an error`, JSON.stringify(s.error));
+            cleanRecord(linkedRecord);
+            await fresh.close();
+        }
+        // A link with a module design of its own beside a gallery design (scenario version 3):
+        // the design travels in the link, and the chain's J is the designs' (omni wheels
+        // turned 45 deg in front of the gallery's omni module: 4 wheels, holonomic).
+        if (scenario) {
+            const own = {
+                name: 'my-omni',
+                wheels: [
+                    { kind: 'swedish', x: 0, y: 66, beta: -Math.PI / 4, gamma: 0, radius: 27.3 },
+                    { kind: 'swedish', x: 0, y: -66, beta: Math.PI / 4, gamma: 0, radius: 27.3 },
+                ],
+            };
+            const designed = { ...scenario, version: 3, chain: ['my-omni', 'omni'], designs: [own], routine: [] };
+            const crafted = `#scenario=${base64urlEncode(JSON.stringify(designed))}`;
+            const fresh = await newContext(browser);
+            const { page: linked, record: linkedRecord } = await openPage(fresh, `${backend} link with a design`);
+            await linked.goto(new URL(crafted, server.url).href, { waitUntil: 'load' });
+            const s = await waitForState(linked, linkedRecord);
+            check(sameModules(s.modules, ['my-omni', 'omni']), `${backend}: a link with a design of its own opens its modules`, JSON.stringify(s.modules));
+            check(s.kind === 'holonomic' && s.rank === 3 && s.wheels === 4, `${backend}: that chain of omni-wheel modules is holonomic`, JSON.stringify([s.kind, s.rank, s.wheels]));
             check(s.error === null, `${backend}: that link opens without an error`, JSON.stringify(s.error));
             cleanRecord(linkedRecord);
             await fresh.close();

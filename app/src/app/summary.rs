@@ -26,6 +26,8 @@ impl OmnimodApp {
             "modules": modules,
             "robots": state.bodies().len(),
             "rank": body.robot.mobility().rank,
+            "kind": body.robot.mobility().kind().name(),
+            "wheels": body.robot.wheels().len(),
             "model": state.world().model().name(),
             "comparison": state.comparison().map(|c| c.rmse),
             "contact_bench": self.contact_bench,
