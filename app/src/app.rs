@@ -202,7 +202,8 @@ impl eframe::App for OmnimodApp {
             state.input(),
             state.settings(),
             state.tab(),
-        );
+        )
+        .with_palette(state.saved_designs());
         let progress = &state.exercises().progress;
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(file) = &mut self.state_file {

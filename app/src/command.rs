@@ -4,6 +4,7 @@
 
 use omnimod_sim::{Exercise, FloorParams, Model, Preset, Scenario, Segment};
 
+use crate::state::designer::DesignerEdit;
 use crate::state::drive::{DriveInput, KeysHeld};
 use crate::state::exercises::events::EventRow;
 use crate::state::exercises::{Level, Pick};
@@ -23,6 +24,14 @@ pub enum Command {
     ResetPose,
     /// The model switch and the parameters (boxed: they are large, the other commands small).
     SetPhysics(Box<(Model, FloorParams)>),
+
+    // The module designer.
+    /// Open the module designer's window.
+    ShowDesigner,
+    /// Change the design being edited (it is not on the floor until saved and added).
+    Designer(DesignerEdit),
+    /// Save the design being edited to the palette.
+    SaveDesign,
 
     // Driving.
     SetTab(Tab),
@@ -112,6 +121,8 @@ impl Command {
                 | Self::SetAnswer(_)
                 | Self::SetStudentName(_)
                 | Self::SetEvents(_)
+                | Self::Designer(_)
+                | Self::ShowDesigner
                 | Self::SetSettings(_)
                 | Self::DismissNotice
                 | Self::ShowOpenLink

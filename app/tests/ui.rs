@@ -136,7 +136,7 @@ fn a_lone_module_put_on_the_floor_is_refused_from_afar_then_auto_docked() {
     );
     // The panels were drawn before the step that docked: one more frame shows the pair.
     h.run_steps(1);
-    assert!(h.query_by_label_contains("holonomic").is_some());
+    assert!(h.query_by_label("Kind: holonomic").is_some());
 }
 
 #[test]

@@ -140,6 +140,7 @@ impl OmnimodApp {
         panels.export_exercise.ui(ui, state, commands);
         panels.grading.ui(ui, state, commands);
         panels.guide.ui(ui, state, commands);
+        panels.designer.ui(ui, state, commands);
         panels.comparison.ui(ui, state, commands);
         // Last, so the keys win over the drive panel's copy of the input.
         if state.tab() == Tab::Drive {

@@ -1,6 +1,7 @@
 //! A short JSON summary of the app for the browser test, written into the page's
 //! `data-state`: read-only, it changes nothing in the app.
 
+use omnimod_sim::ModuleKind;
 use serde_json::{Value, json};
 
 use super::OmnimodApp;
@@ -12,7 +13,7 @@ impl OmnimodApp {
         let state = &self.state;
         let body = state.world().selected();
         let pose = body.track.pose();
-        let modules: Vec<&str> = body.robot.modules().iter().map(|m| m.name()).collect();
+        let modules: Vec<&str> = body.robot.modules().iter().map(ModuleKind::name).collect();
         let error = state.notice().filter(|n| n.error).map(|n| n.text.clone());
         let (exercise, exercise_progress) = exercise_summary(state);
         let player = state.player();

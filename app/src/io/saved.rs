@@ -1,5 +1,7 @@
-//! What survives a restart: the robots on the floor, the routine, the drive input and
-//! the settings, in one versioned record under eframe's app key.
+//! What survives a restart: the robots on the floor, the routine, the drive input,
+//! the settings and the designs saved to the palette, in one versioned record under
+//! eframe's app key. A version 2 record from before the palette reads as one with
+//! none saved.
 //!
 //! A record this build cannot use (damaged, out of range, another version) is not
 //! half-used: the app starts from the defaults, and the record is kept aside under
@@ -10,6 +12,7 @@ use omnimod_sim::{Design, MAX_MODULES, Pose, Preset, Scenario, Segment, Twist, l
 use serde::{Deserialize, Serialize};
 
 use crate::state::chain_model::ChainModel;
+use crate::state::designing::check_palette;
 use crate::state::drive::DriveInput;
 use crate::state::settings::Settings;
 use crate::state::world::{Body, MAX_ROBOTS, World};
@@ -36,6 +39,10 @@ pub struct Saved {
     /// The designs the robots use besides the paper's.
     #[serde(default)]
     pub designs: Vec<Design>,
+    /// The designs saved to the palette from the designer (a record from before
+    /// the designer has none).
+    #[serde(default)]
+    pub palette: Vec<Design>,
     pub selected: usize,
     pub routine: Vec<Segment>,
     pub input: DriveInput,
@@ -51,6 +58,8 @@ pub struct Restored {
     pub input: DriveInput,
     pub settings: Settings,
     pub tab: Tab,
+    /// The designs saved to the palette.
+    pub palette: Vec<Design>,
     /// Why the saved record could not be used, when there was one: the app may say
     /// so (its text is kept under [`UNREADABLE_KEY`] at the next save).
     pub unreadable: Option<String>,
@@ -64,6 +73,7 @@ impl Default for Restored {
             input: DriveInput::default(),
             settings: Settings::default(),
             tab: Tab::Drive,
+            palette: Vec::new(),
             unreadable: None,
         }
     }
@@ -72,13 +82,15 @@ impl Default for Restored {
 impl Restored {
     /// The app's state this record gives (the progress is restored apart).
     pub fn into_state(self) -> AppState {
-        AppState::new(
+        let mut state = AppState::new(
             self.world,
             self.routine,
             self.input,
             self.settings,
             self.tab,
-        )
+        );
+        state.set_saved_designs(self.palette);
+        state
     }
 }
 
@@ -106,7 +118,15 @@ impl Saved {
             input: input.clone(),
             settings,
             tab,
+            palette: Vec::new(),
         }
+    }
+
+    /// The record with the palette's saved designs.
+    #[must_use]
+    pub fn with_palette(mut self, designs: &[Design]) -> Self {
+        self.palette = designs.to_vec();
+        self
     }
 
     /// The state to start with. Anything unreadable, out of range or of another version
@@ -156,6 +176,7 @@ impl Saved {
         if self.robots.is_empty() || self.robots.len() > MAX_ROBOTS {
             return Err(format!("{} robots", self.robots.len()));
         }
+        check_palette(&self.palette)?;
         let mut bodies = Vec::new();
         let g = omnimod_sim::Geometry::default();
         for (names, pose) in self.robots {
@@ -194,6 +215,7 @@ impl Saved {
             input,
             settings: self.settings,
             tab: self.tab,
+            palette: self.palette,
             unreadable: None,
         })
     }
@@ -231,7 +253,7 @@ impl eframe::Storage for OneRecord<'_> {
 #[cfg(test)]
 mod tests {
     use eframe::Storage as _;
-    use omnimod_sim::ModuleType;
+    use omnimod_sim::{ModuleKind, ModuleType};
 
     use super::*;
 
@@ -482,6 +504,78 @@ mod tests {
         let mut storage = MemoryStorage::default();
         Saved::capture(world, &[], input, Settings::default(), Tab::Drive).store(&mut storage);
         storage.0.remove(eframe::APP_KEY).unwrap_or_default()
+    }
+
+    /// The paper's module I as a design of the student's called `name`.
+    fn saved_design(name: &str) -> Design {
+        let g = omnimod_sim::Geometry::default();
+        let mut d = Design::clone(&ModuleKind::from(ModuleType::I).design(&g));
+        d.name = name.to_owned();
+        d
+    }
+
+    #[test]
+    fn the_palettes_saved_designs_come_back_after_a_restart() {
+        let mut storage = MemoryStorage::default();
+        let tri = saved_design("my tri");
+        let mut world = World::default();
+        assert_eq!(
+            world.apply(crate::state::world::WorldEdit::AddRobot(tri.clone().into())),
+            Ok(())
+        );
+        let palette = [tri.clone(), saved_design("spare")];
+        Saved::capture(
+            &world,
+            &[],
+            &DriveInput::default(),
+            Settings::default(),
+            Tab::Drive,
+        )
+        .with_palette(&palette)
+        .store(&mut storage);
+        let back = Saved::restore(Some(&storage));
+        assert_eq!(back.unreadable, None);
+        assert_eq!(back.palette, palette);
+        assert_eq!(
+            back.world.bodies[1].robot.chain().designs()[0].as_ref(),
+            &tri
+        );
+        let state = back.into_state();
+        assert_eq!(state.saved_designs(), palette);
+    }
+
+    #[test]
+    fn a_record_from_before_the_palette_is_still_read() {
+        let good = full_storage().0[eframe::APP_KEY].clone();
+        assert!(good.contains("palette:[]"), "{good}");
+        let older = good.replacen("palette:[],", "", 1);
+        assert!(!older.contains("palette"), "{older}");
+        let back = Saved::read(&older).map(|r| r.palette.len());
+        assert_eq!(back, Ok(0));
+    }
+
+    #[test]
+    fn a_palette_with_a_bad_design_falls_back_to_the_defaults() {
+        let world = World::default();
+        for bad in [
+            vec![saved_design("omni")],
+            vec![saved_design("a"), saved_design("a")],
+            vec![saved_design("")],
+        ] {
+            let mut storage = MemoryStorage::default();
+            Saved::capture(
+                &world,
+                &[],
+                &DriveInput::default(),
+                Settings::default(),
+                Tab::Drive,
+            )
+            .with_palette(&bad)
+            .store(&mut storage);
+            let back = Saved::restore(Some(&storage));
+            assert!(back.unreadable.is_some(), "{bad:?}");
+            assert!(back.palette.is_empty());
+        }
     }
 
     #[test]

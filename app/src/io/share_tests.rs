@@ -380,3 +380,29 @@ fn garbage_never_panics() {
     ));
     let _ = from_link(&"#&=".repeat(100_000));
 }
+
+/// A design saved in the designer travels in the link: its wheels, body and connectors.
+#[test]
+fn a_robot_of_a_saved_design_survives_a_link() {
+    let mut tri = omnimod_sim::design::gallery_design("omni-3", &Geometry::default()).unwrap();
+    tri.name = "my tri".to_owned();
+    tri.wheels[0].set_position(omnimod_sim::glam::DVec2::new(12.0, 70.0));
+    tri.body.length = 190.0;
+    let chain = Chain::new(
+        vec![
+            omnimod_sim::ModuleKind::from(ModuleType::I),
+            omnimod_sim::ModuleKind::from(tri.clone()),
+        ],
+        Geometry::default(),
+    )
+    .unwrap();
+    let scenario = Scenario {
+        chain: chain.clone(),
+        ..paper()
+    };
+    let back = from_link(&link("https://example.org/omnimod/", &scenario))
+        .unwrap()
+        .unwrap();
+    assert_eq!(back.chain, chain);
+    assert_eq!(back.chain.designs()[1].as_ref(), &tri);
+}

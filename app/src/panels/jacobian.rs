@@ -1,16 +1,18 @@
-//! The "Jacobian" panel: J itself, its rank and singular values, and what its
-//! two null spaces mean for this chain. An exercise whose answer they give hides them
-//! (or the whole panel) while it is picked.
+//! The "Jacobian" panel: J itself, its rank and singular values, what its two null
+//! spaces mean for this chain, and for any chain its kind in words, its degree of
+//! mobility, its sliding rows and the closure the kinematic model uses. An exercise
+//! whose answer they give hides them (or the whole panel) while it is picked.
 
 use egui::{RichText, Ui};
 use omnimod_sim::exercise::Panel;
-use omnimod_sim::{Mobility, Twist};
+use omnimod_sim::{Mobility, RobotKind, Twist, WheelKind};
 
 use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
 use crate::state::chain_model::{ChainModel, wheel_label};
 use crate::widgets::format::{self, hidden_line, num};
+use crate::widgets::mobility;
 use crate::widgets::palette::Palette;
 
 /// A turn whose centre lies closer to R than this (mm) counts as a turn on the spot.
@@ -46,9 +48,7 @@ fn show(ui: &mut Ui, robot: &ChainModel, mobility: bool) {
 
     let m = robot.mobility();
     let wheels = robot.wheels().len();
-    ui.label(format!("rank J = {}", m.rank));
-    let sv: Vec<String> = m.singular_values.iter().map(|s| num(*s, 4)).collect();
-    ui.label(format!("singular values: {}", sv.join(", ")));
+    mobility::rank_lines(ui, m);
     ui.add_space(6.0);
 
     ui.label(RichText::new(mobility_words(robot)).strong());
@@ -62,7 +62,7 @@ fn show(ui: &mut Ui, robot: &ChainModel, mobility: bool) {
         k => format!("{k} wheel-speed combinations make the wheels fight"),
     };
     ui.label(format!(
-        "dim null(J^T) = 2n − rank = {wheels} − {} = {fight}: {effect}{}.",
+        "dim null(J^T) = wheels − rank = {wheels} − {} = {fight}: {effect}{}.",
         m.rank,
         if fight > 0 {
             " (no rigid motion matches them, so the wheels would slip)"
@@ -70,6 +70,21 @@ fn show(ui: &mut Ui, robot: &ChainModel, mobility: bool) {
             ""
         }
     ));
+    ui.add_space(6.0);
+    let fixed: Vec<String> = robot
+        .wheels()
+        .iter()
+        .filter(|w| w.kind == WheelKind::Fixed)
+        .map(|w| wheel_label(w, true))
+        .collect();
+    mobility::kind_lines(
+        ui,
+        "jacobian_sliding",
+        "Kind: ",
+        m,
+        robot.kinematics().closure(),
+        &fixed,
+    );
 }
 
 fn matrix(ui: &mut Ui, robot: &ChainModel) {
@@ -112,6 +127,20 @@ fn mobility_words(robot: &ChainModel) -> String {
     if m.holonomic() {
         return "holonomic: this chain can move in any direction and turn at the same time"
             .to_owned();
+    }
+    if m.kind() == RobotKind::Nonholonomic {
+        let lost = 3 - m.degree_of_mobility();
+        return format!(
+            "nonholonomic: its fixed wheels cannot slip along their axles, which takes away \
+             {lost} direction{} of motion: it can move in {} at a time, and must manoeuvre \
+             to go the others",
+            if lost == 1 { "" } else { "s" },
+            match m.degree_of_mobility() {
+                0 => "no direction".to_owned(),
+                1 => "only one direction".to_owned(),
+                n => format!("{n} directions"),
+            }
+        );
     }
     if let Some((q, _)) = robot
         .kinematics()
@@ -160,6 +189,7 @@ fn coupled_words(m: &Mobility) -> String {
     }
 }
 
+#[allow(clippy::expect_used)]
 #[cfg(test)]
 mod tests {
     use omnimod_sim::ModuleType::{I, II};
@@ -177,6 +207,19 @@ mod tests {
             "{coupled}"
         );
         assert!(coupled.contains("(0.000, 0.000, 1.000)"), "{coupled}");
+        Ok(())
+    }
+
+    #[test]
+    fn the_words_name_any_designs_kind() -> Result<(), omnimod_sim::ModelError> {
+        let g = omnimod_sim::Geometry::default();
+        let design =
+            |n: &str| omnimod_sim::design::gallery_design(n, &g).expect("a gallery design");
+        let diff = mobility_words(&ChainModel::new(vec![design("differential")])?);
+        assert!(diff.starts_with("nonholonomic"), "{diff}");
+        assert!(diff.contains("1 direction of motion"), "{diff}");
+        let tri = mobility_words(&ChainModel::new(vec![design("omni-3")])?);
+        assert!(tri.starts_with("holonomic"), "{tri}");
         Ok(())
     }
 }

@@ -122,6 +122,15 @@ fn file_menu(ui: &mut Ui, commands: &mut Vec<Command>) {
     ui.separator();
     item(
         ui,
+        "Open the module designer…",
+        Some(
+            "Place wheels of any kind and angle on a module of your own, and save it to the palette",
+        ),
+        Command::ShowDesigner,
+    );
+    ui.separator();
+    item(
+        ui,
         "Open exercise…",
         Some("An exercise file from a teacher: it opens in the Exercises tab"),
         Command::OpenExerciseFile,

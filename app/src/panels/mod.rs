@@ -2,6 +2,7 @@
 //! its `ui` reads the app's state and pushes commands, never changing the state itself.
 
 mod comparison;
+pub mod designer;
 mod drive;
 mod exercises;
 mod export_exercise;
@@ -19,6 +20,7 @@ mod timeline;
 mod view;
 
 pub use self::comparison::ComparisonPanel;
+pub use self::designer::DesignerPanel;
 pub use self::drive::DrivePanel;
 pub use self::exercises::ExercisesPanel;
 pub use self::export_exercise::ExportExercisePanel;
@@ -51,4 +53,5 @@ pub struct Panels {
     pub export_exercise: ExportExercisePanel,
     pub grading: GradingPanel,
     pub guide: GuidePanel,
+    pub designer: DesignerPanel,
 }

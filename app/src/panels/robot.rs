@@ -1,5 +1,6 @@
 //! The "Robot" section: the robots on the floor, the selected one's chain front
-//! to rear, a palette of modules to drag onto its connectors, and docking.
+//! to rear, a palette of modules to drag onto its connectors (the paper's I and II,
+//! the gallery's designs and those saved from the module designer), and docking.
 
 use egui::{Button, Frame, RichText, Stroke, Ui};
 use omnimod_sim::{MAX_MODULES, ModuleKind, ModuleType};
@@ -8,6 +9,7 @@ use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
 use crate::state::chain_model::{ChainEdit, End};
+use crate::state::designer::{DesignerEdit, copy_of};
 use crate::state::settings::Theme;
 use crate::state::world::{MAX_ROBOTS, World, WorldEdit};
 use crate::widgets::palette;
@@ -26,8 +28,9 @@ impl View for RobotPanel {
         robots(ui, world, &mut edit);
         ui.add_space(4.0);
         palette_row(ui, world, &mut edit);
+        more_modules(ui, state, &mut edit, commands);
         ui.add_space(4.0);
-        chain(ui, world, &mut self.module, &mut edit);
+        chain(ui, world, &mut self.module, &mut edit, commands);
         docking(ui, world, self.module, &mut edit);
         if let Some(edit) = edit {
             // A module added in front moves the selected one back a place.
@@ -51,7 +54,7 @@ fn robots(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
         ui.label("Robots on the floor (click one to drive it):");
         ui.horizontal_wrapped(|ui| {
             for (i, body) in world.bodies.iter().enumerate() {
-                let names: Vec<&str> = body.robot.modules().iter().map(|m| m.name()).collect();
+                let names: Vec<&str> = body.robot.modules().iter().map(ModuleKind::name).collect();
                 let text = format!("{}: {}", i + 1, names.join(" "));
                 if ui.selectable_label(world.selected == i, text).clicked() {
                     *edit = Some(WorldEdit::Select(i));
@@ -87,15 +90,79 @@ fn palette_row(ui: &mut Ui, world: &World, edit: &mut Option<WorldEdit>) {
     });
 }
 
-fn chain(ui: &mut Ui, world: &World, module: &mut usize, edit: &mut Option<WorldEdit>) {
-    let modules = world.selected().robot.modules();
+/// The gallery's designs and the saved ones: each to drag, add at either end, or
+/// put on the floor alone; and the way to the designer.
+fn more_modules(
+    ui: &mut Ui,
+    state: &AppState,
+    edit: &mut Option<WorldEdit>,
+    commands: &mut Vec<Command>,
+) {
+    let world = state.world();
+    let room = world.selected().robot.modules().len() < MAX_MODULES;
+    let floor_room = world.bodies.len() < MAX_ROBOTS;
+    if ui
+        .button("Module designer…")
+        .on_hover_text("Place wheels of any kind and angle on a module of your own, and see its J")
+        .clicked()
+    {
+        commands.push(Command::ShowDesigner);
+    }
+    egui::CollapsingHeader::new("More modules: the gallery and your designs")
+        .id_salt("more_modules")
+        .show(ui, |ui| {
+            let theme = palette::theme(ui.ctx());
+            let kinds = state.palette_kinds();
+            for ty in kinds.iter().filter(|k| k.paper().is_none()) {
+                ui.horizontal_wrapped(|ui| {
+                    let id = egui::Id::unique(("palette", ty.name()));
+                    ui.dnd_drag_source(id, ty.clone(), |ui| ui.add(chip(ty, theme)));
+                    for end in [End::Front, End::Rear] {
+                        let at = if end == End::Front { "front" } else { "rear" };
+                        let add = ui
+                            .add_enabled(room, Button::new(format!("Add {ty} at {at}")))
+                            .on_disabled_hover_text(format!(
+                                "A chain has at most {MAX_MODULES} modules"
+                            ));
+                        if add.clicked() {
+                            *edit = Some(WorldEdit::Chain(ChainEdit::Add(end, ty.clone())));
+                        }
+                    }
+                    let lone = ui
+                        .add_enabled(floor_room, Button::new(format!("Lone {ty}")))
+                        .on_disabled_hover_text(format!(
+                            "The floor holds at most {MAX_ROBOTS} robots"
+                        ));
+                    if lone.clicked() {
+                        *edit = Some(WorldEdit::AddRobot(ty.clone()));
+                    }
+                });
+            }
+            if state.saved_designs().is_empty() {
+                ui.weak("Designs you save from the module designer come here.");
+            }
+        });
+}
+
+fn chain(
+    ui: &mut Ui,
+    world: &World,
+    module: &mut usize,
+    edit: &mut Option<WorldEdit>,
+    commands: &mut Vec<Command>,
+) {
+    let robot = &world.selected().robot;
+    let modules = robot.modules();
     let n = modules.len();
     *module = (*module).min(n.saturating_sub(1));
+    let wheels = robot.wheels().len();
+    let mecanum = robot.chain().paper_types().is_some();
     ui.label(format!(
-        "Robot {}: {n} module{} and {} Mecanum wheels, front (M1) to rear:",
+        "Robot {}: {n} module{} and {wheels} {}wheel{}, front (M1) to rear:",
         world.selected + 1,
         if n == 1 { "" } else { "s" },
-        2 * n
+        if mecanum { "Mecanum " } else { "driven " },
+        if wheels == 1 { "" } else { "s" },
     ));
     let room = n < MAX_MODULES;
     ui.horizontal_wrapped(|ui| {
@@ -130,12 +197,24 @@ fn chain(ui: &mut Ui, world: &World, module: &mut usize, edit: &mut Option<World
         .unwrap_or(ModuleKind::Paper(ModuleType::I));
     ui.horizontal_wrapped(|ui| {
         ui.label(format!("M{} (type {ty}):", *module + 1));
-        if ui
-            .button(format!("Make it {}", ty.mirrored()))
-            .on_hover_text("Mirror its rollers: I <-> II")
-            .clicked()
+        if ty.paper().is_some()
+            && ui
+                .button(format!("Make it {}", ty.mirrored()))
+                .on_hover_text("Mirror its rollers: I <-> II")
+                .clicked()
         {
             *edit = Some(WorldEdit::Chain(ChainEdit::Swap(*module)));
+        }
+        if ui
+            .button("Open in the designer")
+            .on_hover_text(
+                "Edit this module's wheels in the module designer (a built-in one as a copy of your own)",
+            )
+            .clicked()
+        {
+            let design = ty.design(&world.selected().robot.chain().geometry());
+            commands.push(Command::Designer(DesignerEdit::Start(copy_of(&design))));
+            commands.push(Command::ShowDesigner);
         }
         if ui
             .add_enabled(*module > 0, Button::new("Move forward"))

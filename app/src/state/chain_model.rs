@@ -92,7 +92,7 @@ impl ChainModel {
     /// Applies an edit. One the chain cannot take (beyond its length limits)
     /// leaves the robot unchanged and returns `false`.
     pub fn edit(&mut self, edit: ChainEdit) -> bool {
-        let Some(modules) = edited(self.modules(), edit.clone()) else {
+        let Some(modules) = edited(self.modules(), edit) else {
             return false;
         };
         // An edit keeps the chain's geometry (a loaded scenario may have its own r, w, p).
@@ -102,7 +102,7 @@ impl ChainModel {
                 true
             }
             Err(err) => {
-                log::warn!("chain edit {edit:?} refused: {err}");
+                log::warn!("chain edit refused: {err}");
                 false
             }
         }
@@ -172,6 +172,8 @@ pub fn wheel_label(wheel: &Wheel, short: bool) -> String {
 
 #[cfg(test)]
 mod tests {
+    use omnimod_sim::ModuleType;
+
     use super::*;
     fn i() -> ModuleKind {
         ModuleKind::Paper(ModuleType::I)

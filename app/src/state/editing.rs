@@ -53,7 +53,8 @@ impl AppState {
     }
 
     /// Puts a kept floor back, at rest: the routine at its start, nothing recorded.
-    fn restore(&mut self, plan: Floorplan) {
+    /// A saved design the floor uses under its name takes the floor's wheels again.
+    pub(super) fn restore(&mut self, plan: Floorplan) {
         let bodies = plan
             .bodies
             .into_iter()
@@ -76,6 +77,7 @@ impl AppState {
         self.scrub = None;
         self.motion = None;
         self.comparison = None;
+        self.sync_palette_with_floor();
     }
 
     /// Keeps `before` in the history as the floor an edit changed.

@@ -7,6 +7,8 @@
 
 pub mod chain_model;
 pub mod comparison;
+pub mod designer;
+pub mod designing;
 pub mod drive;
 mod editing;
 pub mod exercises;
@@ -27,6 +29,7 @@ use serde::{Deserialize, Serialize};
 
 use self::chain_model::ChainModel;
 use self::comparison::ComparisonView;
+use self::designer::Designer;
 use self::drive::DriveInput;
 use self::exercises::Exercises;
 use self::history::{EditKind, History};
@@ -92,6 +95,10 @@ pub struct AppState {
     history: History,
     /// Seconds of frames since the app started: the history merges a drag's edits by it.
     clock: f64,
+    /// The module designer's design and what it does.
+    designer: Designer,
+    /// The designs saved from the designer, offered in the palette after the built-in ones.
+    palette: Vec<omnimod_sim::Design>,
 }
 
 impl Default for AppState {
@@ -132,6 +139,8 @@ impl AppState {
             loaded: None,
             history: History::default(),
             clock: 0.0,
+            designer: Designer::default(),
+            palette: Vec::new(),
         }
     }
 
@@ -272,6 +281,16 @@ impl AppState {
 
     /// Applies a floor edit; one that cannot be done leaves everything unchanged and says why.
     pub fn edit(&mut self, edit: WorldEdit) {
+        let added = match &edit {
+            WorldEdit::Chain(chain_model::ChainEdit::Add(_, kind)) | WorldEdit::AddRobot(kind) => {
+                Some(kind)
+            }
+            _ => None,
+        };
+        if let Some(why) = added.and_then(|k| self.clashes_on_floor(k)) {
+            self.tell(why, true);
+            return;
+        }
         let before = self.floorplan();
         let label = Self::edit_label(&edit);
         match self.world.apply(edit) {
@@ -353,6 +372,7 @@ impl AppState {
 
     /// Replaces the floor with `scenario`'s robots at their start, ready to play its routine.
     pub fn load(&mut self, mut scenario: Scenario) {
+        self.take_designs(&mut scenario);
         self.loaded = (!scenario.floor.events.is_empty()).then(|| Box::new(scenario.clone()));
         let robot = ChainModel::from_chain(scenario.chain);
         let mut bodies = vec![Body::new(robot, scenario.start_pose)];

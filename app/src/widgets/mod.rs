@@ -3,6 +3,7 @@
 
 pub mod format;
 pub mod joystick;
+pub mod mobility;
 pub mod palette;
 pub mod run_plot;
 pub mod settings;
