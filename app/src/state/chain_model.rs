@@ -173,8 +173,10 @@ pub fn wheel_label(wheel: &Wheel, short: bool) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use omnimod_sim::ModuleType;
+
+    use super::*;
+
     fn i() -> ModuleKind {
         ModuleKind::Paper(ModuleType::I)
     }
