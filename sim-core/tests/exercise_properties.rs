@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used)]
 
 use omnimod_sim::exercise::{Answer, Goal, Question, builtin, check};
-use omnimod_sim::{Attempt, Chain, Kinematics, run_floor};
+use omnimod_sim::{Attempt, Chain, Kinematics, ModuleType, run_floor};
 use proptest::prelude::*;
 use serde_json::json;
 
@@ -55,7 +55,8 @@ proptest! {
         let v = check(&e, &Attempt { answer: Some(Answer::Numbers(wheels.clone())), ..Attempt::default() });
         if v.passed {
             let Goal::Question(Question::WheelSpeeds { chain, twist, tolerance }) = &e.goal else { unreachable!() };
-            let want = Kinematics::new(Chain::with_types(chain).unwrap()).jacobian().apply(twist.to_vec());
+            let types: Vec<_> = chain.iter().map(|n| ModuleType::parse(n).unwrap()).collect();
+            let want = Kinematics::new(Chain::with_types(&types).unwrap()).jacobian().apply(twist.to_vec());
             prop_assert!(want.iter().zip(&wheels).all(|(a, b)| (a - b).abs() <= *tolerance));
         }
         let e = builtin("fighting-wheels").unwrap();

@@ -33,7 +33,7 @@ pub const CLASS: [&str; 20] = [
 ];
 
 #[test]
-fn there_are_at_least_22_builtins_in_three_levels_each_with_hints_and_two_wrong_attempts() {
+fn there_are_at_least_28_builtins_in_three_levels_each_with_hints_and_two_wrong_attempts() {
     for (id, text) in BUILTIN {
         let e = Exercise::from_json(text).unwrap_or_else(|err| panic!("{id}: {err}"));
         assert_eq!(&e.id, id);
@@ -45,7 +45,7 @@ fn there_are_at_least_22_builtins_in_three_levels_each_with_hints_and_two_wrong_
         );
     }
     let all = builtins();
-    assert!(all.len() >= 22, "{}", all.len());
+    assert!(all.len() >= 28, "{}", all.len());
     let levels: std::collections::BTreeSet<_> = all.iter().map(|e| e.level).collect();
     assert_eq!(levels.into_iter().collect::<Vec<_>>(), [1, 2, 3]);
     // Only where the concept has one answer for everyone is there no variant.
@@ -503,4 +503,424 @@ fn the_teachers_guide_covers_every_builtin() {
             assert!(section.contains(part), "{}: no {part}", e.id);
         }
     }
+}
+
+// The exercises on module designs (issue 15): their judges, one by one.
+
+/// The verdict's reasons for `answer` (JSON) in exercise `e`.
+fn reasons(e: &Exercise, answer: &str) -> Vec<String> {
+    let a = Attempt::from_json(&format!(r#"{{"answer": {answer}}}"#)).unwrap();
+    check(e, &a).reasons
+}
+
+/// The reasons for an answer no JSON file can carry (NaN, an empty chain).
+fn reasons_of(e: &Exercise, answer: omnimod_sim::exercise::Answer) -> Vec<String> {
+    check(
+        e,
+        &Attempt {
+            answer: Some(answer),
+            ..Attempt::default()
+        },
+    )
+    .reasons
+}
+
+/// A question exercise with `question` as its goal and `answer` as its solution.
+fn question(chain: &str, question: &str, answer: &str) -> Result<Exercise, String> {
+    Exercise::from_json(&format!(
+        r#"{{"version": 1, "id": "t", "level": 1, "title": "t", "concept": "t", "task": "t",
+            "start": {{"chain": {chain}}}, "goal": {{"question": {question}}},
+            "explanation": "t", "solution": {{"answer": {answer}}}}}"#
+    ))
+    .map_err(|e| e.to_string())
+}
+
+/// The paper's module `ty` at geometry `g` with its rollers at +-`gamma_deg`.
+fn rollers_at(
+    ty: omnimod_sim::ModuleType,
+    g: &omnimod_sim::Geometry,
+    gamma_deg: f64,
+) -> omnimod_sim::Design {
+    let mut d = omnimod_sim::design::gallery_design(ty.name(), g).unwrap();
+    let (l, r) = ty.roller_angles();
+    for (w, sign) in d.wheels.iter_mut().zip([l.signum(), r.signum()]) {
+        if let omnimod_sim::WheelSpec::Swedish { gamma, .. } = w {
+            *gamma = sign * gamma_deg.to_radians();
+        }
+    }
+    d.name = format!("{ty} rollers");
+    d
+}
+
+#[test]
+fn ii_i_with_rollers_at_gamma_loses_rank_where_tan_gamma_is_2w_over_p_and_the_judge_agrees() {
+    use omnimod_sim::ModuleType::{I, II};
+    for (p, w) in [
+        (132.0, 66.0),
+        (110.0, 66.0),
+        (200.0, 66.0),
+        (60.0, 90.0),
+        (300.0, 40.0),
+        (150.0, 50.0),
+    ] {
+        let g = omnimod_sim::Geometry { r: 27.3, w, p };
+        let closed: f64 = (2.0 * w / p).atan().to_degrees();
+        let rank = |gamma: f64| {
+            let c =
+                omnimod_sim::Chain::new([rollers_at(II, &g, gamma), rollers_at(I, &g, gamma)], g)
+                    .unwrap();
+            omnimod_sim::Kinematics::new(c).mobility().rank
+        };
+        // The model, built by hand here, loses rank at the closed form and only there.
+        assert_eq!(rank(closed), 2, "p = {p}, w = {w}: {closed} deg");
+        for off in [-1.0, -0.1, 0.1, 1.0] {
+            assert_eq!(
+                rank(closed + off),
+                3,
+                "p = {p}, w = {w}: {} deg",
+                closed + off
+            );
+        }
+        // I in front of II never does.
+        let c = omnimod_sim::Chain::new([rollers_at(I, &g, closed), rollers_at(II, &g, closed)], g)
+            .unwrap();
+        assert_eq!(omnimod_sim::Kinematics::new(c).mobility().rank, 3);
+        // The judge's search finds the same angle.
+        let q =
+            format!(r#"{{"singular_roller_angle": {{"chain": ["II", "I"], "p": {p}, "w": {w}}}}}"#);
+        let e = question(r#"["II", "I"]"#, &q, &format!("{closed:.4}")).unwrap();
+        assert!(check(&e, &e.solution).passed, "p = {p}, w = {w}");
+        for wrong in [closed - 0.6, closed + 0.6] {
+            assert!(
+                !reasons(&e, &format!("{wrong}")).is_empty(),
+                "p = {p}, w = {w}: {wrong}"
+            );
+        }
+    }
+    // A chain that never loses rank is no question.
+    let q = r#"{"singular_roller_angle": {"chain": ["I", "II"], "p": 132, "w": 66}}"#;
+    assert_eq!(
+        question(r#"["I", "II"]"#, q, "45").unwrap_err(),
+        "goal.question.chain: this chain keeps rank 3 at every roller angle between 0 and 90 deg"
+    );
+}
+
+#[test]
+fn the_singular_roller_angle_differs_between_students_and_each_misconception_is_named() {
+    let written = builtin("singular-roller").unwrap();
+    let mut answers = std::collections::BTreeSet::new();
+    for k in 0..=VARIANTS {
+        let e = written.variant(k).unwrap();
+        let Goal::Question(Question::SingularRollerAngle { p, w, .. }) = e.goal else {
+            unreachable!()
+        };
+        let closed = (2.0 * w / p).atan().to_degrees();
+        answers.insert((closed * 100.0).round() as i64);
+        assert!(reasons(&e, &format!("{closed}")).is_empty(), "variant {k}");
+        let r = reasons(&e, "45");
+        assert!(r[0].contains("only because the paper has p = 2w"), "{r:?}");
+        let r = reasons(&e, &format!("{}", 90.0 - closed));
+        assert!(r[0].contains("is the complement of the angle"), "{r:?}");
+        let r = reasons(&e, "0");
+        assert!(
+            r[0].starts_with("at 0 deg the rollers make omni wheels"),
+            "{r:?}"
+        );
+        for far in ["90", "1e300", "-1e300"] {
+            let r = reasons(&e, far);
+            assert!(r[0].contains("between 0 and 90 deg"), "{far}: {r:?}");
+        }
+        let r = reasons(&e, "-30");
+        assert!(r[0].contains("rollers sit at +gamma and -gamma"), "{r:?}");
+        let r = reasons(&e, "20");
+        assert!(r[0].contains("the chain has rank 3"), "{r:?}");
+    }
+    assert!(answers.len() >= 10, "{answers:?}");
+    use omnimod_sim::exercise::Answer;
+    for bad in [
+        Answer::Number(f64::NAN),
+        Answer::Number(f64::INFINITY),
+        Answer::Numbers(vec![]),
+        Answer::Numbers(vec![45.0, 45.0]),
+        Answer::Chain(vec!["II".into(), "I".into()]),
+    ] {
+        assert_eq!(reasons_of(&written, bad), ["the answer must be one number"]);
+    }
+}
+
+#[test]
+fn a_holonomic_robot_of_omni_wheels_needs_coupled_two_wheel_omni_modules() {
+    let written = builtin("omni-holonomic").unwrap();
+    let mut keys = std::collections::BTreeSet::new();
+    for k in 0..=VARIANTS {
+        let e = written.variant(k).unwrap();
+        let Goal::Question(Question::OmniHolonomic {
+            modules: n,
+            plain,
+            offered,
+        }) = e.goal.clone()
+        else {
+            unreachable!()
+        };
+        let plain = plain.unwrap();
+        let working = if offered.iter().any(|o| o == "omni-x") {
+            "omni-x"
+        } else {
+            "omni-side"
+        };
+        let other = if working == "omni-x" {
+            "omni-side"
+        } else {
+            "omni-x"
+        };
+        keys.insert(format!("{:?}", e.solution.answer));
+        let chain = |names: &[&str]| serde_json::to_string(names).unwrap();
+        fn with(rest: &str, n: usize, plain: usize) -> Vec<&str> {
+            let mut c = vec![rest; n - plain];
+            c.extend(vec!["omni"; plain]);
+            c
+        }
+        let with_plain = |rest| with(rest, n, plain);
+        // omni-3 is holonomic alone: not what the exercise asks.
+        let r = reasons(&e, r#"["omni-3"]"#);
+        assert!(r[0].starts_with("omni-3 is holonomic on its own"), "{r:?}");
+        let r = reasons(&e, r#"["omni-x"]"#);
+        assert!(r[0].starts_with("one module is not a coupling"), "{r:?}");
+        // All omni, or omni with the wider axle: every wheel drives along x.
+        for rest in ["omni", "omni-wide"] {
+            let r = reasons(&e, &chain(&with_plain(rest)));
+            assert_eq!(
+                r,
+                [format!(
+                    "all {} wheels drive along x: nothing drives vy, J's vy column is zero and its rank is 2",
+                    2 * n
+                )]
+            );
+        }
+        if working == "omni-side" {
+            let r = reasons(&e, &chain(&vec!["omni-side"; n]));
+            assert!(
+                r[0].starts_with(&format!(
+                    "all {} wheels drive along y: nothing drives vx",
+                    2 * n
+                )),
+                "{r:?}"
+            );
+        }
+        // Mecanum modules, of the paper's or the gallery's.
+        let mut mecanum = vec!["mecanum-30"; n];
+        mecanum[0] = "II";
+        let r = reasons(&e, &chain(&mecanum));
+        assert_eq!(
+            r,
+            [
+                "II's rollers are at 45 deg: those are Mecanum wheels, not omni wheels (rollers at 0 deg)"
+            ]
+        );
+        let r = reasons(&e, &chain(&vec!["mecanum-30"; n]));
+        assert!(
+            r[0].starts_with("mecanum-30's rollers are at -30 deg: those are Mecanum wheels"),
+            "{r:?}"
+        );
+        let mut fixed = with_plain(working);
+        fixed[0] = "differential";
+        let r = reasons(&e, &chain(&fixed));
+        assert!(r[0].starts_with("differential has fixed wheels"), "{r:?}");
+        let mut three = with_plain(working);
+        three[0] = "omni-3";
+        let r = reasons(&e, &chain(&three));
+        assert!(r[0].starts_with("omni-3 has 3 driven wheels"), "{r:?}");
+        // A classmate's chain with a design this variant does not offer.
+        let r = reasons(&e, &chain(&with_plain(other)));
+        assert_eq!(
+            r,
+            [format!(
+                "{other} is not offered in this exercise: use {}",
+                offered.join(", ")
+            )]
+        );
+        // Holonomic, but not the variant's count of omni modules.
+        let mut none = vec![working; n];
+        none[n - 1] = "omni-wide";
+        let r = reasons(&e, &chain(&none));
+        assert_eq!(
+            r,
+            [format!(
+                "use exactly {plain} of the omni module (omni wheels on the axle), not 0"
+            )]
+        );
+        // The right count in any order, any case, a decoy or not among the others.
+        let upper = working.to_uppercase();
+        let mut right = with(&upper, n, plain);
+        right.rotate_left(1);
+        assert!(
+            reasons(&e, &chain(&right)).is_empty(),
+            "variant {k}: {right:?}"
+        );
+        if n - plain >= 2 {
+            let mut mixed = with_plain(working);
+            mixed[0] = "omni-wide";
+            assert!(
+                reasons(&e, &chain(&mixed)).is_empty(),
+                "variant {k}: {mixed:?}"
+            );
+        }
+        let r = reasons(&e, &chain(&vec!["omni-x"; n + 1]));
+        assert_eq!(r, [format!("give {n} modules, not {}", n + 1)]);
+    }
+    assert!(keys.len() >= 10, "{}", keys.len());
+    // Names that name nothing, however long, and answers that are no chain.
+    let r = reasons(&written, r#"["omni-x", "omni-y"]"#);
+    assert!(
+        r[0].starts_with("no module is called 'omni-y': use I, II, omni-wide, omni-side or a design of the gallery (omni, omni-x,"),
+        "{r:?}"
+    );
+    let long = format!(r#"["omni-x", "{}"]"#, "z".repeat(10_000));
+    assert!(reasons(&written, &long)[0].len() < 300);
+    use omnimod_sim::exercise::Answer;
+    for bad in [
+        Answer::Number(2.0),
+        Answer::Numbers(vec![]),
+        Answer::Number(f64::NAN),
+    ] {
+        assert_eq!(
+            reasons_of(&written, bad),
+            ["the answer must be a chain of module names, front first"]
+        );
+    }
+    let r = reasons_of(&written, Answer::Chain(vec![]));
+    assert_eq!(r, ["give 2 modules, not 0"]);
+    let r = reasons_of(&written, Answer::Chain(vec!["omni-x".into(); 100_000]));
+    assert_eq!(r, ["give 2 modules, not 100000"]);
+    // Without a required count or a menu, any holonomic coupling of two-wheel omni modules passes.
+    let e = question(
+        r#"["omni", "omni"]"#,
+        r#"{"omni_holonomic": {"modules": 2}}"#,
+        r#"["omni-x", "omni-x"]"#,
+    )
+    .unwrap();
+    assert!(check(&e, &e.solution).passed);
+    assert!(!reasons(&e, r#"["omni-3"]"#).is_empty());
+    assert_eq!(
+        question(
+            r#"["omni"]"#,
+            r#"{"omni_holonomic": {"modules": 1}}"#,
+            r#"["omni-3"]"#
+        )
+        .unwrap_err(),
+        "goal.question.modules: must be 2 to 8: the point is coupling modules"
+    );
+}
+
+#[test]
+fn a_fixed_wheels_sliding_rows_set_the_degree_of_mobility_and_each_miscount_is_named() {
+    // The model's answer, chain by chain: the fixed wheels' sliding rows with the closure.
+    for (chain, want) in [
+        (r#"["differential"]"#, 2),
+        (r#"["differential", "differential"]"#, 1),
+        (r#"["differential", "I"]"#, 2),
+        (r#"["I"]"#, 2),
+        (r#"["II"]"#, 2),
+        (r#"["I", "II"]"#, 3),
+        (r#"["omni-x", "omni"]"#, 3),
+        (r#"["omni-3"]"#, 3),
+        // Omni wheels all driving along x leave vy to the closure, vy = 0.
+        (r#"["omni", "omni"]"#, 2),
+    ] {
+        let q = format!(r#"{{"mobility": {{"chain": {chain}}}}}"#);
+        let e = question(chain, &q, &want.to_string()).unwrap();
+        assert!(
+            check(&e, &e.solution).passed,
+            "{chain}: {:?}",
+            check(&e, &e.solution).reasons
+        );
+        let kin = omnimod_sim::Kinematics::new(e.start_scenario().unwrap().chain);
+        if kin.closure().is_empty() {
+            assert_eq!(kin.mobility().degree_of_mobility(), want, "{chain}");
+        }
+    }
+    let e = builtin("differential-mobility").unwrap();
+    assert_eq!(e.start.chain, ["differential"]);
+    assert_eq!(
+        reasons(&e, "1"),
+        [
+            "1 counts 2 sliding rows, but not all of them are independent: the two fixed wheels on one axle forbid the same sideways motion; take the rank of the rows from 3"
+        ]
+    );
+    assert!(reasons(&e, "3")[0].starts_with("not 3: a fixed wheel cannot slip along its axle"));
+    assert!(reasons(&e, "-1")[0].contains("a degree of mobility is 0 to 3"));
+    assert!(reasons(&e, "1e300")[0].contains("a degree of mobility is 0 to 3"));
+    assert_eq!(
+        reasons(&e, "2.5"),
+        ["a degree of mobility is a whole number, not 2.5"]
+    );
+    assert_eq!(
+        reasons_of(&e, omnimod_sim::exercise::Answer::Number(f64::NAN)),
+        ["the answer must be one number"]
+    );
+    // Two differential modules: rank J is 2, the degree of mobility 1.
+    let two = (1..=VARIANTS)
+        .map(|k| e.variant(k).unwrap())
+        .find(|v| v.start.chain == ["differential", "differential"])
+        .unwrap();
+    assert!(reasons(&two, "1").is_empty());
+    assert!(reasons(&two, "2")[0].starts_with("2 is the rank of J"));
+    // The castor's design comes from the exercise's own floor.
+    let castor = (1..=VARIANTS)
+        .map(|k| e.variant(k).unwrap())
+        .find(|v| v.start.chain == ["differential-castor"])
+        .unwrap();
+    assert!(reasons(&castor, "2").is_empty());
+}
+
+#[test]
+fn a_question_names_designs_as_a_scenario_does_and_a_wrong_name_is_refused_by_its_field() {
+    let e = question(
+        r#"["omni", "omni"]"#,
+        r#"{"rank": {"chain": ["omni", "omni"]}}"#,
+        "2",
+    )
+    .unwrap();
+    assert!(check(&e, &e.solution).passed);
+    assert_eq!(
+        question(r#"["I"]"#, r#"{"rank": {"chain": ["I", "omni-z"]}}"#, "2").unwrap_err(),
+        "goal.question.chain[1]: no module is called 'omni-z': use I, II or a design of the gallery (omni, omni-x, mecanum-30, mecanum-60, differential, omni-3)"
+    );
+    // The paper's files still read: a chain of I and II is a chain of names.
+    let e = builtin("spin-wheels").unwrap();
+    let Goal::Question(Question::WheelSpeeds { chain, .. }) = &e.goal else {
+        unreachable!()
+    };
+    assert!(chain.iter().all(|m| m == "I" || m == "II"), "{chain:?}");
+}
+
+#[test]
+fn omni_wheels_that_drive_no_sideways_motion_did_not_answer_the_order_question() {
+    let e = builtin("order-matters").unwrap();
+    assert_eq!(
+        reasons(&e, r#"["omni", "omni"]"#),
+        ["this question is about the order of the paper's modules: write I or II for each"]
+    );
+    assert!(reasons(&e, r#"["II", "I"]"#).is_empty());
+}
+
+#[test]
+fn a_conventional_wheel_cannot_strafe_and_each_wrong_reason_gets_its_misconception() {
+    let e = builtin("no-strafe").unwrap();
+    let Goal::Question(Question::Choice { choices }) = &e.goal else {
+        unreachable!()
+    };
+    for (i, c) in choices.iter().enumerate() {
+        let r = reasons(&e, &(i + 1).to_string());
+        if c.right {
+            assert!(r.is_empty());
+        } else {
+            assert_eq!(r, std::slice::from_ref(&c.feedback));
+        }
+    }
+    let weak = choices
+        .iter()
+        .position(|c| c.text.contains("too weak"))
+        .unwrap();
+    assert!(reasons(&e, &(weak + 1).to_string())[0].contains("whatever the motors' torque"));
 }

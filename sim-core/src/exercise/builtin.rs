@@ -29,6 +29,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
         "lone-mobility",
         include_str!("../../exercises/lone-mobility.json"),
     ),
+    ("no-strafe", include_str!("../../exercises/no-strafe.json")),
     (
         "tight-slot",
         include_str!("../../exercises/tight-slot.json"),
@@ -48,6 +49,14 @@ pub const BUILTIN: &[(&str, &str)] = &[
     (
         "order-matters",
         include_str!("../../exercises/order-matters.json"),
+    ),
+    (
+        "omni-holonomic",
+        include_str!("../../exercises/omni-holonomic.json"),
+    ),
+    (
+        "differential-mobility",
+        include_str!("../../exercises/differential-mobility.json"),
     ),
     ("place-icr", include_str!("../../exercises/place-icr.json")),
     (
@@ -84,6 +93,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
     (
         "singular-why",
         include_str!("../../exercises/singular-why.json"),
+    ),
+    (
+        "singular-roller",
+        include_str!("../../exercises/singular-roller.json"),
     ),
 ];
 

@@ -236,8 +236,8 @@ fn default_rest_speed() -> f64 {
 pub enum Question {
     /// The rank of this chain's Jacobian (a number).
     Rank {
-        /// The chain asked about, front to rear.
-        chain: Vec<ModuleType>,
+        /// The chain asked about, front to rear (module names, as `Start::chain`).
+        chain: Vec<String>,
     },
     /// Where a lone module of this type turns freely: Q's x (mm, a number).
     FreePoint {
@@ -246,8 +246,8 @@ pub enum Question {
     },
     /// The wheel speeds (rad/s, in the Jacobian's order) that make `chain` perform `twist`.
     WheelSpeeds {
-        /// The chain asked about, front to rear.
-        chain: Vec<ModuleType>,
+        /// The chain asked about, front to rear (module names, as `Start::chain`).
+        chain: Vec<String>,
         /// The twist to perform (mm/s, mm/s, rad/s).
         twist: Twist,
         /// Tolerance on each wheel speed (rad/s).
@@ -255,8 +255,8 @@ pub enum Question {
     },
     /// Wheel speeds, not all zero (at least 1 rad/s in all), that move `chain` not at all.
     FightingWheels {
-        /// The chain asked about, front to rear.
-        chain: Vec<ModuleType>,
+        /// The chain asked about, front to rear (module names, as `Start::chain`).
+        chain: Vec<String>,
     },
     /// An order of `modules` modules whose chain is not holonomic (a chain).
     NotHolonomic {
@@ -265,8 +265,8 @@ pub enum Question {
     },
     /// A twist (vx, vy, omega) of `chain` turning about `point` (robot frame, mm).
     Icr {
-        /// The chain asked about, front to rear.
-        chain: Vec<ModuleType>,
+        /// The chain asked about, front to rear (module names, as `Start::chain`).
+        chain: Vec<String>,
         /// The centre of rotation (robot frame, mm).
         point: [f64; 2],
         /// Tolerance on the centre the answer turns about (mm).
@@ -299,8 +299,8 @@ pub enum Question {
     /// The top speed (mm/s) of `chain` moving in `direction_deg` (robot frame, from
     /// x towards y) without turning, with motors of `max_rpm`: within 2 %.
     TopSpeed {
-        /// The chain asked about, front to rear.
-        chain: Vec<ModuleType>,
+        /// The chain asked about, front to rear (module names, as `Start::chain`).
+        chain: Vec<String>,
         /// The direction of travel (deg).
         direction_deg: f64,
         /// The motors' top speed (rpm).
@@ -315,17 +315,18 @@ pub enum Question {
         heading_deg: f64,
     },
     /// Siegwart's degree of mobility of `chain` as the kinematic model treats it: 3
-    /// less the rank of its sliding constraints (a lone module's no-lateral-slip
-    /// closure; a chain of Mecanum modules has none). A whole number.
+    /// less the rank of its sliding constraints, the fixed wheels' sliding rows with
+    /// the closure's rows where the model needs one (a lone Mecanum module's no
+    /// lateral slip; a chain of Mecanum modules has none). A whole number.
     Mobility {
-        /// The chain asked about, front to rear.
-        chain: Vec<ModuleType>,
+        /// The chain asked about, front to rear (module names, as `Start::chain`).
+        chain: Vec<String>,
     },
     /// Where the instantaneous centre of rotation of `chain` is (robot frame, mm, two
     /// numbers) when its wheels turn at `wheels` (rad/s, the Jacobian's order).
     IcrOfWheels {
-        /// The chain asked about, front to rear.
-        chain: Vec<ModuleType>,
+        /// The chain asked about, front to rear (module names, as `Start::chain`).
+        chain: Vec<String>,
         /// The wheel speeds (rad/s).
         wheels: Vec<f64>,
         /// Tolerance on the centre (mm).
@@ -333,10 +334,38 @@ pub enum Question {
     },
     /// The pitch p (mm) at which `chain` (with half-track `w`) loses rank: within 1 %.
     SingularPitch {
-        /// The chain asked about, front to rear.
-        chain: Vec<ModuleType>,
+        /// The chain asked about, front to rear (module names, as `Start::chain`).
+        chain: Vec<String>,
         /// The half-track (mm).
         w: f64,
+    },
+    /// The roller angle gamma (deg, strictly between 0 and 90, within `ANGLE_DEG`) at
+    /// which `chain` stops being holonomic. Each module is laid out as the paper's
+    /// (two Swedish wheels on one axle, at half-track `w`; axles `p` apart) with its
+    /// rollers at +-gamma: `I` with the left wheel's at -gamma and the right's at
+    /// +gamma, `II` mirrored.
+    SingularRollerAngle {
+        /// The modules' layouts, front to rear.
+        chain: Vec<ModuleType>,
+        /// The pitch (mm).
+        p: f64,
+        /// The half-track (mm).
+        w: f64,
+    },
+    /// A holonomic chain (the answer: module names, front first) of `modules`
+    /// two-wheel modules whose every driven wheel is an omni wheel (Swedish, gamma =
+    /// 0), no fixed wheels; if `plain` is set, exactly that many of them the
+    /// gallery's `omni` (omni wheels on the paper's axle, all driving along x); if
+    /// `offered` is not empty, only the designs it names.
+    OmniHolonomic {
+        /// How many modules the chain has (2 or more: the point is coupling them).
+        modules: usize,
+        /// How many of them must be the gallery's `omni`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        plain: Option<usize>,
+        /// The designs the chain may use, by name (empty: any).
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        offered: Vec<String>,
     },
     /// The pose the wheel encoders give (odometry: x and y in mm, two numbers) after
     /// `routine` runs on the exercise's floor, within 2 % of the distance or 3 mm.
@@ -386,8 +415,9 @@ pub enum Answer {
     Number(f64),
     /// Several numbers (wheel speeds, a twist).
     Numbers(Vec<f64>),
-    /// A chain of module types, front to rear.
-    Chain(Vec<ModuleType>),
+    /// A chain of modules by name (`I`, `II`, a gallery design's such as `omni-x`, or
+    /// one of the exercise floor's `designs`), front to rear.
+    Chain(Vec<String>),
 }
 
 fn invalid(field: impl Into<String>, problem: impl Into<String>) -> ScenarioError {
@@ -489,6 +519,17 @@ impl Exercise {
             Some(t) => serde_json::to_string_pretty(t).unwrap_or_default(),
             None => serde_json::to_string_pretty(self).unwrap_or_default(),
         }
+    }
+
+    /// The module designs the exercise's floor declares (its `designs`), which its
+    /// chains, questions and answers may name besides I, II and the gallery's.
+    #[must_use]
+    pub fn designs(&self) -> Vec<crate::Design> {
+        self.start
+            .floor
+            .get("designs")
+            .and_then(|v| serde_json::from_value(v.clone()).ok())
+            .unwrap_or_default()
     }
 
     /// The longest routine the checker simulates (s).

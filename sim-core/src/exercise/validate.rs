@@ -2,12 +2,15 @@
 //! texts, the goal's numbers, and that its start and its solution can run.
 
 use super::{Exercise, Goal, MAX_HINTS, MAX_TEXT, Question, invalid};
+use crate::Geometry;
 use crate::chain::MAX_MODULES;
 use crate::limits;
 use crate::scenario::ScenarioError;
 
 /// Most choices of a `Choice` question.
 pub const MAX_CHOICES: usize = 8;
+/// Most modules an `OmniHolonomic` question asks for.
+const OMNI_MODULES: usize = 8;
 
 impl Exercise {
     pub(super) fn validate(&self) -> Result<(), ScenarioError> {
@@ -106,8 +109,8 @@ fn validate_goal(e: &Exercise) -> Result<(), ScenarioError> {
             ))
         }
     };
-    let types = |field: &str, t: &[crate::ModuleType]| {
-        if t.is_empty() || t.len() > MAX_MODULES {
+    let length = |field: &str, n: usize| {
+        if n == 0 || n > MAX_MODULES {
             Err(invalid(
                 format!("goal.{field}"),
                 format!("must have 1 to {MAX_MODULES} modules"),
@@ -115,6 +118,15 @@ fn validate_goal(e: &Exercise) -> Result<(), ScenarioError> {
         } else {
             Ok(())
         }
+    };
+    // A chain names its modules as a scenario does; each name must name one.
+    let types = |field: &str, names: &[String]| {
+        length(field, names.len())?;
+        for (i, name) in names.iter().enumerate() {
+            super::judge::kinds(e, std::slice::from_ref(name), &Geometry::default())
+                .map_err(|why| invalid(format!("goal.{field}[{i}]"), why))?;
+        }
+        Ok(())
     };
     match &e.goal {
         Goal::Reach(r) => {
@@ -252,18 +264,66 @@ fn validate_goal(e: &Exercise) -> Result<(), ScenarioError> {
             } => {
                 types("question.chain", chain)?;
                 positive("question.tolerance", *tolerance, 1e4)?;
-                if wheels.len() != 2 * chain.len()
-                    || !wheels.iter().all(|w| w.is_finite() && w.abs() <= 1e3)
+                let count: usize = super::judge::kinds(e, chain, &Geometry::default())
+                    .map_err(|why| invalid("goal.question.chain", why))?
+                    .iter()
+                    .map(|k| k.design(&Geometry::default()).driven_count())
+                    .sum();
+                if wheels.len() != count || !wheels.iter().all(|w| w.is_finite() && w.abs() <= 1e3)
                 {
                     return Err(invalid(
                         "goal.question.wheels",
-                        format!("must be {} finite wheel speeds", 2 * chain.len()),
+                        format!("must be {count} finite wheel speeds"),
                     ));
                 }
             }
             Question::SingularPitch { chain, w } => {
                 types("question.chain", chain)?;
                 positive("question.w", *w, 1e3)?;
+            }
+            Question::SingularRollerAngle { chain, p, w } => {
+                length("question.chain", chain.len())?;
+                positive("question.p", *p, *Geometry::RANGE.end())?;
+                positive("question.w", *w, *Geometry::RANGE.end())?;
+                if *p < *Geometry::RANGE.start() || *w < *Geometry::RANGE.start() {
+                    return Err(invalid(
+                        "goal.question",
+                        format!("p and w must be at least {} mm", Geometry::RANGE.start()),
+                    ));
+                }
+                super::judge::singular_roller_angles(chain, *p, *w)
+                    .map_err(|why| invalid("goal.question.chain", why))?;
+            }
+            Question::OmniHolonomic {
+                modules,
+                plain,
+                offered,
+            } => {
+                if !offered.is_empty() {
+                    types("question.offered", offered)?;
+                    if plain.is_some_and(|k| k > 0) && !offered.iter().any(|o| o == "omni") {
+                        return Err(invalid(
+                            "goal.question.offered",
+                            "must offer omni where the chain must hold some",
+                        ));
+                    }
+                }
+                if !(2..=OMNI_MODULES).contains(modules) {
+                    return Err(invalid(
+                        "goal.question.modules",
+                        format!("must be 2 to {OMNI_MODULES}: the point is coupling modules"),
+                    ));
+                }
+                if let Some(k) = plain
+                    && *k >= *modules
+                {
+                    return Err(invalid(
+                        "goal.question.plain",
+                        format!(
+                            "must be less than the {modules} modules: omni modules alone all drive along x"
+                        ),
+                    ));
+                }
             }
             Question::Odometry { routine } => {
                 if routine.is_empty() || routine.len() > limits::SEGMENTS {

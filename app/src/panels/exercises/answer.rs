@@ -61,12 +61,14 @@ fn answer_hint(q: &Question) -> &'static str {
         | Question::TopSpeed { .. }
         | Question::SingularPitch { .. }
         | Question::Mobility { .. } => "a number",
+        Question::SingularRollerAngle { .. } => "an angle (deg)",
         Question::BacklashWorse { .. } => "a number of modules",
         Question::WheelSpeeds { .. } | Question::FightingWheels { .. } => {
             "wheel speeds: 1, -1, ..."
         }
         Question::Icr { .. } => "vx, vy, omega",
-        Question::NotHolonomic { .. } => "module types: II, I, ...",
+        Question::NotHolonomic { .. } => "module types, front first: I, ...",
+        Question::OmniHolonomic { .. } => "module names, front first",
         Question::Choice { .. } => "the number of your choice",
         Question::Constraint { .. } => "a, b, c",
         Question::IcrOfWheels { .. } | Question::Odometry { .. } => "x, y",

@@ -66,7 +66,14 @@ impl Exercises {
         };
         let attempt = match &exercise.goal {
             Goal::Reach(_) => attempt::attempt(routine, &self.events, None),
-            Goal::Question(_) => match answer::parse(&self.answer) {
+            Goal::Question(_) => match answer::parse_naming(
+                &self.answer,
+                &exercise
+                    .designs()
+                    .into_iter()
+                    .map(|d| d.name)
+                    .collect::<Vec<_>>(),
+            ) {
                 Ok(a) => attempt::attempt(&[], &[], Some(a)),
                 Err(why) => {
                     self.feedback = Some(Feedback::Unreadable(why));
@@ -130,6 +137,32 @@ mod tests {
             (r.attempts, r.stars, r.solved),
             (2, 2, true),
             "an unreadable answer is no attempt; the second try costs a star"
+        );
+    }
+
+    #[test]
+    fn a_typed_chain_may_name_the_exercises_own_designs() {
+        let mut x = Exercises::default();
+        // A student whose variant offers omni-side, one of the exercise's own designs.
+        let name = (1..200)
+            .map(|i| format!("Student {i}"))
+            .find(|n| {
+                let e = omnimod_sim::exercise::builtin("omni-holonomic").unwrap();
+                let v = e.for_student(n).unwrap();
+                v.task.contains("omni-side (") && v.task.contains("exactly 2 docked modules")
+            })
+            .unwrap();
+        x.set_name(&name);
+        x.select(pick_of(&x, "omni-holonomic"));
+        x.answer = "Omni-Side, omni".to_owned();
+        assert!(x.check(&[]).is_some_and(|v| v.passed), "{:?}", x.feedback());
+        x.answer = "omni, omni".to_owned();
+        let v = x.check(&[]).unwrap();
+        assert_eq!(
+            v.reasons,
+            [
+                "all 4 wheels drive along x: nothing drives vy, J's vy column is zero and its rank is 2"
+            ]
         );
     }
 
