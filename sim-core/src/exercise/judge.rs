@@ -580,7 +580,7 @@ fn roller_chain(types: &[ModuleType], p: f64, w: f64, gamma_deg: f64) -> Option<
 //     p/2 - w cot gamma = -p/2 + w cot gamma  <=>  tan gamma = 2w / p.
 // The paper's p = 132 mm, w = 66 mm gives gamma = atan(1) = 45 deg; p = 110 mm,
 // w = 66 mm gives atan(1.2) = 50.19 deg; p = 200 mm, w = 66 mm gives
-// atan(0.66) = 33.43 deg. I in front of II would need p = -2w cot gamma: never, for
+// atan(0.66) = 33.42 deg. I in front of II would need p = -2w cot gamma: never, for
 // gamma in (0, 90) deg. At gamma -> 0 both points Q run off to infinity (both free
 // motions become the sideways translation): the omni chain, singular too, which is
 // why the search stays inside the open interval. The tests check the search against
