@@ -28,7 +28,6 @@ use super::events::FloorEventKind;
 use super::params::{ContactParams, GRAVITY};
 use super::{Floor, Model, Stage};
 use crate::design::WheelKind;
-use crate::floor::state::ModuleState;
 use crate::module::Wheel;
 use crate::routine::Command;
 use crate::twist::Twist;
@@ -199,7 +198,7 @@ impl Floor {
                 let radius = rolling_radius(
                     &local,
                     &c,
-                    roller_count(s, &local, &rollers),
+                    roller_count(s.kind.paper().is_some(), &local, &rollers),
                     s.wheel_angle[w],
                 );
                 let wi = b + BODY_DOF + w;
@@ -350,7 +349,7 @@ impl Floor {
                 let radius = rolling_radius(
                     &local,
                     &c,
-                    roller_count(s, &local, &rollers),
+                    roller_count(s.kind.paper().is_some(), &local, &rollers),
                     s.wheel_angle[w],
                 );
                 let point = s.velocity.truncate() + s.velocity.z * rho.perp();
@@ -385,12 +384,13 @@ fn rolling_radius(wheel: &Wheel, c: &ContactParams, count: u32, angle: f64) -> f
     wheel.radius - c.roller_ripple * 0.5 * (1.0 - phase.cos())
 }
 
-/// Rollers on a wheel of module `s`: the physics panel's count for the paper's
-/// modules, a design's own for the others (none on a fixed wheel).
-fn roller_count(s: &ModuleState, wheel: &Wheel, rollers: &crate::roller::Rollers) -> u32 {
-    match (s.kind.paper(), wheel.kind) {
-        (Some(_), WheelKind::Swedish) => rollers.count,
-        _ => wheel.rollers,
+/// Rollers on a wheel: the physics panel's count for the paper's modules, a design's
+/// own for the others (none on a fixed wheel).
+fn roller_count(paper: bool, wheel: &Wheel, rollers: &crate::roller::Rollers) -> u32 {
+    if paper && wheel.kind == WheelKind::Swedish {
+        rollers.count
+    } else {
+        wheel.rollers
     }
 }
 
