@@ -126,7 +126,9 @@ impl WheelPhases {
     }
 }
 
-fn advance(phases: &mut [f64], rates: &[f64], dt: f64) {
+/// Turns each phase by its rate times `dt`, wrapped to one turn; a non-finite result
+/// leaves the phase as it was.
+pub(crate) fn advance(phases: &mut [f64], rates: &[f64], dt: f64) {
     for (phase, rate) in phases.iter_mut().zip(rates) {
         let next = *phase + rate * dt;
         if next.is_finite() {

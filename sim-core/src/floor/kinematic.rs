@@ -8,7 +8,7 @@ use glam::DVec2;
 use super::collide::separation;
 use super::events::FloorEventKind;
 use super::{Floor, Stage};
-use crate::roller::WheelPhases;
+use crate::roller::advance;
 use crate::twist::{Pose, Twist};
 
 impl Floor {
@@ -168,39 +168,29 @@ impl Floor {
         let robot = &self.robots[i];
         let pose = robot.pose;
         let twist = robot.twist;
-        let wheels = robot.chain().wheels();
         let world = pose.world_twist(twist.to_vec());
+        let mut first = 0;
         for (k, &m) in robot.modules.iter().enumerate() {
-            let offset = DVec2::new(robot.chain().axle_x(k), 0.0);
+            let x = robot.chain().axle_x(k);
+            let offset = DVec2::new(x, 0.0);
             let at = pose.transform_point(offset);
             let arm = DVec2::from_angle(pose.theta).rotate(offset);
             let state = &mut self.modules[m];
             state.pose = Pose::new(at.x, at.y, pose.theta);
             state.velocity = (world.truncate() + world.z * arm.perp()).extend(world.z);
-            let first = robot.chain().first_wheel(k);
-            let n = state.wheel_speed.len();
-            let mut rates = vec![0.0; n];
-            for (w, rate) in rates.iter_mut().enumerate() {
-                let j = first + w;
-                let speed = robot.wheel_speeds.get(j).copied().unwrap_or(0.0);
-                let Some(wheel) = wheels.get(j) else {
-                    continue;
-                };
+            let design = std::sync::Arc::clone(&state.design);
+            for (w, wheel) in design.driven_wheels(k, x).enumerate() {
+                let speed = robot.wheel_speeds.get(first + w).copied().unwrap_or(0.0);
                 let contact = wheel.contact(twist, speed, &self.params.rollers);
-                *rate = contact.roller_rate;
+                state.roller_rate[w] = contact.roller_rate;
                 state.wheel_speed[w] = speed;
                 state.wheel_command[w] = speed;
                 state.encoder[w] += dt * speed;
                 state.axle_slip[w] = contact.axle_slip;
             }
-            let mut phases = WheelPhases {
-                wheel: std::mem::take(&mut state.wheel_angle),
-                roller: std::mem::take(&mut state.roller_angle),
-            };
-            phases.advance(&state.wheel_speed, &rates, dt);
-            state.roller_rate = rates;
-            state.wheel_angle = phases.wheel;
-            state.roller_angle = phases.roller;
+            first += state.wheel_speed.len();
+            advance(&mut state.wheel_angle, &state.wheel_speed, dt);
+            advance(&mut state.roller_angle, &state.roller_rate, dt);
         }
     }
 }

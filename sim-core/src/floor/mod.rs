@@ -108,6 +108,9 @@ pub struct Floor {
     time: f64,
     /// The contact step's matrix, kept between steps so its memory is reused.
     solver: BandCholesky,
+    /// Radius about its origin of the largest module's footprint (mm), kept as modules
+    /// are added: the broad phase of every contact test asks for it.
+    body_reach: f64,
 }
 
 /// Why a floor could not be set up or commanded.

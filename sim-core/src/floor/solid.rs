@@ -39,15 +39,7 @@ impl Floor {
 
     /// Radius of the circle about its origin that holds any module's footprint (mm).
     pub(super) fn body_radius(&self) -> f64 {
-        self.modules
-            .iter()
-            .map(|s| (s.design.body.length / 2.0).hypot(s.design.body.width / 2.0))
-            .fold(
-                self.params
-                    .body_half_length()
-                    .hypot(self.params.body_half_width()),
-                f64::max,
-            )
+        self.body_reach
     }
 
     /// Whether modules `a` and `b` are solid to each other: in different robots and

@@ -154,6 +154,7 @@ impl Floor {
     /// An empty floor.
     pub fn new(params: FloorParams, model: Model) -> Result<Self, FloorError> {
         params.validate()?;
+        let body_reach = params.body_half_length().hypot(params.body_half_width());
         Ok(Self {
             params,
             model,
@@ -169,6 +170,7 @@ impl Floor {
             wall_touching: Vec::new(),
             time: 0.0,
             solver: BandCholesky::zeros(0, 0),
+            body_reach,
         })
     }
 
@@ -194,6 +196,8 @@ impl Floor {
             if types.len() > 1 {
                 m.latch = self.params.latch.travel;
             }
+            let b = m.design.body;
+            self.body_reach = self.body_reach.max((b.length / 2.0).hypot(b.width / 2.0));
             self.modules.push(m);
             self.commands.push(None);
         }
