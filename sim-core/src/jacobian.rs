@@ -150,14 +150,8 @@ impl Jacobian {
     #[must_use]
     pub fn from_rows(rows: Vec<DVec3>) -> Self {
         let sigma = linalg::svd(&rows).sigma;
-        let length = rows
-            .iter()
-            .map(|r| r.z.abs() / r.truncate().length().max(f64::MIN_POSITIVE))
-            .fold(1.0, f64::max);
-        let balanced: Vec<DVec3> = rows
-            .iter()
-            .map(|r| DVec3::new(r.x, r.y, r.z / length))
-            .collect();
+        let length = linalg::balance_length(&rows);
+        let balanced = linalg::balanced(&rows, length);
         Self {
             rows,
             sliding: Vec::new(),
@@ -182,8 +176,7 @@ impl Jacobian {
     /// Rank, counted against [`RANK_TOLERANCE`] on the unit-balanced J.
     #[must_use]
     pub fn rank(&self) -> usize {
-        let s = self.balanced.sigma;
-        s.iter().filter(|x| **x > RANK_TOLERANCE * s[0]).count()
+        linalg::rank_of(&self.balanced, RANK_TOLERANCE)
     }
 
     /// Rank, singular values and bases of both null spaces.
@@ -228,16 +221,14 @@ pub fn balanced_rank(rows: &[DVec3], length: f64) -> usize {
     if rows.is_empty() {
         return 0;
     }
-    let balanced: Vec<DVec3> = rows
-        .iter()
-        .map(|r| {
-            let b = DVec3::new(r.x, r.y, r.z / length);
-            b / b.length().max(f64::MIN_POSITIVE)
-        })
+    // Each row scaled to unit length: a constraint's rank does not depend on how it is written.
+    let unit: Vec<DVec3> = linalg::balanced(rows, length)
+        .into_iter()
+        .map(|b| b / b.length().max(f64::MIN_POSITIVE))
         .collect();
-    let s = linalg::svd(&balanced).sigma;
-    if s[0] <= 0.0 {
+    let s = linalg::svd(&unit);
+    if s.sigma[0] <= 0.0 {
         return 0;
     }
-    s.iter().filter(|x| **x > RANK_TOLERANCE * s[0]).count()
+    linalg::rank_of(&s, RANK_TOLERANCE)
 }

@@ -241,12 +241,7 @@ fn forward_map(j: &Jacobian, constraints: &[DVec3]) -> Vec<DVec3> {
             })
             .collect();
         let svd = linalg::svd(&k);
-        let rank = svd
-            .sigma
-            .iter()
-            .filter(|s| **s > RANK_TOLERANCE * svd.sigma[0])
-            .count();
-        svd.v[rank..].to_vec()
+        svd.v[linalg::rank_of(&svd, RANK_TOLERANCE)..].to_vec()
     };
     let reduced: Vec<DVec3> = j
         .rows()
@@ -258,11 +253,7 @@ fn forward_map(j: &Jacobian, constraints: &[DVec3]) -> Vec<DVec3> {
         })
         .collect();
     let svd = linalg::svd(&reduced);
-    let rank = svd
-        .sigma
-        .iter()
-        .filter(|s| **s > RANK_TOLERANCE * svd.sigma[0])
-        .count();
+    let rank = linalg::rank_of(&svd, RANK_TOLERANCE);
     (0..reduced.len())
         .map(|i| {
             let coef: DVec3 = (0..rank)

@@ -130,17 +130,9 @@ pub fn orthogonal_complement(basis: &[Vec<f64>], m: usize) -> Vec<Vec<f64>> {
 /// when the free twist is a translation.
 #[must_use]
 pub fn free_turn_centre(rows: &[DVec3]) -> Option<glam::DVec2> {
-    let length = rows
-        .iter()
-        .map(|r| r.z.abs() / r.truncate().length().max(f64::MIN_POSITIVE))
-        .fold(1.0, f64::max);
-    let balanced: Vec<DVec3> = rows
-        .iter()
-        .map(|r| DVec3::new(r.x, r.y, r.z / length))
-        .collect();
-    let s = svd(&balanced);
-    let rank = s.sigma.iter().filter(|x| **x > 1e-9 * s.sigma[0]).count();
-    if rank != 2 {
+    let length = balance_length(rows);
+    let s = svd(&balanced(rows, length));
+    if rank_of(&s, 1e-9) != 2 {
         return None;
     }
     let n = s.v[2];
@@ -150,4 +142,31 @@ pub fn free_turn_centre(rows: &[DVec3]) -> Option<glam::DVec2> {
         return None;
     }
     Some(glam::DVec2::new(-vy / omega, vx / omega))
+}
+
+/// The length L (mm) that balances a row's omega entry against its vx, vy ones: the
+/// largest ratio among `rows`, at least 1. Rows of J or of constraints mix rad/mm and
+/// dimensionless entries; divided by L they weigh alike in mm or in m.
+#[must_use]
+pub fn balance_length(rows: &[DVec3]) -> f64 {
+    rows.iter()
+        .map(|r| r.z.abs() / r.truncate().length().max(f64::MIN_POSITIVE))
+        .fold(1.0, f64::max)
+}
+
+/// `rows` with their omega entry divided by `length`.
+#[must_use]
+pub fn balanced(rows: &[DVec3], length: f64) -> Vec<DVec3> {
+    rows.iter()
+        .map(|r| DVec3::new(r.x, r.y, r.z / length))
+        .collect()
+}
+
+/// How many singular values of `s` exceed `tolerance` times the largest.
+#[must_use]
+pub fn rank_of(s: &Svd, tolerance: f64) -> usize {
+    s.sigma
+        .iter()
+        .filter(|x| **x > tolerance * s.sigma[0])
+        .count()
 }

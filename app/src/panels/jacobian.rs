@@ -95,29 +95,16 @@ fn matrix(ui: &mut Ui, robot: &ChainModel) {
         .max_height(320.0)
         .auto_shrink([false, true])
         .show(ui, |ui| {
-            egui::Grid::new("jacobian")
-                .num_columns(4)
-                .striped(true)
-                .show(ui, |ui| {
-                    ui.label("");
-                    for name in ["vx", "vy", "ω"] {
-                        ui.strong(name);
-                    }
-                    ui.end_row();
-                    let modules = robot.modules();
-                    for (wheel, row) in robot.wheels().iter().zip(rows) {
-                        let colour = modules
-                            .get(wheel.module)
-                            .map_or(ui.visuals().text_color(), |ty| {
-                                Palette::current(ui.ctx()).module_text(ty)
-                            });
-                        ui.label(RichText::new(wheel_label(wheel, true)).color(colour));
-                        for v in row.to_array() {
-                            ui.monospace(format::signed(v, 4));
-                        }
-                        ui.end_row();
-                    }
-                });
+            let modules = robot.modules();
+            let palette = Palette::current(ui.ctx());
+            let text = ui.visuals().text_color();
+            let labelled = robot.wheels().iter().zip(rows).map(|(wheel, row)| {
+                let colour = modules
+                    .get(wheel.module)
+                    .map_or(text, |ty| palette.module_text(ty));
+                (RichText::new(wheel_label(wheel, true)).color(colour), *row)
+            });
+            mobility::rows_table(ui, "jacobian", labelled);
         });
 }
 
