@@ -338,3 +338,92 @@ fn an_exercise_that_hides_the_rank_hides_it_in_the_designer_too() {
     // J's entries stay, as in the Jacobian panel.
     assert!(h.query_by_label("wheel 1").is_some());
 }
+
+/// A tap with the pointer at `at`: press and release without moving.
+fn tap(h: &mut Harness<'static, OmnimodApp>, at: egui::Pos2) {
+    h.hover_at(at);
+    h.run_steps(1);
+    h.drag_at(at);
+    h.run_steps(1);
+    h.drop_at(at);
+    h.run_steps(2);
+}
+
+/// Where a dial's needle points at `deg` from x (up) towards y (left), `reach` points out.
+fn on_dial(h: &mut Harness<'static, OmnimodApp>, name: &str, deg: f64, reach: f32) -> egui::Pos2 {
+    // The dial must be in view to take the pointer: the wheel scrolls the window to it.
+    let window = h.get_by_label(TOP_VIEW).rect().center();
+    for _ in 0..20 {
+        let dial = h.get_by_label(name).rect();
+        if dial.bottom() < window.y + 300.0 {
+            break;
+        }
+        h.hover_at(window);
+        h.event(egui::Event::MouseWheel {
+            unit: egui::MouseWheelUnit::Point,
+            delta: egui::vec2(0.0, -60.0),
+            phase: egui::TouchPhase::Move,
+            source: egui::MouseWheelSource::Unknown,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run_steps(2);
+    }
+    // egui scrolls smoothly: wait until the dial stands still.
+    let mut last = h.get_by_label(name).rect();
+    for _ in 0..60 {
+        h.run_steps(1);
+        let now = h.get_by_label(name).rect();
+        if now == last {
+            break;
+        }
+        last = now;
+    }
+    let c = last.center();
+    let (s, co) = deg.to_radians().sin_cos();
+    c + egui::vec2(-s as f32, -co as f32) * reach
+}
+
+#[test]
+fn the_rollers_turned_on_the_dial_make_a_third_omni_wheel_holonomic() {
+    let mut h = designing_omni();
+    click(&mut h, "Add a wheel");
+    assert!(h.query_by_label("This design: rank J = 2").is_some());
+    let third = design(&h).wheels[2];
+    // The gamma dial turns with the wheel: its 0 lies along the wheel's plane.
+    let plane = third.beta().to_degrees() + 90.0;
+    let at = on_dial(&mut h, "Roller angle gamma dial", plane + 45.0, 15.0);
+    tap(&mut h, at);
+    let gamma = design(&h).wheels[2].gamma().to_degrees();
+    assert!((gamma - 45.0).abs() < 1.5, "gamma {gamma}");
+    assert!(h.query_by_label("This design: rank J = 3").is_some());
+    assert_eq!(kind(&h), RobotKind::Holonomic);
+    // Dragged round to the other side of the wheel's plane: the rollers lean the other way.
+    let from = on_dial(&mut h, "Roller angle gamma dial", plane + 45.0, 15.0);
+    let to = on_dial(&mut h, "Roller angle gamma dial", plane - 30.0, 15.0);
+    drag(&mut h, from, to);
+    let gamma = design(&h).wheels[2].gamma().to_degrees();
+    assert!((gamma + 30.0).abs() < 1.5, "gamma {gamma}");
+    // Pointing behind the wheel is the same roller line, not a roller across it.
+    let behind = on_dial(
+        &mut h,
+        "Roller angle gamma dial",
+        plane + 180.0 + 20.0,
+        15.0,
+    );
+    tap(&mut h, behind);
+    let gamma = design(&h).wheels[2].gamma().to_degrees();
+    assert!((gamma - 20.0).abs() < 1.5, "gamma {gamma}");
+    // The wheel angle's dial points along the wheel's plane: to the left is beta = 0.
+    let left = on_dial(&mut h, "Wheel angle beta dial", 90.0, 15.0);
+    tap(&mut h, left);
+    let beta = design(&h).wheels[2].beta().to_degrees();
+    assert!(beta.abs() < 1.5, "beta {beta}");
+    let number = h
+        .get_by_label("Wheel angle beta (deg)")
+        .value()
+        .unwrap_or_default();
+    assert!(
+        number.starts_with('0') || number.starts_with("-0"),
+        "{number}"
+    );
+}

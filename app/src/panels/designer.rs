@@ -23,6 +23,7 @@ use crate::state::designer::{
     BODY_MM, CONNECTOR_MM, Designer, DesignerEdit, MASS_KG, MAX_GAMMA_DEG, RADIUS_MM, REACH,
     ROLLERS, copy_of, wheel_words,
 };
+use crate::widgets::dial::{self, Reading};
 use crate::widgets::format::hidden_line;
 use crate::widgets::mobility;
 use crate::widgets::palette::Palette;
@@ -560,8 +561,18 @@ fn wheel_controls(ui: &mut Ui, designer: &Designer, edits: &mut Vec<DesignerEdit
             let f = ui.add(DragValue::new(&mut beta).range(-360.0..=360.0).speed(1.0).max_decimals(1).suffix("°"));
             named(&f, "Wheel angle beta (deg)");
             f.clone().on_hover_text("The wheel's angle from x: -90 deg is the paper's left wheel, +90 deg its right");
+            let mut turned = beta;
+            let d = dial::dial(
+                ui,
+                &mut turned,
+                (-180.0..=180.0, Reading::Direction),
+                90.0,
+                "Wheel angle beta dial",
+            );
             if f.changed() {
                 edits.push(DesignerEdit::Beta { wheel: n, deg: beta });
+            } else if d.changed() {
+                edits.push(DesignerEdit::Beta { wheel: n, deg: turned });
             }
             ui.end_row();
             let mut radius = wheel.radius();
@@ -587,8 +598,19 @@ fn wheel_controls(ui: &mut Ui, designer: &Designer, edits: &mut Vec<DesignerEdit
                 "The rollers' angle to the wheel's plane, strictly inside (-90, 90) deg \
                  (the designer keeps it within ±{MAX_GAMMA_DEG}): 0 is an omni wheel, ±45 Mecanum"
             ));
+            // The needle is the rollers' axle in the top view: at gamma to the wheel's plane.
+            let mut turned = deg;
+            let d = dial::dial(
+                ui,
+                &mut turned,
+                (-MAX_GAMMA_DEG..=MAX_GAMMA_DEG, Reading::Line),
+                wheel.beta().to_degrees() + 90.0,
+                "Roller angle gamma dial",
+            );
             if f.changed() {
                 edits.push(DesignerEdit::Gamma { wheel: n, deg });
+            } else if d.changed() {
+                edits.push(DesignerEdit::Gamma { wheel: n, deg: turned });
             }
             ui.end_row();
             let mut count = rollers;

@@ -1,6 +1,7 @@
-//! Small pieces the panels share: number formats, colours, the joystick, the plots
+//! Small pieces the panels share: number formats, colours, the joystick, the angle dial, the plots
 //! of a run, and the settings' effect on egui.
 
+pub mod dial;
 pub mod format;
 pub mod joystick;
 pub mod mobility;
