@@ -156,7 +156,7 @@ fn chain(
     let n = modules.len();
     *module = (*module).min(n.saturating_sub(1));
     let wheels = robot.wheels().len();
-    let mecanum = robot.chain().paper_types().is_some();
+    let mecanum = modules.iter().all(|m| m.paper().is_some());
     ui.label(format!(
         "Robot {}: {n} module{} and {wheels} {}wheel{}, front (M1) to rear:",
         world.selected + 1,
@@ -212,8 +212,10 @@ fn chain(
             )
             .clicked()
         {
-            let design = ty.design(&world.selected().robot.chain().geometry());
-            commands.push(Command::Designer(DesignerEdit::Start(copy_of(&design))));
+            // The chain holds each module's design already resolved at its geometry.
+            if let Some(design) = robot.chain().designs().get(*module) {
+                commands.push(Command::Designer(DesignerEdit::Start(copy_of(design))));
+            }
             commands.push(Command::ShowDesigner);
         }
         if ui

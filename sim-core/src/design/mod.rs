@@ -153,7 +153,11 @@ impl WheelSpec {
         let p = self.position();
         let (x, y) = (p.x, p.y);
         let beta = self.beta();
-        let radius = if self.driven() { self.radius() } else { 27.3 };
+        let radius = if self.driven() {
+            self.radius()
+        } else {
+            Geometry::default().r
+        };
         match kind {
             WheelKind::Swedish => Self::Swedish {
                 x,
