@@ -15,6 +15,7 @@ pub fn floor_of(scenario: &Scenario, model: Model) -> Result<Floor, FloorError> 
     let params = FloorParams {
         geometry: scenario.chain.geometry(),
         contact: scenario.floor.contact,
+        multibody: scenario.floor.multibody,
         docking: scenario.floor.docking,
         rollers: scenario.floor.rollers,
         latch: scenario.floor.latch,
@@ -52,6 +53,7 @@ impl<'a> Runner<'a> {
         let dt = match model {
             Model::Kinematic => scenario.config.dt,
             Model::Contact => scenario.floor.contact.dt,
+            Model::Multibody => scenario.floor.multibody.dt,
         };
         Self::with_step(scenario, model, dt)
     }

@@ -54,7 +54,7 @@ pub use error::ModelError;
 pub use exercise::{Attempt, Exercise, Verdict};
 pub use floor::{
     ContactParams, DockRefusal, DockingParams, Floor, FloorEvent, FloorEventKind, FloorParams,
-    Model, Wall, WallTouch,
+    Model, MultibodyParams, Wall, WallTouch,
 };
 pub use geometry::Geometry;
 pub use integrate::Integrator;

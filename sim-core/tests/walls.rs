@@ -156,6 +156,7 @@ fn a_robot_driving_along_a_wall_a_few_mm_off_was_said_to_touch_it() {
         let dt = match model {
             Model::Kinematic => 1.0 / 60.0,
             Model::Contact => f.params().contact.dt,
+            Model::Multibody => f.params().multibody.dt,
         };
         drive(&mut f, (6.0 / dt) as usize, dt);
         assert!(f.modules()[0].pose.x > 350.0, "{model:?}: it drove on");

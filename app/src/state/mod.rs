@@ -363,6 +363,7 @@ impl AppState {
                 walls: self.world.walls().to_vec(),
                 model: self.world.model(),
                 contact: params.contact,
+                multibody: params.multibody,
                 docking: params.docking,
                 rollers: params.rollers,
                 latch: params.latch,

@@ -20,6 +20,7 @@
 //! | `wall` | boxes fixed to the floor: [`Wall`], which modules touch them, `HitWall` |
 //! | `kinematic` | the kinematic model's step: a robot stops where it would overlap another or a wall |
 //! | `contact` | the contact model's step, its banded solver, and the bodies' contact forces |
+//! | `multibody` | the multibody model: chassis, wheels, rollers and casters as rapier bodies |
 
 mod advice;
 mod autodock;
@@ -30,6 +31,7 @@ mod events;
 mod kinematic;
 mod manoeuvre;
 mod mechanism;
+mod multibody;
 pub mod params;
 mod solid;
 mod state;
@@ -41,6 +43,7 @@ pub use docking::{Capture, DockRefusal, Link, Stage, check, measure};
 pub use events::{FloorEvent, FloorEventKind, MAX_EVENTS, WallTouch};
 pub use manoeuvre::Manoeuvre;
 pub use mechanism::SocketAxis;
+pub use multibody::MultibodyParams;
 pub use params::{ContactParams, DockingParams, FloorParams, ParamError};
 pub use state::{ModuleState, Robot};
 pub use wall::Wall;
@@ -64,6 +67,8 @@ pub enum Model {
     Kinematic,
     /// Planar rigid bodies on friction contacts, motors, backlash between modules.
     Contact,
+    /// Every chassis, wheel, roller and caster a rigid body in 3D (rapier), on joints.
+    Multibody,
 }
 
 impl Model {
@@ -72,6 +77,7 @@ impl Model {
         match s {
             "kinematic" => Some(Self::Kinematic),
             "contact" => Some(Self::Contact),
+            "multibody" => Some(Self::Multibody),
             _ => None,
         }
     }
@@ -82,8 +88,12 @@ impl Model {
         match self {
             Self::Kinematic => "kinematic",
             Self::Contact => "contact",
+            Self::Multibody => "multibody",
         }
     }
+
+    /// Every model, simplest first.
+    pub const ALL: [Self; 3] = [Self::Kinematic, Self::Contact, Self::Multibody];
 }
 
 /// The floor and everything on it.
@@ -111,6 +121,8 @@ pub struct Floor {
     /// Radius about its origin of the largest module's footprint (mm), kept as modules
     /// are added: the broad phase of every contact test asks for it.
     body_reach: f64,
+    /// The multibody model's rapier world, built on its first step.
+    world: Option<Box<multibody::World>>,
 }
 
 /// Why a floor could not be set up or commanded.

@@ -13,6 +13,7 @@ use std::ops::RangeInclusive;
 use serde::{Deserialize, Serialize};
 
 use super::FloorError;
+use super::MultibodyParams;
 use crate::geometry::Geometry;
 use crate::integrate::Integrator;
 use crate::latch::Latch;
@@ -89,6 +90,8 @@ pub struct FloorParams {
     pub motor_limit: MotorLimit,
     /// How the kinematic model advances poses.
     pub integrator: Integrator,
+    /// The multibody model's step and what only it has (roller bearings, pin play).
+    pub multibody: MultibodyParams,
 }
 
 impl FloorParams {
@@ -113,6 +116,7 @@ impl FloorParams {
     pub fn validate(&self) -> Result<(), FloorError> {
         self.geometry.validate()?;
         self.contact.validate()?;
+        self.multibody.validate()?;
         self.docking.validate()?;
         self.motor_limit.check()?;
         Ok(())

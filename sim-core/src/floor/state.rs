@@ -45,6 +45,20 @@ pub struct ModuleState {
     pub axle_slip: Vec<f64>,
     /// Latch servo angle (rad): 0 unlocked with the caster down, `Latch::travel` locked.
     pub latch: f64,
+    /// Normal load on each driven wheel (N, its design's order): equal shares of the
+    /// weight in the contact model, what the floor pushes back in the multibody model.
+    pub wheel_load: Vec<f64>,
+    /// Normal load on the latch arm's caster (N; zero once lifted).
+    pub caster_load: f64,
+    /// Chassis pitch (rad, nose down positive) and roll (rad, left side up positive):
+    /// zero in the planar models.
+    pub pitch: f64,
+    /// See `pitch`.
+    pub roll: f64,
+    /// Height of the chassis above where it rests on a level floor (mm): zero in the planar models.
+    pub heave: f64,
+    /// Energy the battery has given the module's motors since the start (J).
+    pub energy: f64,
 }
 
 impl ModuleState {
@@ -63,6 +77,12 @@ impl ModuleState {
             roller_rate: vec![0.0; n],
             axle_slip: vec![0.0; n],
             latch: 0.0,
+            wheel_load: vec![0.0; n],
+            caster_load: 0.0,
+            pitch: 0.0,
+            roll: 0.0,
+            heave: 0.0,
+            energy: 0.0,
         }
     }
 
@@ -171,6 +191,7 @@ impl Floor {
             time: 0.0,
             solver: BandCholesky::zeros(0, 0),
             body_reach,
+            world: None,
         })
     }
 
@@ -285,7 +306,7 @@ impl Floor {
         let r = self.robot_of(m)?;
         Some(match self.model {
             Model::Kinematic => (r.pose, r.twist),
-            Model::Contact => {
+            Model::Contact | Model::Multibody => {
                 let pose = self.mean_pose(&r.modules);
                 let n = r.modules.len() as f64;
                 let v: DVec3 = r

@@ -17,6 +17,7 @@ impl Floor {
         match self.model {
             Model::Kinematic => self.step_kinematic(dt),
             Model::Contact => self.step_contact(dt),
+            Model::Multibody => self.step_multibody(dt),
         }
         self.time += dt;
     }

@@ -54,6 +54,7 @@ impl RawScenario {
         validate::walls_clear(&walls, &starts)?;
         validate::physics(
             &self.contact,
+            &self.multibody,
             &self.docking,
             &self.rollers,
             &self.latch,
@@ -75,6 +76,7 @@ impl RawScenario {
                 walls,
                 model: self.model,
                 contact: self.contact,
+                multibody: self.multibody,
                 docking: self.docking,
                 rollers: self.rollers,
                 latch: self.latch,
@@ -205,6 +207,7 @@ impl Scenario {
             walls: self.floor.walls.iter().map(RawWall::from_wall).collect(),
             model: self.floor.model,
             contact: self.floor.contact,
+            multibody: self.floor.multibody,
             docking: self.floor.docking,
             rollers: self.floor.rollers,
             latch: self.floor.latch,

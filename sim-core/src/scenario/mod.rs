@@ -14,7 +14,7 @@ mod validate;
 use serde::{Deserialize, Serialize};
 
 use crate::chain::Chain;
-use crate::floor::{ContactParams, DockingParams, Model, Wall};
+use crate::floor::{ContactParams, DockingParams, Model, MultibodyParams, Wall};
 use crate::latch::Latch;
 use crate::limits;
 use crate::roller::Rollers;
@@ -67,6 +67,8 @@ pub struct FloorSetup {
     pub model: Model,
     /// The contact model's physical parameters.
     pub contact: ContactParams,
+    /// The multibody model's step and its own parameters.
+    pub multibody: MultibodyParams,
     /// The connector's capture tolerances and the mechanism's timing.
     pub docking: DockingParams,
     /// Rollers per wheel (the contact model's ripple) and the latch's caster lift.
@@ -83,6 +85,7 @@ impl Default for FloorSetup {
             walls: Vec::new(),
             model: Model::Kinematic,
             contact: ContactParams::default(),
+            multibody: MultibodyParams::default(),
             docking: DockingParams::default(),
             rollers: Rollers::default(),
             latch: Latch::default(),

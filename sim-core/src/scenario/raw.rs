@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::design::Design;
-use crate::floor::{ContactParams, DockingParams, Model};
+use crate::floor::{ContactParams, DockingParams, Model, MultibodyParams};
 use crate::geometry::Geometry;
 use crate::integrate::Integrator;
 use crate::latch::Latch;
@@ -45,6 +45,8 @@ pub(super) struct RawScenario {
     pub model: Model,
     #[serde(default)]
     pub contact: ContactParams,
+    #[serde(default)]
+    pub multibody: MultibodyParams,
     #[serde(default)]
     pub docking: DockingParams,
     #[serde(default)]

@@ -6,7 +6,7 @@ use super::{MAX_EVENTS, OLDEST_VERSION, SCENARIO_VERSION, ScenarioError};
 use crate::chain::{Chain, MAX_MODULES};
 use crate::floor::collide::{rectangle, separation};
 use crate::floor::params::{CASTER_LIFT, ROLLER_COUNT, ROLLER_RADIUS};
-use crate::floor::{ContactParams, DockingParams, Model, ParamError, Wall};
+use crate::floor::{ContactParams, DockingParams, Model, MultibodyParams, ParamError, Wall};
 use crate::geometry::Geometry;
 use crate::latch::Latch;
 use crate::limits;
@@ -274,6 +274,7 @@ pub(super) fn event_module(
 /// The physical parameters, and the contact model's step count over the routine (`total` s).
 pub(super) fn physics(
     contact: &ContactParams,
+    multibody: &MultibodyParams,
     docking: &DockingParams,
     rollers: &Rollers,
     latch: &Latch,
@@ -281,6 +282,7 @@ pub(super) fn physics(
     total: f64,
 ) -> Result<(), ScenarioError> {
     contact.validate().map_err(|e| param("contact", e))?;
+    multibody.validate().map_err(|e| param("multibody", e))?;
     docking.validate().map_err(|e| param("docking", e))?;
     if !ROLLER_COUNT.contains(&rollers.count) {
         return Err(invalid(
@@ -314,13 +316,17 @@ pub(super) fn physics(
             "only the caster lift may be changed; the arm's travel and shape are the prototype's",
         ));
     }
-    let contact_steps = total / contact.dt;
-    if model == Model::Contact && contact_steps > limits::STEPS {
+    let (field, dt) = match model {
+        Model::Kinematic => return Ok(()),
+        Model::Contact => ("contact.dt", contact.dt),
+        Model::Multibody => ("multibody.dt", multibody.dt),
+    };
+    let steps = total / dt;
+    if steps > limits::STEPS {
         return Err(invalid(
-            "contact.dt",
+            field,
             format!(
-                "{} s steps over {total} s make {contact_steps:.0} steps; at most {:.0}",
-                contact.dt,
+                "{dt} s steps over {total} s make {steps:.0} steps; at most {:.0}",
                 limits::STEPS
             ),
         ));

@@ -311,6 +311,7 @@ impl World {
         let sub = match self.model {
             Model::Kinematic => 1,
             Model::Contact => (dt / self.params.contact.dt).ceil().max(1.0) as usize,
+            Model::Multibody => (dt / self.params.multibody.dt).ceil().max(1.0) as usize,
         };
         for _ in 0..sub {
             self.floor.step(dt / sub as f64);

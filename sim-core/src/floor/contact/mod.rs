@@ -98,7 +98,7 @@ impl Floor {
 
     /// While the cone centres it, the rear robot drives its connector onto the socket.
     fn centring_command(&self, i: usize) -> Option<Command> {
-        if self.model != Model::Contact {
+        if self.model == Model::Kinematic {
             return None;
         }
         let head = self.robots[i].head();
