@@ -24,6 +24,7 @@
 
 mod chain;
 pub mod compare;
+mod dc_motor;
 pub mod design;
 mod error;
 pub mod exercise;
@@ -49,6 +50,7 @@ mod twist;
 
 pub use chain::{Chain, MAX_MODULES};
 pub use compare::{Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor};
+pub use dc_motor::DcMotor;
 pub use design::{Design, ModuleKind, WheelKind, WheelSpec};
 pub use error::ModelError;
 pub use exercise::{Attempt, Exercise, Verdict};

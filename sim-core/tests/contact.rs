@@ -81,6 +81,9 @@ fn backlash_makes_the_heading_error_grow_from_two_to_four_modules() {
         let mut s = Scenario::preset(Preset::Paper4, 5.0);
         s.chain = Chain::paper(n);
         s.floor.contact.backlash = backlash;
+        // A speed loop (gain 3) holds the wheels near their command, so what is left is
+        // the couplings' (open loop, the loaded wheels' lag turns both chains alike).
+        s.floor.contact.motor_gain = 3.0;
         rmse(&s).theta
     };
     let (two, four) = (theta(2, 3.0), theta(4, 3.0));
@@ -233,6 +236,7 @@ fn params() -> impl Strategy<Value = ContactParams> {
                     motor_gain: gain,
                     wheel_inertia: wi,
                     roller_ripple: ripple,
+                    ..ContactParams::default()
                 }
             },
         )
@@ -253,8 +257,8 @@ proptest! {
         s.chain = Chain::paper(n);
         s.floor.contact = ContactParams { dt: contact.dt.max(5e-4), ..contact };
         s.routine = vec![Segment { command: Command::Twist(Twist::new(vx, vy, omega)), duration: 0.2 }];
-        // The fastest any wheel can turn is its no-load speed; the body cannot outrun it much.
-        let bound = contact.no_load_speed() * 27.3 * 4.0 + 100.0;
+        // The fastest any wheel can turn is its speed at full duty; the body cannot outrun it much.
+        let bound = contact.motor().full_speed() * 27.3 * 4.0 + 100.0;
         run_floor(&s, Model::Contact, |x, floor| {
             assert!(x.pose.is_finite() && x.twist.is_finite(), "{x:?}");
             for m in floor.modules() {

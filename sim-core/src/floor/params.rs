@@ -154,8 +154,15 @@ pub struct ContactParams {
     pub motor_no_load_rpm: f64,
     /// The motors' stall torque on their torque-speed line (kg cm, 0.05 to 100).
     pub motor_stall_torque: f64,
-    /// Gain of each motor's speed loop on top of the speed feed-forward (dimensionless, 0 to 100).
+    /// Gain of an optional speed loop on top of the open-loop duty (dimensionless, 0 to 100):
+    /// 0, the prototype's firmware, sets the duty from the wanted speed alone.
     pub motor_gain: f64,
+    /// The voltage the motors' no-load speed and stall torque are given at (V, 1 to 24).
+    pub motor_voltage: f64,
+    /// The battery's voltage (V, 1 to 24): the prototype's two Li-ion cells.
+    pub battery_voltage: f64,
+    /// What the L298N bridge drops at full duty (V, 0 to 5).
+    pub bridge_drop: f64,
     /// Inertia of a wheel with its gear motor, seen at the wheel (kg mm^2, 10 to 1e5).
     pub wheel_inertia: f64,
     /// How much the rolling radius dips between two rollers, the rollers' impacts (mm, 0 to 2).
@@ -177,7 +184,12 @@ impl Default for ContactParams {
             joint_torsion: 2.0,
             motor_no_load_rpm: 30.0,
             motor_stall_torque: 2.0,
-            motor_gain: 3.0,
+            motor_gain: 0.0,
+            // The motors' data sheet is given at 6 V; 7.4 V cells less the L298N's drop at
+            // a few hundred mA (about 1.4 V) put 6 V across them at full duty.
+            motor_voltage: 6.0,
+            battery_voltage: 7.4,
+            bridge_drop: 1.4,
             wheel_inertia: 1000.0,
             roller_ripple: 0.3,
         }
@@ -221,7 +233,7 @@ impl ContactParams {
 
     /// Every field with its admissible range and unit.
     #[must_use]
-    pub fn fields(&self) -> [Field; 15] {
+    pub fn fields(&self) -> [Field; 18] {
         [
             ("dt", self.dt, 1e-5, 0.005, "s"),
             ("module_mass", self.module_mass, 0.05, 20.0, "kg"),
@@ -250,12 +262,18 @@ impl ContactParams {
             ("motor_gain", self.motor_gain, 0.0, 100.0, ""),
             ("wheel_inertia", self.wheel_inertia, 10.0, 1e5, "kg mm^2"),
             ("roller_ripple", self.roller_ripple, 0.0, 2.0, "mm"),
+            ("motor_voltage", self.motor_voltage, 1.0, 24.0, "V"),
+            ("battery_voltage", self.battery_voltage, 1.0, 24.0, "V"),
+            ("bridge_drop", self.bridge_drop, 0.0, 5.0, "V"),
         ]
     }
 
-    /// Checks every field, naming the first outside its range.
+    /// Checks every field, naming the first outside its range; the bridge must leave the
+    /// motors at least half a volt of the battery's.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check_fields(&self.fields())
+        check_fields(&self.fields())?;
+        let most = self.battery_voltage - 0.5;
+        check_fields(&[("bridge_drop", self.bridge_drop, 0.0, most.max(0.0), "V")])
     }
 
     /// Yaw inertia of one module (kg mm^2): a plate of the module's 143.5 x 176 mm footprint.

@@ -165,8 +165,9 @@ impl Floor {
         let mut u = vec![0.0; n];
         let mut rhs = vec![0.0; n];
         let jw = c.wheel_inertia;
-        let (w0, ts) = (c.no_load_speed(), c.stall_torque());
+        let motor = c.motor();
         let eps = c.slip_speed;
+        let mut loads = Vec::with_capacity(group.len());
 
         for (k, &m) in group.iter().enumerate() {
             let b = k * dof;
@@ -189,6 +190,8 @@ impl Floor {
             let weight = mass * GRAVITY;
             let supports = s.design.wheels.len().max(1) as f64;
             let wheel_load = weight * (1.0 - caster_share) / supports;
+            // Newtons, for the module's state: a lumped model's loads are static and equal.
+            loads.push((m, wheel_load / 1000.0, weight * caster_share / 1000.0));
             let rot = DVec2::from_angle(s.pose.theta);
             for (w, local) in s.design.driven_wheels(0, 0.0).enumerate() {
                 let rho = rot.rotate(local.position);
@@ -219,15 +222,11 @@ impl Floor {
                     let damping = coeff * wheel_load / (slip * slip + eps * eps).sqrt();
                     solver.add_outer(&row, dt * damping);
                 }
-                // The motor: a speed loop of stiffness k, whose torque the torque-speed
-                // line caps. The cap moves the loop's set point, not its stiffness, so the
-                // implicit step can never carry the wheel past what it was told.
-                let (cmd, speed) = (s.wheel_command[w], s.wheel_speed[w]);
-                let k = ts / w0 * (1.0 + c.motor_gain);
-                let torque =
-                    (k * (cmd - speed)).clamp(-ts * (1.0 + speed / w0), ts * (1.0 - speed / w0));
+                // The motor's torque, linear in the new speed on the side of the duty's
+                // limit it is on now, goes into the implicit step: it never overshoots.
+                let (k, set_point) = motor.linear(s.wheel_command[w], s.wheel_speed[w]);
                 solver.add(wi, wi, dt * k);
-                rhs[wi] += dt * k * (speed + torque / k);
+                rhs[wi] += dt * k * set_point;
             }
             let caster = DVec2::new(latch.caster_x(s.latch), 0.0);
             let loads = std::iter::once((caster, weight * caster_share))
@@ -257,6 +256,11 @@ impl Floor {
             );
         }
         self.solver = solver;
+        for (m, wheel, caster) in loads {
+            let s = &mut self.modules[m];
+            s.wheel_load.iter_mut().for_each(|l| *l = wheel);
+            s.caster_load = caster;
+        }
         self.integrate_group(group, &rhs, dt, dof);
     }
 
@@ -328,6 +332,7 @@ impl Floor {
     /// Moves a group's modules with their new velocities and updates wheels and rollers.
     fn integrate_group(&mut self, group: &[usize], u: &[f64], dt: f64, dof: usize) {
         let c = self.params.contact;
+        let motor = c.motor();
         let rollers = self.params.rollers;
         let tau = std::f64::consts::TAU;
         for (k, &m) in group.iter().enumerate() {
@@ -336,6 +341,8 @@ impl Floor {
             s.velocity = glam::DVec3::new(u[b], u[b + 1], u[b + 2]);
             for (w, speed) in s.wheel_speed.iter_mut().enumerate() {
                 *speed = u[b + BODY_DOF + w];
+                let duty = motor.duty(s.wheel_command[w], *speed);
+                s.energy += dt * motor.battery_power(duty, *speed);
             }
             s.pose.x += dt * u[b];
             s.pose.y += dt * u[b + 1];
