@@ -70,7 +70,7 @@ impl Floor {
     }
 
     /// Each robot's command as wheel speed set points for its modules' motors.
-    fn command_wheels(&mut self) {
+    pub(super) fn command_wheels(&mut self) {
         for i in 0..self.robots.len() {
             let command = self
                 .centring_command(i)

@@ -1,18 +1,188 @@
-//! The multibody model (in progress): every chassis, wheel, roller and caster a rapier body.
+//! The multibody model: every module's chassis, wheel hubs, rollers, latch arm and
+//! caster ball a rigid body in 3D (rapier, in SI units), on revolute and ball joints,
+//! the modules coupled by joints with the pin's play and the backlash, the rollers and
+//! balls on the floor through friction contacts.
+//!
+//! | file | holds |
+//! | --- | --- |
+//! | `params` | [`MultibodyParams`]: the step, the solver's iterations, bearings, pin play |
+//! | `convert` | the one boundary between the floor's mm and glam and rapier's metres |
+//! | `world` | rapier's sets, the solver's settings, the ground and the walls |
+//! | `parts` | the masses of a module's parts and where its centre of mass is |
+//! | `barrel` | a roller's shape: the wheel's outer cylinder swept about its axle |
+//! | `build` | one module's bodies and joints |
+//! | `coupling` | the couplings' joints, made and undone as links change stage |
+//! | `dofs` | the articulations' damping, motor inertia, bearing friction, servo and motor torque |
+//! | `motor` | the DC motor's torque-speed line as a velocity motor |
+//! | `readback` | each module's state, wheel loads and caster load after a step |
+//!
+//! The world is built on the first step and kept in the floor. Modules and walls added
+//! later are added to it; a module found somewhere other than where the last step put it
+//! (nothing but this model moves modules while it runs, so only a new floor state does
+//! that) has the world built again from the floor's state.
 
+mod barrel;
+mod build;
+mod convert;
+mod coupling;
+mod dofs;
+mod motor;
 mod params;
+mod parts;
+mod readback;
+mod world;
 
 pub use params::MultibodyParams;
+pub(super) use world::World;
+
+use coupling::{Hold, Wanted};
+use motor::Drive;
 
 use super::Floor;
-
-/// The rapier world of the floor's modules.
-#[derive(Clone, Debug, Default)]
-pub(super) struct World;
+use super::events::FloorEventKind;
 
 impl Floor {
-    /// One multibody step. Until the rapier world lands this runs the contact model.
+    /// One multibody step of `dt` seconds, in substeps of at most `multibody.dt`.
     pub(super) fn step_multibody(&mut self, dt: f64) {
-        self.step_contact(dt);
+        self.command_wheels();
+        let mb = self.params.multibody;
+        let n = (dt / mb.dt).ceil().clamp(1.0, 1e4) as usize;
+        let h = dt / n as f64;
+        let mut world = self.world_now();
+        world.sync_couplings(&self.wanted_couplings(), &self.params);
+        let drive = Drive::new(&self.params.contact);
+        let mut failed = false;
+        for _ in 0..n {
+            let duties = self.drive_motors(&mut world, &drive);
+            world.step(h);
+            let sizes: Vec<usize> = self.modules.iter().map(|s| s.wheel_speed.len()).collect();
+            let loads = world.loads(&sizes, h);
+            for m in 0..self.modules.len() {
+                let Some(mb) = world.modules.get(m) else {
+                    continue;
+                };
+                let s = &mut self.modules[m];
+                if !world.read_module(mb, s, &loads, m, &self.params.rollers, h) {
+                    failed = true;
+                    continue;
+                }
+                let power: f64 = duties[m]
+                    .iter()
+                    .zip(&s.wheel_speed)
+                    .map(|(&u, &w)| drive.battery_power(u, w))
+                    .sum();
+                s.energy += power * h;
+            }
+            if failed {
+                break;
+            }
+        }
+        if failed {
+            // Never reached for admissible inputs (tested); a safeguard against carrying
+            // NaN: the modules stop where they were and the world is built again.
+            for s in &mut self.modules {
+                s.velocity = glam::DVec3::ZERO;
+                s.wheel_speed.iter_mut().for_each(|w| *w = 0.0);
+            }
+            self.world = None;
+            self.log(
+                FloorEventKind::Command,
+                0,
+                0,
+                false,
+                "the multibody solver failed; the modules stopped".to_owned(),
+            );
+        } else {
+            world.written = self.modules.iter().map(|s| s.pose).collect();
+            self.world = Some(world);
+        }
+        self.update_robots();
+        self.note_contacts(&[]);
+        self.note_wall_contacts();
+    }
+
+    /// The world as the floor is now: kept, patched with new modules and walls, or built
+    /// again when a module is not where the last step left it.
+    fn world_now(&mut self) -> Box<World> {
+        let moved = self.world.as_ref().is_none_or(|w| {
+            w.written.len() > self.modules.len()
+                || w.written
+                    .iter()
+                    .zip(&self.modules)
+                    .any(|(p, s)| *p != s.pose)
+        });
+        let mut world = match self.world.take() {
+            Some(w) if !moved => w,
+            _ => Box::new(World::new(
+                self.params.multibody.solver_iterations as usize,
+                self.params.contact.friction,
+            )),
+        };
+        for wall in &self.walls[world.walls.len().min(self.walls.len())..] {
+            world.add_wall(wall);
+        }
+        for m in world.modules.len()..self.modules.len() {
+            let Some(bodies) = world.add_module(m, &self.modules[m], &self.params) else {
+                break;
+            };
+            world.modules.push(bodies);
+        }
+        world
+    }
+
+    /// The couplings whose connectors are joined now, as the world holds them.
+    fn wanted_couplings(&self) -> Vec<Wanted> {
+        self.links
+            .iter()
+            .filter_map(|e| {
+                let l = &e.link;
+                let hold = Hold::of(l.stage)?;
+                Some(Wanted {
+                    front: l.front,
+                    rear: l.rear,
+                    hold,
+                    masses: [self.mass_of(l.front), self.mass_of(l.rear)],
+                    connectors: (self.connectors(l.front).0, self.connectors(l.rear).1),
+                })
+            })
+            .collect()
+    }
+
+    /// Sets every wheel's motor from its command and every latch servo's target; returns
+    /// each module's duties.
+    fn drive_motors(&self, world: &mut World, drive: &Drive) -> Vec<Vec<f64>> {
+        let mut duties = Vec::with_capacity(self.modules.len());
+        for (m, s) in self.modules.iter().enumerate() {
+            let d: Vec<f64> = s
+                .wheel_command
+                .iter()
+                .zip(&s.wheel_speed)
+                .map(|(&cmd, &speed)| drive.duty(cmd, speed))
+                .collect();
+            if let Some(mb) = world.modules.get(m).cloned() {
+                world.drive_wheels(&mb, &d, drive);
+                world.turn_servo(&mb, s.latch);
+            }
+            duties.push(d);
+        }
+        duties
+    }
+
+    /// Each robot's pose, twist and wheel speeds from its modules, as the contact model keeps them.
+    fn update_robots(&mut self) {
+        for i in 0..self.robots.len() {
+            let modules = self.robots[i].modules.clone();
+            let Some((pose, twist)) = self.robot_state(modules[0]) else {
+                continue;
+            };
+            let speeds = modules
+                .iter()
+                .flat_map(|&m| self.modules[m].wheel_speed.iter().copied())
+                .collect();
+            let r = &mut self.robots[i];
+            r.pose = pose;
+            r.twist = twist;
+            r.wheel_speeds = speeds;
+        }
     }
 }

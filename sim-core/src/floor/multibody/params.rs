@@ -13,7 +13,7 @@ use crate::floor::params::{Field, ParamError, check_fields};
 pub struct MultibodyParams {
     /// Fixed step (s, 1e-4 to 0.005).
     pub dt: f64,
-    /// Velocity iterations of rapier's solver per step (1 to 16).
+    /// Substeps of rapier's solver per step, each one velocity iteration (1 to 16).
     pub solver_iterations: f64,
     /// Friction torque of each roller's bearing (N mm, 0 to 50).
     pub roller_bearing_friction: f64,
@@ -24,7 +24,11 @@ pub struct MultibodyParams {
 impl Default for MultibodyParams {
     fn default() -> Self {
         Self {
-            dt: 0.001,
+            // 2 ms in 4 substeps of 0.5 ms: the rollers (6 g on impulse joints under a
+            // 400 g chassis) need the 0.5 ms substeps to carry their load without
+            // bouncing (3 substeps do not); steps of 1 ms in them cost twice as much for
+            // the same motion (the contact stiffness follows the substep).
+            dt: 0.002,
             solver_iterations: 4.0,
             roller_bearing_friction: 0.5,
             pin_play: 0.2,

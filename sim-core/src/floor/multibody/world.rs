@@ -1,0 +1,184 @@
+//! The rapier world of the floor: its sets, the solver's settings and the floor itself
+//! (the ground and the walls), and what ties each rapier body to a module.
+
+use rapier3d_f64::prelude::*;
+
+use super::build::ModuleBodies;
+use super::convert::{M, metres};
+use super::coupling::Coupling;
+use crate::floor::Wall;
+use crate::twist::Pose;
+
+/// Collision groups: the ground, the walls, the chassis boxes, and what treads the floor
+/// (rollers, tyres, caster balls). Treads meet only the ground; a chassis meets the
+/// ground, the walls and other chassis; the couplings switch off the contact between
+/// the two chassis they join.
+pub(super) const GROUND: Group = Group::GROUP_1;
+pub(super) const WALL: Group = Group::GROUP_2;
+pub(super) const CHASSIS: Group = Group::GROUP_3;
+pub(super) const TREAD: Group = Group::GROUP_4;
+
+/// A contact's natural frequency times the substep (see [`World::step`]).
+const CONTACT_STIFFNESS: f64 = 0.25;
+/// Height of a wall (mm): above any chassis.
+const WALL_HEIGHT: f64 = 200.0;
+
+/// rapier's scale for its tolerances (m): the robot is a tenth of a metre, not rapier's
+/// human-sized metre, so contacts are predicted 2 mm ahead, not 20 mm (fewer contacts
+/// between rollers and the floor to solve), and penetration is pushed out at most at
+/// 0.3 m/s.
+const LENGTH_UNIT: f64 = 0.1;
+
+/// Everything rapier keeps between steps.
+pub(in crate::floor) struct World {
+    pub(super) bodies: RigidBodySet,
+    pub(super) colliders: ColliderSet,
+    pub(super) joints: ImpulseJointSet,
+    pub(super) multibody: MultibodyJointSet,
+    pub(super) islands: IslandManager,
+    pub(super) broad_phase: BroadPhaseBvh,
+    pub(super) narrow_phase: NarrowPhase,
+    pub(super) soft: SoftBodySet,
+    pub(super) ccd: CCDSolver,
+    /// Only workspace: a clone starts a fresh one.
+    pub(super) pipeline: PhysicsPipeline,
+    pub(super) integration: IntegrationParameters,
+    pub(super) ground: ColliderHandle,
+    pub(super) walls: Vec<ColliderHandle>,
+    /// Each module's bodies, by module number.
+    pub(super) modules: Vec<ModuleBodies>,
+    /// The joints of the couplings now joined.
+    pub(super) couplings: Vec<Coupling>,
+    /// The poses this model wrote into the floor after its last step: a module found
+    /// elsewhere was moved by someone else, and the world is built again.
+    pub(super) written: Vec<Pose>,
+}
+
+impl Clone for World {
+    fn clone(&self) -> Self {
+        Self {
+            bodies: self.bodies.clone(),
+            colliders: self.colliders.clone(),
+            joints: self.joints.clone(),
+            multibody: self.multibody.clone(),
+            islands: self.islands.clone(),
+            broad_phase: self.broad_phase.clone(),
+            narrow_phase: self.narrow_phase.clone(),
+            soft: self.soft.clone(),
+            ccd: self.ccd.clone(),
+            pipeline: PhysicsPipeline::new(),
+            integration: self.integration,
+            ground: self.ground,
+            walls: self.walls.clone(),
+            modules: self.modules.clone(),
+            couplings: self.couplings.clone(),
+            written: self.written.clone(),
+        }
+    }
+}
+
+impl std::fmt::Debug for World {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("World")
+            .field("bodies", &self.bodies.len())
+            .field("colliders", &self.colliders.len())
+            .field("joints", &self.joints.len())
+            .field("modules", &self.modules.len())
+            .field("couplings", &self.couplings.len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl World {
+    /// An empty world: the ground, no walls, no modules. `iterations` substeps per step.
+    pub(super) fn new(iterations: usize, friction: f64) -> Self {
+        let integration = IntegrationParameters {
+            length_unit: LENGTH_UNIT,
+            num_solver_iterations: iterations.max(1),
+            // Stiff chains of light rollers on heavier hubs converge better from the
+            // last step's joint impulses.
+            warmstart_joints: true,
+            ..IntegrationParameters::default()
+        };
+        let mut colliders = ColliderSet::new();
+        let ground = colliders.insert(
+            ColliderBuilder::new(SharedShape::halfspace(Vector::Z))
+                .friction(friction)
+                .collision_groups(InteractionGroups::new(
+                    GROUND,
+                    CHASSIS | TREAD,
+                    InteractionTestMode::And,
+                ))
+                .user_data(u128::MAX)
+                .build(),
+        );
+        Self {
+            bodies: RigidBodySet::new(),
+            colliders,
+            joints: ImpulseJointSet::new(),
+            multibody: MultibodyJointSet::new(),
+            islands: IslandManager::new(),
+            broad_phase: BroadPhaseBvh::default(),
+            narrow_phase: NarrowPhase::new(),
+            soft: SoftBodySet::new(),
+            ccd: CCDSolver::new(),
+            pipeline: PhysicsPipeline::new(),
+            integration,
+            ground,
+            walls: Vec::new(),
+            modules: Vec::new(),
+            couplings: Vec::new(),
+            written: Vec::new(),
+        }
+    }
+
+    /// Puts a wall on the floor: a fixed box as high as [`WALL_HEIGHT`].
+    pub(super) fn add_wall(&mut self, wall: &Wall) {
+        let half = |v: f64| v * M / 2.0;
+        let pose = Pose3::from_parts(
+            metres(wall.centre.extend(WALL_HEIGHT / 2.0)),
+            super::convert::yaw(wall.theta),
+        );
+        let handle = self.colliders.insert(
+            ColliderBuilder::cuboid(half(wall.length), half(wall.width), half(WALL_HEIGHT))
+                .position(pose)
+                .collision_groups(InteractionGroups::new(
+                    WALL,
+                    CHASSIS,
+                    InteractionTestMode::And,
+                ))
+                .user_data(u128::MAX - 1)
+                .build(),
+        );
+        self.walls.push(handle);
+    }
+
+    /// One rapier step of `dt` seconds.
+    pub(super) fn step(&mut self, dt: f64) {
+        self.integration.dt = dt;
+        // rapier softens a contact by its effective mass, so a 6 g roller's contact is as
+        // soft as its mass makes it: rapier's default (60 Hz) lets a loaded roller sink
+        // millimetres. As stiff as the substep resolves (a quarter period per substep,
+        // 500 Hz at 0.5 ms) it sinks under a micrometre and stays stable; stiffer
+        // bounces the rollers.
+        let substep = dt / self.integration.num_solver_iterations.max(1) as f64;
+        let contact = SpringCoefficients::new(CONTACT_STIFFNESS / substep, 1.0);
+        self.integration.contact_softness = contact;
+        self.integration.static_contact_softness = contact;
+        self.pipeline.step(
+            Vector::new(0.0, 0.0, -crate::floor::params::GRAVITY * M),
+            &self.integration,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.joints,
+            &mut self.multibody,
+            &mut self.soft,
+            &mut self.ccd,
+            &(),
+            &(),
+        );
+    }
+}
