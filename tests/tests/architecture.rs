@@ -79,3 +79,50 @@ fn the_apps_state_knows_no_egui_panel_or_shell() {
     );
     assert!(offences.is_empty(), "{}", offences.join("\n"));
 }
+
+/// True when `word` appears in `code` as a whole identifier.
+fn names(code: &str, word: &str) -> bool {
+    code.match_indices(word).any(|(i, _)| {
+        let before = code[..i].chars().next_back();
+        let after = code[i + word.len()..].chars().next();
+        let boundary = |c: Option<char>| c.is_none_or(|c| !(c.is_alphanumeric() || c == '_'));
+        boundary(before) && boundary(after)
+    })
+}
+
+#[test]
+fn only_the_multibody_model_knows_rapier() {
+    // rapier's types (and the nalgebra and glam 0.33 it brings) stop at floor/multibody:
+    // the rest of the model core, the scene and the app read glam 0.34 snapshots.
+    let mut rapier_files = 0;
+    let mut offences = Vec::new();
+    for name in CRATES {
+        let src = workspace_root().join(name).join("src");
+        let krate = match Crate::read(&src) {
+            Ok(k) => k,
+            Err(e) => panic!("cannot read {}: {e}", src.display()),
+        };
+        for (module, text) in &krate.files {
+            let code = code_of(text);
+            let knows = ["rapier3d_f64", "nalgebra", "parry3d_f64"]
+                .iter()
+                .any(|w| names(&code, w));
+            let inside =
+                name == "sim-core" && module.starts_with(&["floor".into(), "multibody".into()]);
+            if knows && inside {
+                rapier_files += 1;
+            } else if knows {
+                offences.push(format!("{name}::{}", module.join("::")));
+            }
+        }
+    }
+    assert!(
+        rapier_files >= 1,
+        "the multibody model names rapier nowhere"
+    );
+    assert!(
+        offences.is_empty(),
+        "rapier outside floor/multibody: {}",
+        offences.join(", ")
+    );
+}
