@@ -48,7 +48,10 @@ pub mod text;
 mod twist;
 
 pub use chain::{Chain, MAX_MODULES};
-pub use compare::{Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor};
+pub use compare::{
+    BodyRmse, CompareError, Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor,
+    segment_note, segment_seconds, step_of,
+};
 pub use design::{Design, ModuleKind, WheelKind, WheelSpec};
 pub use error::ModelError;
 pub use exercise::{Attempt, Exercise, Verdict};

@@ -10,7 +10,9 @@ use omnimod_sim::{
 use proptest::prelude::*;
 
 fn rmse(scenario: &Scenario) -> Rmse {
-    compare(scenario, |_, _| {}).expect("compare").rmse
+    compare(scenario, Model::Contact, |_, _| {})
+        .expect("compare")
+        .rmse
 }
 
 fn preset_with(preset: Preset, contact: ContactParams) -> Scenario {

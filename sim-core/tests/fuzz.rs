@@ -14,6 +14,8 @@ mod args;
 mod cli;
 #[path = "../src/bin/omnimod-sim/commands.rs"]
 mod commands;
+#[path = "../src/bin/omnimod-sim/compare_out.rs"]
+mod compare_out;
 #[path = "../src/bin/omnimod-sim/csv_out.rs"]
 mod csv_out;
 
@@ -67,6 +69,7 @@ const CLI: Target = Target {
         "--model",
         "kinematic",
         "contact",
+        "multibody",
         "--compare",
     ],
     generate: None,
@@ -156,6 +159,10 @@ fn check_cli(data: &[u8]) -> Option<String> {
                 args::optional_number("segment-s", flags.segment_s.as_deref()).map(|_| ()),
                 args::optional_number("dt", flags.dt.as_deref()).map(|_| ()),
                 args::max_rpm(flags.max_rpm.as_deref()).map(|_| ()),
+                flags
+                    .model
+                    .as_deref()
+                    .map_or(Ok(()), |m| args::model(m).map(|_| ())),
             ];
             answers.into_iter().find_map(Result::err).and_then(refused)
         }

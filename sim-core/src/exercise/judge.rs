@@ -8,6 +8,7 @@ use super::{Answer, Exercise, Question};
 use crate::chain::Chain;
 use crate::compare::{Runner, compare};
 use crate::design::{Design, GALLERY, ModuleKind, WheelKind, WheelSpec, kind_named};
+use crate::floor::Model;
 use crate::geometry::Geometry;
 use crate::kinematics::{Closure, Kinematics};
 use crate::module::ModuleType;
@@ -230,7 +231,7 @@ pub(super) fn judge(exercise: &Exercise, q: &Question, answer: &Answer) -> Resul
                 let mut s = Scenario::preset(crate::Preset::Paper4, crate::PAPER_SEGMENT_S);
                 s.chain = Chain::paper(n);
                 s.floor.contact.backlash = *backlash_deg;
-                Ok(compare(&s, |_, _| {})
+                Ok(compare(&s, Model::Contact, |_, _| {})
                     .map_err(|e| e.to_string())?
                     .rmse
                     .theta)
@@ -445,9 +446,14 @@ pub(super) fn judge(exercise: &Exercise, q: &Question, answer: &Answer) -> Resul
 }
 
 fn rmse_of(preset: crate::Preset, quantity: &str) -> Result<f64, String> {
-    let r = compare(&Scenario::preset(preset, crate::PAPER_SEGMENT_S), |_, _| {})
-        .map_err(|e| e.to_string())?
-        .rmse;
+    // The comparison window's default: the contact model, velocities in the world frame.
+    let r = compare(
+        &Scenario::preset(preset, crate::PAPER_SEGMENT_S),
+        Model::Contact,
+        |_, _| {},
+    )
+    .map_err(|e| e.to_string())?
+    .rmse;
     r.by_name(quantity)
         .ok_or_else(|| format!("unknown quantity '{quantity}'"))
 }

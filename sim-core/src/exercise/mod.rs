@@ -280,7 +280,8 @@ pub enum Question {
         /// The two chains' module counts.
         modules: [usize; 2],
     },
-    /// The RMSE of `quantity` between the two models on one of the paper's routines
+    /// The RMSE of `quantity` between the contact and the kinematic model on one of the
+    /// paper's routines at its presets' segment length, velocities in the world frame
     /// (a number, within `tolerance` as a fraction).
     Rmse {
         /// The paper's routine.

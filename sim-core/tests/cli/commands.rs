@@ -205,9 +205,11 @@ fn flags_take_inline_values() {
 }
 
 #[test]
-fn run_compare_prints_the_rmse_of_the_contact_model_against_the_kinematic_one() {
+fn run_compare_without_a_model_sets_the_contact_model_against_the_kinematic_one() {
     let v = ok(&["run", "--preset", "paper-2", "--compare"]);
+    // The run itself stays kinematic; the comparison says which model it compared.
     assert_eq!(v["model"], "kinematic");
+    assert_eq!(v["compare"]["model"], "contact");
     let rmse = &v["compare"]["rmse"];
     for field in ["x", "y", "theta", "vx", "vy", "omega"] {
         let r = rmse[field].as_f64().unwrap();
@@ -216,6 +218,11 @@ fn run_compare_prints_the_rmse_of_the_contact_model_against_the_kinematic_one() 
     // The paper's two-module routine: tens of mm apart, as its section IV reports.
     assert!(rmse["y"].as_f64().unwrap() > 5.0 && rmse["y"].as_f64().unwrap() < 150.0);
     assert_eq!(v["compare"]["samples"], 20_001);
+    assert_eq!(
+        v,
+        ok(&["run", "--preset", "paper-2", "--compare"]),
+        "deterministic"
+    );
 }
 
 #[test]
@@ -231,6 +238,6 @@ fn run_in_the_contact_model_reports_its_end_pose() {
     );
     assert_eq!(
         fails(&["run", "--preset", "paper-4", "--model", "dynamic"]),
-        "omnimod-sim: error: --model: unknown model 'dynamic' (kinematic or contact)\n"
+        "omnimod-sim: error: --model: unknown model 'dynamic' (kinematic, contact or multibody)\n"
     );
 }

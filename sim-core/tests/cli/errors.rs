@@ -188,7 +188,7 @@ fn a_refused_dock_is_reported_in_the_json_not_as_a_crash() {
             "events": [{"at": 0.5, "dock": {"front": 1, "rear": 0}}]}"#,
     )
     .unwrap();
-    for model in ["kinematic", "contact"] {
+    for model in ["kinematic", "contact", "multibody"] {
         let v = ok(&[
             "run",
             "--scenario",

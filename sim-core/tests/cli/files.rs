@@ -2,7 +2,7 @@
 
 use std::process::Command;
 
-use super::{fails, floats, ok};
+use super::{fails, floats, kinematic_rows, ok};
 #[test]
 fn run_reads_a_scenario_and_writes_csv() {
     let dir = std::env::temp_dir().join(format!("omnimod-cli-{}", std::process::id()));
@@ -25,14 +25,11 @@ fn run_reads_a_scenario_and_writes_csv() {
     ]);
     assert_eq!(v["segments"].as_array().unwrap().len(), 4);
     let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
     assert_eq!(
-        lines.next().unwrap(),
-        "t,x,y,theta,vx,vy,omega,wheel_1,wheel_2"
+        text.lines().next().unwrap(),
+        "t,x,y,theta,vx,vy,omega,energy_j,wheel_1,wheel_2"
     );
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
+    let rows = kinematic_rows(&text);
     assert_eq!(rows.len(), 81, "8 s at 0.1 s plus t = 0");
     assert!(rows.iter().all(|r| r.len() == 9));
     let last = rows.last().unwrap();
@@ -261,8 +258,8 @@ fn run_csv_of_a_floor_run_carries_every_robot() {
     assert_eq!(
         header,
         [
-            "t", "robot", "modules", "x", "y", "theta", "vx", "vy", "omega", "wheel_1", "wheel_2",
-            "wheel_3", "wheel_4"
+            "t", "robot", "modules", "x", "y", "theta", "vx", "vy", "omega", "energy_j", "wheel_1",
+            "wheel_2", "wheel_3", "wheel_4"
         ]
     );
     let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
@@ -274,7 +271,9 @@ fn run_csv_of_a_floor_run_carries_every_robot() {
         assert_eq!((&pair[0][1], &pair[0][2]), ("M1", "M1"));
         assert_eq!((&pair[1][1], &pair[1][2]), ("M2", "M2"));
         for r in pair {
-            assert!(!r[10].is_empty() && r[11].is_empty() && r[12].is_empty());
+            // The kinematic model draws no energy: the column stays empty.
+            assert!(r[9].is_empty());
+            assert!(!r[11].is_empty() && r[12].is_empty() && r[13].is_empty());
         }
     }
     // After locking, one robot named by its front module, with all four wheels.
@@ -282,7 +281,7 @@ fn run_csv_of_a_floor_run_carries_every_robot() {
     assert!(after.len() > 200, "{}", after.len());
     for r in after {
         assert_eq!((&r[1], &r[2]), ("M1", "M1 M2"));
-        assert!((9..13).all(|i| r[i].parse::<f64>().is_ok()), "{r:?}");
+        assert!((10..14).all(|i| r[i].parse::<f64>().is_ok()), "{r:?}");
     }
     let t: Vec<f64> = after.iter().map(|r| r[0].parse().unwrap()).collect();
     assert!(t.windows(2).all(|w| w[1] > w[0]), "one row per step");

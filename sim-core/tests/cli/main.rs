@@ -1,16 +1,47 @@
 //! The `omnimod-sim` binary as a teacher's script uses it: JSON out, one-line errors.
 #![allow(clippy::unwrap_used, clippy::float_cmp)]
 
+use std::path::PathBuf;
 use std::process::Command;
 
 use serde_json::Value;
 
 mod commands;
+mod compare;
 mod errors;
 mod files;
 mod grade;
 mod robots;
 mod scorm;
+
+/// A folder of its own for each test, so that tests running at once do not share
+/// files; removed when the test ends.
+struct Dir(PathBuf);
+
+impl Dir {
+    fn new(name: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!("omnimod-cli-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        Self(dir)
+    }
+
+    /// Writes `text` to `name` in the folder and returns its path as an argument.
+    fn file(&self, name: &str, text: &str) -> String {
+        let path = self.0.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_owned()
+    }
+
+    fn path(&self, name: &str) -> PathBuf {
+        self.0.join(name)
+    }
+}
+
+impl Drop for Dir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
 
 fn cli(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_omnimod-sim"))
@@ -65,6 +96,24 @@ fn refused(args: &[&str], culprit: &str, usage: &str) {
         lines[1]
     );
     assert!(!err.contains("panicked"), "{err}");
+}
+
+/// A plain kinematic CSV's rows as numbers, checking its `energy_j` column (the 8th)
+/// is empty: the kinematic model has no motors to draw energy.
+fn kinematic_rows(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            assert_eq!(cells[7], "", "no energy in the kinematic model: {l}");
+            cells
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != 7)
+                .map(|(_, x)| x.parse().unwrap())
+                .collect()
+        })
+        .collect()
 }
 
 fn floats(v: &Value) -> Vec<f64> {

@@ -2,39 +2,10 @@
 //! robot it is, a bad file's one line, and `ik`, `fk` and `run` with the same file.
 
 use std::f64::consts::FRAC_PI_2;
-use std::path::PathBuf;
 
 use serde_json::{Value, json};
 
-use super::{cli, fails, floats, ok};
-
-/// A folder of its own for each test, so that tests running at once do not share files.
-struct Dir(PathBuf);
-
-impl Dir {
-    fn new(name: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("omnimod-robot-{name}-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        Self(dir)
-    }
-
-    /// Writes `text` to `name` in the folder and returns its path as an argument.
-    fn file(&self, name: &str, text: &str) -> String {
-        let path = self.0.join(name);
-        std::fs::write(&path, text).unwrap();
-        path.to_str().unwrap().to_owned()
-    }
-
-    fn path(&self, name: &str) -> PathBuf {
-        self.0.join(name)
-    }
-}
-
-impl Drop for Dir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
+use super::{Dir, cli, fails, floats, kinematic_rows, ok};
 
 /// The row of J for a Swedish wheel (a fixed wheel's is the same at gamma = 0) from
 /// its polar coordinates (l, alpha), as the paper writes it:
@@ -371,7 +342,7 @@ fn run_with_a_robot_file_drives_it_through_the_presets_twists() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "t,x,y,theta,vx,vy,omega,wheel_1,wheel_2,wheel_3"
+        "t,x,y,theta,vx,vy,omega,energy_j,wheel_1,wheel_2,wheel_3"
     );
     assert_eq!(lines.count(), 201, "20 s at 0.1 s plus t = 0");
     // The differential drive cannot strafe: it never moves sideways in its own frame.
@@ -388,11 +359,7 @@ fn run_with_a_robot_file_drives_it_through_the_presets_twists() {
         "0.1",
     ]);
     let text = std::fs::read_to_string(&csv).unwrap();
-    let rows: Vec<Vec<f64>> = text
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
+    let rows = kinematic_rows(&text);
     assert!(rows.iter().all(|r| r.len() == 9 && r[5].abs() < 1e-9));
     assert!(rows.iter().any(|r| r[4].abs() > 1.0), "it drives forward");
     // In the contact model the floor's CSV has a column for each of its wheels.
@@ -415,7 +382,9 @@ fn run_with_a_robot_file_drives_it_through_the_presets_twists() {
     assert!(end[0].hypot(end[1]) > 10.0, "{end:?}");
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(
-        text.starts_with("t,robot,modules,x,y,theta,vx,vy,omega,wheel_1,wheel_2,wheel_3\n"),
+        text.starts_with(
+            "t,robot,modules,x,y,theta,vx,vy,omega,energy_j,wheel_1,wheel_2,wheel_3\n"
+        ),
         "{}",
         &text[..80]
     );

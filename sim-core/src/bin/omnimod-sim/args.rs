@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use omnimod_sim::design::{GALLERY, RobotFile, kind_named};
-use omnimod_sim::{Chain, Geometry, MotorLimit, Twist};
+use omnimod_sim::{Chain, Geometry, Model, MotorLimit, Twist};
 
 pub use crate::cli::echo;
 use crate::cli::{ChainArgs, GeometryArgs};
@@ -24,6 +24,15 @@ pub fn number(name: &str, raw: &str) -> Result<f64, String> {
         Ok(v)
     } else {
         Err(format!("--{name}: {v} is not a finite number"))
+    }
+}
+
+/// A number as a message quotes it: e-notation past a million, so 1e300 is not 301 digits.
+pub fn readable(v: f64) -> String {
+    if v.abs() >= 1e6 {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -114,4 +123,14 @@ pub fn max_rpm(raw: Option<&str>) -> Result<Option<MotorLimit>, String> {
     optional_number("max-rpm", raw)?
         .map(|rpm| MotorLimit::new(rpm, true).map_err(|e| format!("--max-rpm: {e}")))
         .transpose()
+}
+
+/// `--model NAME`: kinematic, contact or multibody.
+pub fn model(raw: &str) -> Result<Model, String> {
+    Model::parse(raw.trim()).ok_or_else(|| {
+        format!(
+            "--model: unknown model '{}' (kinematic, contact or multibody)",
+            echo(raw.trim())
+        )
+    })
 }

@@ -33,7 +33,8 @@ Examples:
   omnimod-sim jacobian --robot robot.json
   omnimod-sim ik  --chain I,II --twist VX,VY,OMEGA [--max-rpm R]
   omnimod-sim fk  --chain I,II --wheels W1,W2,W3,W4
-  omnimod-sim run --preset paper-2 --compare
+  omnimod-sim run --preset paper-2 --model contact --compare
+  omnimod-sim run --preset paper-4 --model multibody --compare --segment-s 3
   omnimod-sim run --preset paper-1 --robot robot.json --model contact
   omnimod-sim run --scenario dock.json --model contact --csv run.csv
   omnimod-sim exercise list
@@ -160,7 +161,8 @@ pub struct RunArgs {
     /// twists instead of the paper's chain (a scenario file names its own chains).
     #[arg(long, value_name = "FILE")]
     pub robot: Option<PathBuf>,
-    /// Length of each of a preset's segments (s, default 5).
+    /// Length of each of a preset's segments (s, default 5: the paper gives none, so
+    /// 5 s is this simulator's assumption, and --compare says so).
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub segment_s: Option<String>,
     /// The kinematic model's fixed step (s).
@@ -175,10 +177,13 @@ pub struct RunArgs {
     /// Writes every step to a CSV file (see README for its columns).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// The model: kinematic or contact.
+    /// The model: kinematic, contact or multibody.
     #[arg(long, value_name = "NAME")]
     pub model: Option<String>,
-    /// Adds the RMSE of x, y, theta, vx, vy, omega between the contact and the kinematic model.
+    /// Adds the RMSE of x, y, theta, vx, vy, omega (velocities in the world frame, as the
+    /// paper compares them; the robot frame's vx, vy beside) between the run's model and
+    /// the kinematic one, both at the compared model's step. Without --model the contact
+    /// model is compared.
     #[arg(long)]
     pub compare: bool,
     /// The geometry, overriding the scenario's.

@@ -7,6 +7,7 @@ use serde_json::{Value, json};
 
 use crate::args::{self, echo, shown};
 use crate::cli::{ChainArgs, Cmd, FkArgs, IkArgs, RunArgs};
+use crate::compare_out;
 use crate::csv_out::CsvOut;
 
 /// Runs a model subcommand (`exercise` has its own module).
@@ -93,8 +94,9 @@ pub fn load_scenario(flags: &RunArgs) -> Result<Scenario, String> {
                 .unwrap_or(PAPER_SEGMENT_S);
             if !(segment_s > 0.0 && segment_s <= limits::SEGMENT_S) {
                 return Err(format!(
-                    "--segment-s must be more than 0 and at most {} s, got {segment_s}",
-                    limits::SEGMENT_S
+                    "--segment-s must be more than 0 and at most {} s, got {}",
+                    limits::SEGMENT_S,
+                    args::readable(segment_s)
                 ));
             }
             Scenario::preset(preset, segment_s)
@@ -133,12 +135,7 @@ pub fn load_scenario(flags: &RunArgs) -> Result<Scenario, String> {
         scenario.config.motor_limit = limit;
     }
     if let Some(name) = &flags.model {
-        scenario.floor.model = Model::parse(name).ok_or_else(|| {
-            format!(
-                "--model: unknown model '{}' (kinematic or contact)",
-                echo(name)
-            )
-        })?;
+        scenario.floor.model = args::model(name)?;
     }
     // The flags went in after the file's checks: check the whole again.
     scenario.validate().map_err(|e| e.to_string())?;
@@ -154,6 +151,11 @@ fn read_scenario(path: &std::path::Path) -> Result<Scenario, String> {
 fn run(flags: &RunArgs) -> Result<Value, String> {
     let scenario = load_scenario(flags)?;
     let model = scenario.floor.model;
+    // Refused before anything runs or a CSV file is written.
+    let compared = flags
+        .compare
+        .then(|| compare_out::compared_model(flags, model))
+        .transpose()?;
     let plain = model == Model::Kinematic
         && scenario.floor.robots.is_empty()
         && scenario.floor.events.is_empty()
@@ -164,15 +166,8 @@ fn run(flags: &RunArgs) -> Result<Value, String> {
         run_on_floor(flags, &scenario)?
     };
     out["model"] = json!(model.name());
-    if flags.compare {
-        let c = omnimod_sim::compare(&scenario, |_, _| {}).map_err(|e| e.to_string())?;
-        out["compare"] = json!({
-            "rmse": c.rmse,
-            "samples": c.samples,
-            "dt": scenario.floor.contact.dt,
-            "kinematic_end_pose": c.kinematic.end_pose.to_array(),
-            "contact_end_pose": c.contact.end_pose.to_array(),
-        });
+    if let Some(compared) = compared {
+        out["compare"] = compare_out::compare(flags, &scenario, compared)?;
     }
     Ok(out)
 }
@@ -210,6 +205,7 @@ fn run_kinematic(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> 
         })).collect::<Vec<_>>(),
         "end_pose": reports.last().map_or(scenario.start_pose, |r| r.end_pose).to_array(),
         "motor_limit": {"max_rpm": limit.max_rpm, "enforce": limit.enforce},
+        "energy": Value::Null,
     }))
 }
 
@@ -219,7 +215,7 @@ fn run_on_floor(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> {
     let mut csv = flags
         .csv
         .as_deref()
-        .map(|path| CsvOut::floor(path, floor_wheels(scenario)))
+        .map(|path| CsvOut::floor(path, floor_wheels(scenario), scenario.floor.model))
         .transpose()?;
     let run = omnimod_sim::run_floor(scenario, scenario.floor.model, |_, floor| {
         if let Some(w) = csv.as_mut() {
@@ -234,6 +230,7 @@ fn run_on_floor(flags: &RunArgs, scenario: &Scenario) -> Result<Value, String> {
         "end_pose": run.end_pose.to_array(),
         "events": run.events,
         "unreached_events": run.unreached_events,
+        "energy": compare_out::energy(scenario.floor.model, &run.energy),
     }))
 }
 

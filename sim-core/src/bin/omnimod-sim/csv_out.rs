@@ -1,18 +1,19 @@
 //! `run --csv`: every step as CSV rows, through the `csv` crate (quoting, headers).
 //!
 //! A plain kinematic run of the main chain writes one row per step:
-//! `t,x,y,theta,vx,vy,omega,wheel_1..wheel_2n`. A floor run (other robots, docking
-//! events or the contact model) writes one row per step and robot:
-//! `t,robot,modules,x,y,theta,vx,vy,omega,wheel_1..wheel_N`, where `robot` is its
+//! `t,x,y,theta,vx,vy,omega,energy_j,wheel_1..wheel_2n`. A floor run (other robots,
+//! docking events, the contact or multibody model) writes one row per step and robot:
+//! `t,robot,modules,x,y,theta,vx,vy,omega,energy_j,wheel_1..wheel_N`, where `robot` is its
 //! front module's name (M1 is module 0), `modules` its modules front to rear
 //! ("M1 M2"), and N the driven wheels of all the modules on the floor (twice the
 //! modules for the paper's), the most one robot can have; a robot with fewer wheels
-//! leaves the rest empty.
+//! leaves the rest empty. `energy_j` is the battery energy the robot's motors have
+//! drawn since the start (J), empty in the kinematic model, which has no motors.
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
-use omnimod_sim::{Floor, Pose, Sample, Twist};
+use omnimod_sim::{Floor, Model, Pose, Sample, Twist};
 
 use crate::args::shown;
 
@@ -21,6 +22,8 @@ pub struct CsvOut {
     path: PathBuf,
     out: csv::Writer<File>,
     wheels: usize,
+    /// Whether the model draws energy (the kinematic one has no motors).
+    energy: bool,
     error: Option<csv::Error>,
 }
 
@@ -30,12 +33,13 @@ fn module_name(m: usize) -> String {
 }
 
 impl CsvOut {
-    fn create(path: &Path, header: &[String], wheels: usize) -> Result<Self, String> {
+    fn create(path: &Path, header: &[String], wheels: usize, model: Model) -> Result<Self, String> {
         let file = File::create(path).map_err(|e| format!("--csv {}: {e}", shown(path)))?;
         let mut w = Self {
             path: path.to_owned(),
             out: csv::Writer::from_writer(file),
             wheels,
+            energy: model != Model::Kinematic,
             error: None,
         };
         w.write(header);
@@ -44,27 +48,29 @@ impl CsvOut {
 
     /// The main chain's run, with `wheels` wheels.
     pub fn plain(path: &Path, wheels: usize) -> Result<Self, String> {
-        let mut header: Vec<String> = ["t", "x", "y", "theta", "vx", "vy", "omega"]
+        let mut header: Vec<String> = ["t", "x", "y", "theta", "vx", "vy", "omega", "energy_j"]
             .map(str::to_owned)
             .to_vec();
         header.extend((1..=wheels).map(|i| format!("wheel_{i}")));
-        Self::create(path, &header, wheels)
+        Self::create(path, &header, wheels, Model::Kinematic)
     }
 
-    /// A floor run with `wheels` driven wheels on the floor, the most one robot can have.
-    pub fn floor(path: &Path, wheels: usize) -> Result<Self, String> {
+    /// A floor run in `model` with `wheels` driven wheels on the floor, the most one
+    /// robot can have.
+    pub fn floor(path: &Path, wheels: usize, model: Model) -> Result<Self, String> {
         let mut header: Vec<String> = [
-            "t", "robot", "modules", "x", "y", "theta", "vx", "vy", "omega",
+            "t", "robot", "modules", "x", "y", "theta", "vx", "vy", "omega", "energy_j",
         ]
         .map(str::to_owned)
         .to_vec();
         header.extend((1..=wheels).map(|i| format!("wheel_{i}")));
-        Self::create(path, &header, wheels)
+        Self::create(path, &header, wheels, model)
     }
 
-    /// One row of the main chain's run.
+    /// One row of the main chain's kinematic run: no energy.
     pub fn sample(&mut self, s: &Sample) {
         let mut row = motion(s.t, s.pose, s.twist);
+        row.push(String::new());
         row.extend(s.wheel_speeds.iter().map(f64::to_string));
         self.write(&row);
     }
@@ -82,6 +88,18 @@ impl CsvOut {
                 names.join(" "),
             ];
             row.extend(motion(floor.time(), pose, twist).into_iter().skip(1));
+            row.push(if self.energy {
+                let modules = floor.modules();
+                let used: f64 = robot
+                    .modules()
+                    .iter()
+                    .filter_map(|&m| modules.get(m))
+                    .map(|m| m.energy)
+                    .sum();
+                used.to_string()
+            } else {
+                String::new()
+            });
             let speeds = robot.wheel_speeds();
             row.extend(
                 (0..self.wheels).map(|j| speeds.get(j).map_or_else(String::new, f64::to_string)),

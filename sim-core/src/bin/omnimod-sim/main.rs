@@ -1,10 +1,11 @@
-//! `omnimod-sim`: the kinematic and contact models on the command line, for teachers and scripts.
+//! `omnimod-sim`: the kinematic, contact and multibody models on the command line, for teachers and scripts.
 //! Prints one JSON object on stdout. A bad command line (clap's refusal) prints its
 //! reason and the usage line on stderr, bad input one line; both exit with code 2.
 
 mod args;
 mod cli;
 mod commands;
+mod compare_out;
 mod csv_out;
 mod exercise_cmd;
 mod grade_cmd;

@@ -1,7 +1,5 @@
-//! Running a scenario on the floor in either model, and comparing the two the way
-//! the paper's section IV does: the RMSE of the pose and the twist over the routine.
-
-use serde::Serialize;
+//! Running a scenario on the floor in any model: its routine drives module 0's robot,
+//! its events dock and undock.
 
 use crate::error::ModelError;
 use crate::floor::{Floor, FloorError, FloorEvent, FloorParams, Model};
@@ -48,17 +46,13 @@ pub struct Runner<'a> {
 }
 
 impl<'a> Runner<'a> {
-    /// Runs at the model's step: the scenario's `dt` for the kinematic model, the contact model's own.
+    /// Runs at the model's step ([`step_of`]).
     pub fn new(scenario: &'a Scenario, model: Model) -> Result<Self, FloorError> {
-        let dt = match model {
-            Model::Kinematic => scenario.config.dt,
-            Model::Contact => scenario.floor.contact.dt,
-            Model::Multibody => scenario.floor.multibody.dt,
-        };
-        Self::with_step(scenario, model, dt)
+        Self::with_step(scenario, model, step_of(scenario, model))
     }
 
-    /// Runs at step `dt` whatever the model (the comparison runs both at the contact step).
+    /// Runs at step `dt` whatever the model (the comparison runs the kinematic model at
+    /// the compared model's step, so their samples pair up).
     pub fn with_step(scenario: &'a Scenario, model: Model, dt: f64) -> Result<Self, FloorError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(ModelError::Step(dt).into());
@@ -190,6 +184,7 @@ impl<'a> Runner<'a> {
             end_pose: self.sample().pose,
             events: self.floor.events().to_vec(),
             unreached_events: self.unreached_events(),
+            energy: self.floor.modules().iter().map(|m| m.energy).collect(),
         }
     }
 
@@ -209,6 +204,20 @@ pub struct FloorRun {
     pub events: Vec<FloorEvent>,
     /// Scenario events never applied because the routine ended first.
     pub unreached_events: usize,
+    /// Energy each module on the floor drew from its battery (J, the floor's module
+    /// order): zero throughout in the kinematic model, which has no motors.
+    pub energy: Vec<f64>,
+}
+
+/// The step `model` runs `scenario` at (s): the scenario's `dt` for the kinematic model,
+/// the contact and multibody models' own.
+#[must_use]
+pub fn step_of(scenario: &Scenario, model: Model) -> f64 {
+    match model {
+        Model::Kinematic => scenario.config.dt,
+        Model::Contact => scenario.floor.contact.dt,
+        Model::Multibody => scenario.floor.multibody.dt,
+    }
 }
 
 /// Runs `scenario` in `model`, calling `on_sample` at t = 0 and after every step.
@@ -223,96 +232,4 @@ pub fn run_floor(
         on_sample(&runner.sample(), runner.floor());
     }
     Ok(runner.finish())
-}
-
-/// Root-mean-square differences between two runs (mm, rad, mm/s, rad/s).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
-pub struct Rmse {
-    /// Position x (mm).
-    pub x: f64,
-    /// Position y (mm).
-    pub y: f64,
-    /// Heading (rad).
-    pub theta: f64,
-    /// Forward speed, robot frame (mm/s).
-    pub vx: f64,
-    /// Sideways speed, robot frame (mm/s).
-    pub vy: f64,
-    /// Turn rate (rad/s).
-    pub omega: f64,
-}
-
-impl Rmse {
-    /// The quantities' names, as files and the CLI write them.
-    pub const NAMES: [&'static str; 6] = ["x", "y", "theta", "vx", "vy", "omega"];
-
-    /// The quantity called `name` (one of [`Rmse::NAMES`]).
-    #[must_use]
-    pub fn by_name(&self, name: &str) -> Option<f64> {
-        let values = [self.x, self.y, self.theta, self.vx, self.vy, self.omega];
-        Self::NAMES
-            .iter()
-            .position(|n| *n == name)
-            .map(|i| values[i])
-    }
-}
-
-/// The kinematic and the contact model run side by side.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Comparison {
-    /// The RMSE of each quantity over the routine.
-    pub rmse: Rmse,
-    /// The kinematic model's run.
-    pub kinematic: FloorRun,
-    /// The contact model's run.
-    pub contact: FloorRun,
-    /// Pairs of samples compared (t = 0 and every step).
-    pub samples: usize,
-}
-
-/// Runs both models at the contact model's step and compares them sample by sample.
-/// `on_sample` sees each pair of samples (kinematic, contact), for plots.
-pub fn compare(
-    scenario: &Scenario,
-    mut on_sample: impl FnMut(&Sample, &Sample),
-) -> Result<Comparison, FloorError> {
-    let dt = scenario.floor.contact.dt;
-    let mut kin = Runner::with_step(scenario, Model::Kinematic, dt)?;
-    let mut con = Runner::with_step(scenario, Model::Contact, dt)?;
-    let mut sum = [0.0; 6];
-    let mut n = 0usize;
-    loop {
-        let (a, b) = (kin.sample(), con.sample());
-        on_sample(&a, &b);
-        let d = [
-            a.pose.x - b.pose.x,
-            a.pose.y - b.pose.y,
-            a.pose.theta - b.pose.theta,
-            a.twist.vx - b.twist.vx,
-            a.twist.vy - b.twist.vy,
-            a.twist.omega - b.twist.omega,
-        ];
-        for (s, d) in sum.iter_mut().zip(d) {
-            *s += d * d;
-        }
-        n += 1;
-        let (more_k, more_c) = (kin.advance(), con.advance());
-        if !(more_k && more_c) {
-            break;
-        }
-    }
-    let r = sum.map(|s| (s / n as f64).sqrt());
-    Ok(Comparison {
-        rmse: Rmse {
-            x: r[0],
-            y: r[1],
-            theta: r[2],
-            vx: r[3],
-            vy: r[4],
-            omega: r[5],
-        },
-        kinematic: kin.finish(),
-        contact: con.finish(),
-        samples: n,
-    })
 }
