@@ -46,7 +46,13 @@ pub enum Command {
     LoadPreset(Preset),
     /// Show the recording at this time (`None`: back to now).
     Scrub(Option<f64>),
+    /// Open the comparison of the routine: the kinematic model against the contact one
+    /// (the multibody one when the floor runs it).
     Compare,
+    /// Compare this model (contact or multibody) with the kinematic one instead.
+    CompareModel(Model),
+    /// Compare again with every segment lasting this long (s, as typed; checked by the state).
+    CompareSegments(String),
     CloseComparison,
 
     // Exercises.

@@ -32,6 +32,8 @@ impl OmnimodApp {
             Command::LoadPreset(preset) => state.load_preset(preset),
             Command::Scrub(t) => state.scrub_to(t),
             Command::Compare => state.compare(),
+            Command::CompareModel(model) => state.compare_model(model),
+            Command::CompareSegments(text) => state.compare_segments(&text),
             Command::CloseComparison => state.close_comparison(),
             Command::OpenTeacherSet(set) => state.open_teacher_set(set),
             Command::SetLevel(level) => state.exercises_mut().set_level(level),

@@ -1,11 +1,12 @@
-//! The comparison window (the paper's Figs 7-10 as a student reproduces them): the
-//! RMSE of the two models next to the paper's (hidden while an exercise asks for it),
-//! and both runs plotted over each other.
+//! The comparison window (the paper's Figs 7-10 as a student reproduces them): which
+//! model is set against the kinematic one, the segment length the paper leaves open,
+//! the RMSE in the world and the robot frame next to the paper's (hidden while an
+//! exercise asks for it), and both runs plotted over each other.
 
 use egui::{Color32, Ui};
 use egui_plot::{HoverPosition, Line, Plot, PlotPoints};
-use omnimod_sim::Rmse;
 use omnimod_sim::exercise::Panel;
+use omnimod_sim::{Model, segment_note};
 
 use super::view::View;
 use crate::command::Command;
@@ -16,25 +17,43 @@ use crate::widgets::run_plot;
 
 const PLOT_HEIGHT: f32 = 150.0;
 const KINEMATIC: Color32 = Color32::from_rgb(60, 150, 90);
-const CONTACT: Color32 = Color32::from_rgb(200, 70, 160);
+const COMPARED: Color32 = Color32::from_rgb(200, 70, 160);
+
+/// The models a student may set against the kinematic one.
+const COMPARED_MODELS: [Model; 2] = [Model::Contact, Model::Multibody];
 
 /// The window, open while the state holds a comparison; closing it drops the comparison.
 #[derive(Debug, Default)]
-pub struct ComparisonPanel;
+pub struct ComparisonPanel {
+    /// The segment length being typed (s).
+    segment_text: String,
+    /// The comparison's segment length the text was last set from: a new comparison
+    /// resets the text, a refused one leaves what was typed.
+    shown_for: Option<Option<f64>>,
+}
 
 impl View for ComparisonPanel {
     fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
         let Some(view) = state.comparison() else {
+            self.shown_for = None;
             return;
         };
+        if self.shown_for != Some(view.segment_s) {
+            self.segment_text = view.segment_s.map(|s| s.to_string()).unwrap_or_default();
+            self.shown_for = Some(view.segment_s);
+        }
         let mut open = true;
         let rmse = !state.hidden(Panel::Comparison);
-        egui::Window::new("Kinematic vs contact model")
+        egui::Window::new(format!("Kinematic vs {} model", view.model.name()))
+            .id(egui::Id::unique("comparison_window"))
             .open(&mut open)
-            .default_width(440.0)
-            .default_height(560.0)
+            .default_width(620.0)
+            .default_height(600.0)
             .show(ui.ctx(), |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| show(ui, view, rmse));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    self.setup(ui, view, commands);
+                    show(ui, view, rmse);
+                });
             });
         if !open {
             commands.push(Command::CloseComparison);
@@ -42,15 +61,53 @@ impl View for ComparisonPanel {
     }
 }
 
-/// (name, unit, decimals, this run's value) of each compared quantity.
-fn quantities(r: &Rmse) -> [(&'static str, &'static str, usize, f64); 6] {
+impl ComparisonPanel {
+    /// The model choice and the segment length, each rerunning the comparison.
+    fn setup(&mut self, ui: &mut Ui, view: &ComparisonView, commands: &mut Vec<Command>) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Set against the kinematic model:");
+            for model in COMPARED_MODELS {
+                let label = format!("{} model", model.name());
+                if ui.radio(view.model == model, label).clicked() && view.model != model {
+                    commands.push(Command::CompareModel(model));
+                }
+            }
+        });
+        if view.segment_s.is_some() {
+            ui.horizontal(|ui| {
+                let label = ui.label("Every segment lasts (s)");
+                let field = ui
+                    .add(
+                        egui::TextEdit::singleline(&mut self.segment_text)
+                            .desired_width(60.0)
+                            .char_limit(24),
+                    )
+                    .labelled_by(label.id);
+                let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+                if ui.button("Compare again").clicked() || entered {
+                    commands.push(Command::CompareSegments(self.segment_text.clone()));
+                }
+            });
+        }
+        ui.label(segment_note(view.segment_s, view.segment_assumed));
+        ui.add_space(4.0);
+    }
+}
+
+/// (name, unit, decimals, world-frame value, robot-frame value if the frame matters)
+/// of each compared quantity.
+type Row = (&'static str, &'static str, usize, f64, Option<f64>);
+
+fn rows(view: &ComparisonView) -> [Row; 6] {
+    let (r, b) = (&view.rmse, &view.rmse_body);
     [
-        ("x", "mm", 2, r.x),
-        ("y", "mm", 2, r.y),
-        ("theta", "rad", 4, r.theta),
-        ("vx", "mm/s", 2, r.vx),
-        ("vy", "mm/s", 2, r.vy),
-        ("omega", "rad/s", 4, r.omega),
+        ("x", "mm", 2, r.x, None),
+        ("y", "mm", 2, r.y, None),
+        ("theta", "rad", 4, r.theta, None),
+        ("vx", "mm/s", 2, r.vx, Some(b.vx)),
+        ("vy", "mm/s", 2, r.vy, Some(b.vy)),
+        // A turn rate is the same in either frame.
+        ("omega", "rad/s", 4, r.omega, Some(r.omega)),
     ]
 }
 
@@ -58,9 +115,10 @@ fn quantities(r: &Rmse) -> [(&'static str, &'static str, usize, f64); 6] {
 fn show(ui: &mut Ui, view: &ComparisonView, rmse: bool) {
     if rmse {
         ui.label(format!(
-            "RMSE over {} s ({} samples at the contact step):",
+            "RMSE over {} s ({} samples at the {} model's step):",
             num(view.duration, 1),
-            view.samples
+            view.samples,
+            view.model.name()
         ));
         table(ui, view);
     } else {
@@ -82,22 +140,28 @@ fn show(ui: &mut Ui, view: &ComparisonView, rmse: bool) {
 fn table(ui: &mut Ui, view: &ComparisonView) {
     let paper = view.preset.map(paper_rmse).unwrap_or_default();
     egui::Grid::new("compare_rmse")
-        .num_columns(3)
+        .num_columns(4)
         .striped(true)
         .show(ui, |ui| {
             ui.strong("quantity");
-            ui.strong("this run (contact vs kinematic)");
+            ui.strong("world frame (X_I, Y_I)");
+            ui.strong("robot frame (x_R, y_R)");
             ui.strong("the paper (multibody vs analytical)");
             ui.end_row();
-            for (name, unit, decimals, value) in quantities(&view.rmse) {
+            for (name, unit, decimals, world, body) in rows(view) {
                 ui.label(format!("{name} ({unit})"));
-                ui.monospace(num(value, decimals));
+                ui.monospace(num(world, decimals));
+                ui.monospace(body.map_or_else(|| "-".to_owned(), |v| num(v, decimals)));
                 // The paper's values as it prints them, digits and all.
                 let reported = paper.iter().find(|(n, _)| *n == name);
                 ui.monospace(reported.map_or_else(|| "-".to_owned(), |(_, v)| v.to_string()));
                 ui.end_row();
             }
         });
+    ui.label(
+        "The paper compares velocities in the world frame, as its X_I, Y_I rates; the robot \
+         frame is what the robot's own odometry sees. Pose errors are the world's.",
+    );
     if view.preset.is_none() {
         ui.label("The paper's values are shown for its four routines (paper-1 to paper-4).");
     }
@@ -180,6 +244,6 @@ fn hover(pos: &HoverPosition<'_>, x: (&str, &str), y: (&str, &str)) -> String {
 fn runs(view: &ComparisonView) -> [(&'static str, Color32, &[Point]); 2] {
     [
         ("kinematic", KINEMATIC, view.kinematic()),
-        ("contact", CONTACT, view.contact()),
+        (view.model.name(), COMPARED, view.compared()),
     ]
 }

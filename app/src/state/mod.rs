@@ -83,7 +83,7 @@ pub struct AppState {
     scrub: Option<f64>,
     settings: Settings,
     notice: Option<Notice>,
-    /// The last kinematic-versus-contact comparison of the routine, while its window is open.
+    /// The last comparison of the routine (kinematic against contact or multibody), while its window is open.
     comparison: Option<ComparisonView>,
     exercises: Exercises,
     /// What the selected robot's wheels were told in the last frame, for the scene's arrows.
@@ -430,23 +430,5 @@ impl AppState {
     pub fn play(&mut self) {
         self.tab = Tab::Routine;
         self.playback(Playback::Play);
-    }
-
-    /// Runs the routine in both models (the paper's section IV) and opens the result.
-    pub fn compare(&mut self) {
-        let scenario = self.scenario();
-        let preset = Preset::ALL.into_iter().find(|p| {
-            let s = Scenario::preset(*p, omnimod_sim::PAPER_SEGMENT_S);
-            s.chain.modules() == scenario.chain.modules() && s.routine == scenario.routine
-        });
-        match comparison::run(&scenario, preset) {
-            Ok(view) => self.comparison = Some(view),
-            Err(e) => self.tell(format!("cannot compare: {e}"), true),
-        }
-    }
-
-    /// Closing the comparison takes its paths out of the scene too.
-    pub fn close_comparison(&mut self) {
-        self.comparison = None;
     }
 }
