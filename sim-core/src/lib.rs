@@ -49,7 +49,10 @@ pub mod text;
 mod twist;
 
 pub use chain::{Chain, MAX_MODULES};
-pub use compare::{Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor};
+pub use compare::{
+    BodyRmse, CompareError, Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor,
+    segment_note, segment_seconds, step_of,
+};
 pub use dc_motor::DcMotor;
 pub use design::{Design, ModuleKind, WheelKind, WheelSpec};
 pub use error::ModelError;
