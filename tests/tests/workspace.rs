@@ -11,7 +11,7 @@ fn read(path: &str) -> String {
 #[test]
 fn lock_file_holds_exactly_one_egui_and_one_wgpu() {
     let lock = read("Cargo.lock");
-    for name in ["egui", "wgpu", "eframe", "egui-wgpu", "winit", "glam"] {
+    for name in ["egui", "wgpu", "eframe", "egui-wgpu", "winit"] {
         let versions = locked_versions(&lock, name);
         assert_eq!(
             versions.len(),
@@ -21,7 +21,69 @@ fn lock_file_holds_exactly_one_egui_and_one_wgpu() {
     }
     assert!(locked_versions(&lock, "egui")[0].starts_with("0.37."));
     assert!(locked_versions(&lock, "wgpu")[0].starts_with("30."));
-    assert!(locked_versions(&lock, "glam")[0].starts_with("0.34."));
+    assert!(
+        locked_versions(&lock, "glam")
+            .iter()
+            .any(|v| v.starts_with("0.34."))
+    );
+}
+
+#[test]
+fn the_app_builds_on_glam_034_and_only_rapier_brings_another() {
+    // rapier 0.36 works in glam 0.33 (through nalgebra's conversions, whose other optional
+    // glam versions the lock lists but nothing builds); floor/multibody converts at one
+    // boundary. Any third glam, or 0.33 reaching past rapier, would be two sets of types.
+    for target in [None, Some("wasm32-unknown-unknown")] {
+        let mut args = vec!["-p", "omnimod", "--format", "{p}"];
+        args.extend(target.iter().flat_map(|t| ["--target", *t]));
+        let built = packages(&args);
+        let glams: Vec<_> = built.iter().filter(|p| p.starts_with("glam v")).collect();
+        assert_eq!(glams.len(), 2, "{target:?}: {glams:?}");
+        assert!(
+            glams.iter().any(|g| g.starts_with("glam v0.34.")),
+            "{glams:?}"
+        );
+        // What uses glam 0.33 directly: rapier's maths crates, none of ours.
+        let mut inverse = vec!["-p", "omnimod", "-i", "glam@0.33", "--depth", "1"];
+        inverse.extend(["--format", "{p}"]);
+        inverse.extend(target.iter().flat_map(|t| ["--target", *t]));
+        let users = packages(&inverse);
+        assert!(users.iter().any(|p| p.starts_with("glamx ")), "{users:?}");
+        let ours: Vec<_> = users.iter().filter(|p| p.starts_with("omnimod")).collect();
+        assert!(
+            ours.is_empty(),
+            "our crates use glam 0.33 directly: {ours:?}"
+        );
+    }
+}
+
+/// `cargo tree` lines for `args`, each "name vX.Y.Z" (with `--format {p}`), deduplicated.
+fn packages(args: &[&str]) -> Vec<String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let out = std::process::Command::new(cargo)
+        .current_dir(workspace_root())
+        .args([
+            "tree",
+            "--offline",
+            "--locked",
+            "-e",
+            "normal",
+            "--prefix",
+            "none",
+        ])
+        .args(args)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "cargo tree {args:?}: {stderr}");
+    let mut lines: Vec<String> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| l.trim_end_matches(" (*)").trim().to_owned())
+        .collect();
+    lines.sort();
+    lines.dedup();
+    lines
 }
 
 #[test]
