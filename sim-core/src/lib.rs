@@ -50,8 +50,8 @@ mod twist;
 
 pub use chain::{Chain, MAX_MODULES};
 pub use compare::{
-    BodyRmse, CompareError, Comparison, FloorRun, Rmse, Runner, compare, floor_of, run_floor,
-    segment_note, segment_seconds, step_of,
+    BodyRmse, CompareError, Comparing, Comparison, FloorRun, Rmse, Runner, compare, floor_of,
+    run_floor, segment_note, segment_seconds, step_of,
 };
 pub use dc_motor::DcMotor;
 pub use design::{Design, ModuleKind, WheelKind, WheelSpec};

@@ -50,34 +50,89 @@ pub struct Comparison {
 pub fn compare(
     scenario: &Scenario,
     model: Model,
-    mut on_sample: impl FnMut(&Sample, &Sample),
+    on_sample: impl FnMut(&Sample, &Sample),
 ) -> Result<Comparison, CompareError> {
-    if model == Model::Kinematic {
-        return Err(CompareError::Kinematic);
+    let mut comparing = Comparing::new(scenario, model)?;
+    comparing.advance(usize::MAX, on_sample);
+    Ok(comparing.finish())
+}
+
+/// A comparison under way, advanced a number of steps at a time, so a long routine in
+/// a slow model can run over many frames without freezing the app.
+#[derive(Debug)]
+pub struct Comparing {
+    model: Model,
+    dt: f64,
+    kinematic: Runner,
+    compared: Runner,
+    squares: rmse::Squares,
+    done: bool,
+}
+
+impl Comparing {
+    /// Both runs at their start; nothing has been compared yet.
+    pub fn new(scenario: &Scenario, model: Model) -> Result<Self, CompareError> {
+        if model == Model::Kinematic {
+            return Err(CompareError::Kinematic);
+        }
+        let dt = step_of(scenario, model);
+        Ok(Self {
+            model,
+            dt,
+            kinematic: Runner::with_step(scenario, Model::Kinematic, dt)?,
+            compared: Runner::with_step(scenario, model, dt)?,
+            squares: rmse::Squares::default(),
+            done: false,
+        })
     }
-    let dt = step_of(scenario, model);
-    let mut kin = Runner::with_step(scenario, Model::Kinematic, dt)?;
-    let mut other = Runner::with_step(scenario, model, dt)?;
-    let mut squares = rmse::Squares::default();
-    loop {
-        let (a, b) = (kin.sample(), other.sample());
-        on_sample(&a, &b);
-        squares.add(&a, &b);
-        let (more_k, more_o) = (kin.advance(), other.advance());
-        if !(more_k && more_o) {
-            break;
+
+    /// Compares up to `steps` more pairs of samples, passing each to `on_sample`
+    /// (kinematic, compared); true while the routine has more.
+    pub fn advance(&mut self, steps: usize, mut on_sample: impl FnMut(&Sample, &Sample)) -> bool {
+        for _ in 0..steps {
+            if self.done {
+                break;
+            }
+            let (a, b) = (self.kinematic.sample(), self.compared.sample());
+            on_sample(&a, &b);
+            self.squares.add(&a, &b);
+            let (more_k, more_c) = (self.kinematic.advance(), self.compared.advance());
+            self.done = !(more_k && more_c);
+        }
+        !self.done
+    }
+
+    /// How far through the routine the comparison is (0 to 1).
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        if self.done {
+            1.0
+        } else {
+            self.compared.progress()
         }
     }
-    let (rmse, rmse_body) = squares.rmse();
-    Ok(Comparison {
-        model,
-        rmse,
-        rmse_body,
-        kinematic: kin.finish(),
-        compared: other.finish(),
-        samples: squares.count(),
-        dt,
-    })
+
+    /// The model compared with the kinematic one.
+    #[must_use]
+    pub fn model(&self) -> Model {
+        self.model
+    }
+
+    /// The comparison of the samples taken so far (the whole routine once `advance`
+    /// has returned false).
+    #[must_use]
+    pub fn finish(&self) -> Comparison {
+        let (rmse, rmse_body) = self.squares.rmse();
+        Comparison {
+            model: self.model,
+            rmse,
+            rmse_body,
+            kinematic: self.kinematic.finish(),
+            compared: self.compared.finish(),
+            samples: self.squares.count(),
+            dt: self.dt,
+        }
+    }
 }
 
 /// The one length all of the routine's segments share (s), if they share one.
@@ -104,5 +159,37 @@ pub fn segment_note(seconds: Option<f64>, assumed: bool) -> String {
             "The paper gives no segment durations: {s} s per segment, as chosen (the presets assume {PAPER_SEGMENT_S} s)."
         ),
         (None, _) => "The routine's segments have their own durations; the paper gives none for its routines.".to_owned(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::routine::Preset;
+
+    #[test]
+    fn a_comparison_advanced_in_pieces_is_the_comparison_run_at_once() {
+        let scenario = Scenario::preset(Preset::Paper2, 1.0);
+        let Ok(whole) = compare(&scenario, Model::Contact, |_, _| {}) else {
+            panic!("the preset compares");
+        };
+        let Ok(mut pieces) = Comparing::new(&scenario, Model::Contact) else {
+            panic!("the preset compares");
+        };
+        let (mut calls, mut seen, mut last) = (0, 0, 0.0);
+        while pieces.advance(333, |_, _| seen += 1) {
+            calls += 1;
+            assert!(pieces.progress() > last && pieces.progress() < 1.0);
+            last = pieces.progress();
+        }
+        assert!(calls >= 10, "4 s at 1 ms in pieces of 333: {calls}");
+        assert_eq!(pieces.finish(), whole);
+        assert_eq!(seen, whole.samples);
+        assert!((pieces.progress() - 1.0).abs() < 1e-12);
+        assert!(
+            !pieces.advance(10, |_, _| seen += 1),
+            "nothing after the end"
+        );
+        assert_eq!(seen, whole.samples);
     }
 }

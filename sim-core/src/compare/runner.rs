@@ -4,8 +4,9 @@
 use crate::error::ModelError;
 use crate::floor::{Floor, FloorError, FloorEvent, FloorParams, Model};
 use crate::routine::Command;
+use crate::routine::Segment;
 use crate::run::{Sample, step_count};
-use crate::scenario::{Action, Scenario};
+use crate::scenario::{Action, Event, Scenario};
 use crate::twist::{Pose, Twist};
 
 /// The floor a scenario describes, with its walls, in `model`, before anything has moved.
@@ -33,9 +34,12 @@ pub fn floor_of(scenario: &Scenario, model: Model) -> Result<Floor, FloorError> 
 
 /// Steps a scenario's floor through its routine: the routine drives the robot of
 /// module 0, events are applied at the first step that starts at or after their time.
+/// It keeps its own copy of the routine and the events, so it may outlive the scenario
+/// (a comparison in the app advances over many frames).
 #[derive(Debug)]
-pub struct Runner<'a> {
-    scenario: &'a Scenario,
+pub struct Runner {
+    routine: Vec<Segment>,
+    events: Vec<Event>,
     floor: Floor,
     dt: f64,
     segment: usize,
@@ -45,15 +49,15 @@ pub struct Runner<'a> {
     next_event: usize,
 }
 
-impl<'a> Runner<'a> {
+impl Runner {
     /// Runs at the model's step ([`step_of`]).
-    pub fn new(scenario: &'a Scenario, model: Model) -> Result<Self, FloorError> {
+    pub fn new(scenario: &Scenario, model: Model) -> Result<Self, FloorError> {
         Self::with_step(scenario, model, step_of(scenario, model))
     }
 
     /// Runs at step `dt` whatever the model (the comparison runs the kinematic model at
     /// the compared model's step, so their samples pair up).
-    pub fn with_step(scenario: &'a Scenario, model: Model, dt: f64) -> Result<Self, FloorError> {
+    pub fn with_step(scenario: &Scenario, model: Model, dt: f64) -> Result<Self, FloorError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(ModelError::Step(dt).into());
         }
@@ -66,7 +70,8 @@ impl<'a> Runner<'a> {
             return Err(ModelError::TooManySteps { steps }.into());
         }
         let mut runner = Self {
-            scenario,
+            routine: scenario.routine.clone(),
+            events: scenario.floor.events.clone(),
             floor: floor_of(scenario, model)?,
             dt,
             segment: 0,
@@ -80,7 +85,7 @@ impl<'a> Runner<'a> {
     }
 
     fn start_segment(&mut self) {
-        if let Some(s) = self.scenario.routine.get(self.segment) {
+        if let Some(s) = self.routine.get(self.segment) {
             self.steps = step_count(s.duration, self.dt);
             self.step = 0;
             // Refused only when module 0 is not on the floor, which a floor always has.
@@ -117,18 +122,18 @@ impl<'a> Runner<'a> {
     /// Takes one step; false once the routine is over.
     pub fn advance(&mut self) -> bool {
         while self.step >= self.steps {
-            if self.segment >= self.scenario.routine.len() {
+            if self.segment >= self.routine.len() {
                 return false;
             }
-            self.t0 += self.scenario.routine[self.segment].duration;
+            self.t0 += self.routine[self.segment].duration;
             self.segment += 1;
-            if self.segment >= self.scenario.routine.len() {
+            if self.segment >= self.routine.len() {
                 return false;
             }
             self.start_segment();
         }
         let t = self.floor.time();
-        while let Some(e) = self.scenario.floor.events.get(self.next_event) {
+        while let Some(e) = self.events.get(self.next_event) {
             if e.at > t + 1e-9 {
                 break;
             }
@@ -142,7 +147,7 @@ impl<'a> Runner<'a> {
         }
         self.step += 1;
         let start = self.segment_start();
-        let duration = self.scenario.routine[self.segment].duration;
+        let duration = self.routine[self.segment].duration;
         let end = if self.step == self.steps {
             start + duration
         } else {
@@ -171,7 +176,7 @@ impl<'a> Runner<'a> {
     }
 
     fn segment_start(&self) -> f64 {
-        self.scenario.routine[..self.segment]
+        self.routine[..self.segment]
             .iter()
             .map(|s| s.duration)
             .sum()
@@ -188,10 +193,21 @@ impl<'a> Runner<'a> {
         }
     }
 
+    /// How far through the routine it is (0 to 1, by time).
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        let total: f64 = self.routine.iter().map(|s| s.duration).sum();
+        if total > 0.0 {
+            (self.floor.time() / total).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    }
+
     /// Events that were never reached because the routine ended first.
     #[must_use]
     pub fn unreached_events(&self) -> usize {
-        self.scenario.floor.events.len() - self.next_event
+        self.events.len() - self.next_event
     }
 }
 

@@ -749,7 +749,7 @@ pub fn odometry(
         .map_err(|e| e.to_string())?;
     let kin = Kinematics::new(scenario.chain.clone());
     let mut runner = Runner::new(&scenario, scenario.floor.model).map_err(|e| e.to_string())?;
-    let read = |r: &Runner<'_>| r.floor().encoders(0);
+    let read = |r: &Runner| r.floor().encoders(0);
     let mut last = read(&runner);
     let mut pose = scenario.start_pose;
     while runner.advance() {
