@@ -45,11 +45,14 @@ impl DrawList {
 mod chassis;
 mod docking;
 mod floor;
+mod frame;
 mod goal;
 mod overlays;
 mod robot;
 mod walls;
 mod wheel;
+
+use self::frame::Frame;
 
 /// How far arrows reach: the distance covered in this many seconds.
 pub const ARROW_SECONDS: f64 = 1.0;
@@ -225,31 +228,6 @@ pub fn build_themed(
         robot::draw(&mut b, robot, &snapshot.rollers, &snapshot.latch);
     }
     b.list
-}
-
-/// Robot frame to world, as 3D points and rotations.
-#[derive(Clone, Copy)]
-pub(super) struct Frame {
-    pose: Pose,
-    yaw: DQuat,
-}
-
-impl Frame {
-    pub(super) fn new(pose: Pose) -> Self {
-        Self {
-            pose,
-            yaw: DQuat::from_rotation_z(pose.theta),
-        }
-    }
-
-    pub(super) fn point(&self, p: DVec3) -> DVec3 {
-        self.pose.transform_point(p.truncate()).extend(p.z)
-    }
-
-    pub(super) fn vector(&self, v: DVec2) -> DVec3 {
-        let (s, c) = self.pose.theta.sin_cos();
-        DVec3::new(c * v.x - s * v.y, s * v.x + c * v.y, 0.0)
-    }
 }
 
 #[cfg(test)]

@@ -114,6 +114,36 @@ pub struct ModuleView {
     pub latch_angle: f64,
     /// A module is docked to the one in front of it (its male connector is in that one's female).
     pub docked_front: bool,
+    /// How the chassis sits on its wheels: level and at rest in the planar models.
+    pub tilt: Tilt,
+}
+
+/// A chassis's attitude and height on its wheels, from the multibody model's state: the
+/// chassis and everything fixed to it turn about the axle's midpoint and rise by `heave`.
+/// The wheels stay on the floor.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Tilt {
+    /// Nose down positive (rad), about the module's y axis.
+    pub pitch: f64,
+    /// Left side up positive (rad), about the module's x axis.
+    pub roll: f64,
+    /// Above where the chassis rests on a level floor (mm).
+    pub heave: f64,
+}
+
+impl Tilt {
+    pub const LEVEL: Self = Self {
+        pitch: 0.0,
+        roll: 0.0,
+        heave: 0.0,
+    };
+
+    /// Whether it changes nothing drawn (a non-finite value counts as level: never a
+    /// chassis flung off the screen).
+    pub fn is_level(&self) -> bool {
+        let all = [self.pitch, self.roll, self.heave];
+        all.iter().any(|v| !v.is_finite()) || all.iter().all(|v| *v == 0.0)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -197,6 +227,7 @@ impl RobotView {
                 axle_x: chain.axle_x(k),
                 latch_angle: state.latch_angles.get(k).copied().unwrap_or(0.0),
                 docked_front: k > 0,
+                tilt: Tilt::LEVEL,
             })
             .collect();
         let wheels = chain
@@ -216,6 +247,16 @@ impl RobotView {
             free_rotation: chain.free_rotation_point(),
             show_icr: true,
         }
+    }
+
+    /// The same robot with each module's chassis at its tilt, front first (a module
+    /// past the list's end stays level).
+    #[must_use]
+    pub fn tilted(mut self, tilts: &[Tilt]) -> Self {
+        for (module, tilt) in self.modules.iter_mut().zip(tilts) {
+            module.tilt = *tilt;
+        }
+        self
     }
 }
 

@@ -16,7 +16,9 @@ use crate::text::LabelKind;
 pub(super) fn draw(b: &mut Builder<'_>, robot: &RobotView, rollers: &Rollers, latch: &Latch) {
     let f = Frame::new(robot.pose);
     for module in &robot.modules {
-        draw_module(b, &f, module, rollers, latch);
+        // The chassis and what is fixed to it tilt about the axle; the wheels stay down.
+        let pivot = DVec3::new(module.axle_x, 0.0, axle_height(module));
+        draw_module(b, &f.tilted(pivot, &module.tilt), module, rollers, latch);
     }
     for w in &robot.wheels {
         // The paper's modules take the floor's roller count (the physics panel's slider).
@@ -28,6 +30,15 @@ pub(super) fn draw(b: &mut Builder<'_>, robot: &RobotView, rollers: &Rollers, la
         wheel::draw(b, &f, w, count, rollers);
     }
     super::overlays::draw(b, &f, robot);
+}
+
+/// The height of module `m`'s axle: its driven wheels' mean radius (the paper's 27.3 mm).
+fn axle_height(m: &ModuleView) -> f64 {
+    let (sum, n) = m
+        .design
+        .driven()
+        .fold((0.0, 0.0), |(s, n), w| (s + w.radius(), n + 1.0));
+    if n > 0.0 { sum / n } else { body::AXLE_Z }
 }
 
 /// The chassis of module `m` as drawn.
