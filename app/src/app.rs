@@ -53,6 +53,9 @@ pub struct OmnimodApp {
     state_file: Option<crate::io::persist::StateFile>,
     /// The contact model's speed, measured at start when the page asks for it.
     pub contact_bench: Option<Vec<crate::platform::bench::ContactSpeed>>,
+    /// The wall clock (s) the simulation is paced by, so a slow model cannot freeze
+    /// the UI; `None` (tests, screenshots) steps every frame whole.
+    clock: Option<fn() -> f64>,
 }
 
 impl OmnimodApp {
@@ -128,7 +131,14 @@ impl OmnimodApp {
             #[cfg(not(target_arch = "wasm32"))]
             state_file: None,
             contact_bench: None,
+            clock: None,
         }
+    }
+
+    /// Paces the simulation by `now` (seconds): each frame simulates only what fits in
+    /// its share of the frame (`state/pace.rs`).
+    pub fn use_clock(&mut self, now: fn() -> f64) {
+        self.clock = Some(now);
     }
 
     /// Uses `dialog` instead of the platform's file dialog (tests answer it themselves).
@@ -187,7 +197,11 @@ impl eframe::App for OmnimodApp {
         for command in std::mem::take(&mut self.commands) {
             self.handle(command);
         }
-        self.state.frame(f64::from(ctx.input(|i| i.stable_dt)));
+        let dt = f64::from(ctx.input(|i| i.stable_dt));
+        match self.clock {
+            Some(now) => self.state.frame_paced(dt, &now),
+            None => self.state.frame(dt),
+        }
         if self.state.moving() {
             ctx.request_repaint();
         }

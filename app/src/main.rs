@@ -174,6 +174,7 @@ fn run_native(frames: Option<u64>, opened: Opened) -> std::process::ExitCode {
         options,
         Box::new(move |cc| {
             let mut app = app::OmnimodApp::new_desktop(cc, frames, state_file);
+            app.use_clock(omnimod::platform::clock::now);
             if let Some(s) = scenario {
                 app.command(Command::LoadScenario(Box::new(s)));
             }

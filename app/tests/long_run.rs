@@ -55,6 +55,7 @@ fn play_an_hour(mut sample: impl FnMut(f64)) -> End {
                 pose: world.selected().track.pose(),
                 twist,
                 wheel_speeds,
+                energy: world.energy(world.selected),
             });
         }
         assert!(

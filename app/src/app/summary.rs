@@ -25,6 +25,10 @@ impl OmnimodApp {
             "kind": body.robot.mobility().kind().name(),
             "wheels": body.robot.wheels().len(),
             "model": state.world().model().name(),
+            // Simulated over real time lately (1 when keeping up), and the selected
+            // robot's battery energy used in the run (J; null in the kinematic model).
+            "realtime": state.pace().ratio(),
+            "energy": state.energy_used(),
             "comparison": state.comparison().map(|c| c.rmse),
             "contact_bench": self.contact_bench,
             "pose": [pose.x, pose.y, pose.theta],

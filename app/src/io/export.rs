@@ -21,8 +21,10 @@ pub fn grades_csv(grading: &Grading) -> Result<Vec<u8>, String> {
         .map_err(|e| format!("the grades could not be written as CSV: {}", e.error()))
 }
 
-/// The run, a row per recorded sample: time, pose, body twist, wheel speeds; with
-/// a header, written by the `csv` crate (RFC 4180: fields quoted where they need it).
+/// The run, a row per recorded sample: time, pose, body twist, wheel speeds and the
+/// battery energy used since the run began (`energy_j`, empty in the kinematic model,
+/// which has no motors); with a header, written by the `csv` crate (RFC 4180: fields
+/// quoted where they need it).
 pub fn csv(recording: &Recording, wheels: &[Wheel]) -> Result<Vec<u8>, String> {
     let failed = |e: csv::Error| format!("the run could not be written as CSV: {e}");
     let mut out = csv::Writer::from_writer(Vec::new());
@@ -42,6 +44,7 @@ pub fn csv(recording: &Recording, wheels: &[Wheel]) -> Result<Vec<u8>, String> {
             .iter()
             .map(|w| format!("{}_rad_s", wheel_label(w, true).replace(' ', "_"))),
     );
+    header.push("energy_j".to_owned());
     out.write_record(&header).map_err(failed)?;
     for r in recording.records() {
         let mut row: Vec<String> = [
@@ -62,6 +65,7 @@ pub fn csv(recording: &Recording, wheels: &[Wheel]) -> Result<Vec<u8>, String> {
                 .map(f64::to_string)
                 .unwrap_or_default()
         }));
+        row.push(r.energy.map(|e| e.to_string()).unwrap_or_default());
         out.write_record(&row).map_err(failed)?;
     }
     out.into_inner()
@@ -118,6 +122,8 @@ mod tests {
                 twist: Twist::new(3.0, 4.0, 0.1),
                 // The first sample is from before the second module: two speeds short.
                 wheel_speeds: vec![1.5; if i == 0 { 2 } else { 4 }],
+                // The first two in the kinematic model (no motors), then the contact model.
+                energy: (i == 2).then_some(0.25),
             });
         }
         let bytes = csv(&rec, &wheels)?;
@@ -127,15 +133,16 @@ mod tests {
         assert_eq!(
             lines[0],
             "t_s,x_mm,y_mm,theta_rad,vx_mm_s,vy_mm_s,omega_rad_s,\
-             M1_L_rad_s,M1_R_rad_s,M2_L_rad_s,M2_R_rad_s"
+             M1_L_rad_s,M1_R_rad_s,M2_L_rad_s,M2_R_rad_s,energy_j"
         );
-        assert_eq!(lines[1], "0,1,2,0.5,3,4,0.1,1.5,1.5,,");
-        assert_eq!(lines[2], "1,1,2,0.5,3,4,0.1,1.5,1.5,1.5,1.5");
+        assert_eq!(lines[1], "0,1,2,0.5,3,4,0.1,1.5,1.5,,,");
+        assert_eq!(lines[2], "1,1,2,0.5,3,4,0.1,1.5,1.5,1.5,1.5,");
+        assert_eq!(lines[3], "2,1,2,0.5,3,4,0.1,1.5,1.5,1.5,1.5,0.25");
 
         // A reader sees a header and rows of the same width.
         let mut reader = ::csv::Reader::from_reader(bytes.as_slice());
         let header = reader.headers().map_err(|e| e.to_string())?.clone();
-        assert_eq!(header.len(), 11);
+        assert_eq!(header.len(), 12);
         let rows: Vec<::csv::StringRecord> = reader
             .records()
             .collect::<Result<_, _>>()
@@ -150,7 +157,7 @@ mod tests {
         let bytes = csv(&Recording::default(), &Chain::paper(1).wheels())?;
         assert_eq!(
             String::from_utf8(bytes).map_err(|e| e.to_string())?,
-            "t_s,x_mm,y_mm,theta_rad,vx_mm_s,vy_mm_s,omega_rad_s,M1_L_rad_s,M1_R_rad_s\n"
+            "t_s,x_mm,y_mm,theta_rad,vx_mm_s,vy_mm_s,omega_rad_s,M1_L_rad_s,M1_R_rad_s,energy_j\n"
         );
         Ok(())
     }

@@ -31,6 +31,7 @@ impl View for DrivePanel {
             mobility: state.hidden(Panel::Mobility),
         };
         show(ui, state.robot(), &mut input, hide);
+        super::run_status::show(ui, state);
         encoders(ui, state);
         if input != *state.input() {
             commands.push(Command::SetDrive(input));

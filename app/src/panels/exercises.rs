@@ -150,6 +150,7 @@ fn routine_work(ui: &mut Ui, state: &AppState, exercise: &Exercise, commands: &m
             ui.strong("Your routine");
             let player = state.player();
             routine::controls(ui, player, commands);
+            super::run_status::show(ui, state);
             // The table's own scroll area takes the height left in the panel's view,
             // which is little this far down: give it room of its own.
             let room = egui::vec2(ui.available_width(), 400.0);

@@ -14,6 +14,7 @@ mod open_link;
 mod physics;
 mod robot;
 pub mod routine;
+mod run_status;
 mod scene;
 pub mod scene_view;
 mod timeline;

@@ -1,5 +1,8 @@
-//! The "Physics" panel: which model moves the robots, and the contact model's
-//! parameters a student varies to see why the real robot leaves the paper's path.
+//! The "Physics" panel: which model moves the robots (kinematic, contact or
+//! multibody), and the parameters a student varies to see why the real robot leaves
+//! the paper's path.
+
+mod multibody;
 
 use egui::{Slider, SliderClamping, Ui};
 use omnimod_sim::{ContactParams, DockingParams, FloorParams, Model};
@@ -10,15 +13,19 @@ use crate::state::AppState;
 
 /// The model switch and the parameters, in a section the student opens.
 #[derive(Debug, Default)]
-pub struct PhysicsPanel;
+pub struct PhysicsPanel {
+    /// Why the last change was refused (it changed nothing), until one is accepted.
+    refused: Option<String>,
+}
 
 impl View for PhysicsPanel {
     fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
         let mut model = state.world().model();
         let mut params = *state.world().params();
+        let refused = &mut self.refused;
         let changed = egui::CollapsingHeader::new("Physics: model and parameters")
             .id_salt("physics")
-            .show(ui, |ui| show(ui, &mut model, &mut params))
+            .show(ui, |ui| show(ui, &mut model, &mut params, refused))
             .body_returned
             .unwrap_or(false);
         if changed {
@@ -81,8 +88,15 @@ pub fn preset(params: &mut FloorParams, which: PhysicsPreset) {
     }
 }
 
-/// Shows the panel; true when the model or any parameter changed.
-fn show(ui: &mut Ui, model: &mut Model, params: &mut FloorParams) -> bool {
+/// Shows the panel; true when the model or any parameter changed. A change the floor
+/// would refuse is undone here and `refused` says why, in the panel, until a change
+/// is accepted.
+fn show(
+    ui: &mut Ui,
+    model: &mut Model,
+    params: &mut FloorParams,
+    refused: &mut Option<String>,
+) -> bool {
     let model_before = *model;
     let before = *params;
 
@@ -103,22 +117,38 @@ fn show(ui: &mut Ui, model: &mut Model, params: &mut FloorParams) -> bool {
     if *model == Model::Kinematic {
         ui.label(
             "The kinematic model ignores these parameters; they act in the contact \
-             model and in the comparison with the paper.",
+             and multibody models and in the comparison with the paper.",
         );
     }
     ui.add_space(6.0);
     contact(ui, params);
+    if *model == Model::Multibody {
+        ui.add_space(6.0);
+        multibody::show(ui, &mut params.multibody);
+    }
     ui.add_space(6.0);
     docking(ui, params);
+    if let Some(why) = refused.as_deref() {
+        ui.colored_label(ui.visuals().error_fg_color, format!("Not changed: {why}."));
+    }
 
     let model_changed = *model != model_before;
-    // The sliders keep to admissible ranges, but a typed value or a future slider must
-    // not leave the floor with parameters `Floor::new` would refuse.
-    if !admissible(params) {
-        *params = before;
+    if *params == before {
         return model_changed;
     }
-    model_changed || *params != before
+    // The sliders keep to admissible ranges, but a typed value or a value from a
+    // file must not leave the floor with parameters `Floor::new` would refuse.
+    match admissible(params) {
+        Ok(()) => {
+            *refused = None;
+            true
+        }
+        Err(why) => {
+            *params = before;
+            *refused = Some(why);
+            model_changed
+        }
+    }
 }
 
 fn model_switch(ui: &mut Ui, model: &mut Model) {
@@ -134,7 +164,12 @@ fn model_switch(ui: &mut Ui, model: &mut Model) {
                 "Bodies with mass and inertia on rollers with friction, motors with a \
                  torque-speed line, and backlash between the modules: the robot as built.",
             );
+        ui.selectable_value(model, Model::Multibody, "Multibody")
+            .on_hover_text(multibody::WHAT_IT_IS);
     });
+    if *model == Model::Multibody {
+        ui.label(multibody::WHAT_IT_IS);
+    }
 }
 
 fn contact(ui: &mut Ui, params: &mut FloorParams) {
@@ -269,24 +304,34 @@ fn docking(ui: &mut Ui, params: &mut FloorParams) {
 
 /// One labelled slider. Values outside the slider's range (from a preset or a file)
 /// are kept until the student moves it: clamping them would change the run unasked.
-fn knob(ui: &mut Ui, label: &str, slider: Slider<'_>, hover: &str) {
-    ui.label(label).on_hover_text(hover);
+pub(super) fn knob(ui: &mut Ui, label: &str, slider: Slider<'_>, hover: &str) {
+    let name = ui.label(label).on_hover_text(hover);
+    // The label names the slider too, for a screen reader (and the UI tests).
     ui.add(slider.clamping(SliderClamping::Edits))
+        .labelled_by(name.id)
         .on_hover_text(hover);
     ui.end_row();
 }
 
-/// What `Floor::new` accepts, and a latch and rollers that still make a wheel.
-fn admissible(params: &FloorParams) -> bool {
-    params.contact.validate().is_ok()
-        && params.docking.validate().is_ok()
-        && params.rollers.count > 0
-        && params.latch.lift.is_finite()
-        && params.latch.lift > 0.0
+/// What `Floor::new` accepts, and a latch and rollers that still make a wheel; or
+/// why not, naming the value.
+fn admissible(params: &FloorParams) -> Result<(), String> {
+    params.validate().map_err(|e| e.to_string())?;
+    if params.rollers.count == 0 {
+        return Err("a wheel needs at least one roller".to_owned());
+    }
+    if !(params.latch.lift.is_finite() && params.latch.lift > 0.0) {
+        return Err(format!(
+            "the caster lift must be above 0 mm, got {}",
+            params.latch.lift
+        ));
+    }
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
+    use egui::accesskit::Role;
     use egui_kittest::kittest::Queryable;
 
     use super::*;
@@ -308,17 +353,17 @@ mod tests {
         params.rollers.count = 6;
 
         preset(&mut params, PhysicsPreset::Ideal);
-        assert!(admissible(&params));
+        assert!(admissible(&params).is_ok());
         assert_eq!(params.contact, ContactParams::ideal());
         assert_eq!(params.docking, docking, "docking kept");
 
         preset(&mut params, PhysicsPreset::PaperComparison);
-        assert!(admissible(&params));
+        assert!(admissible(&params).is_ok());
         assert_eq!(params.contact, ContactParams::paper_comparison());
         assert_eq!(params.docking, docking, "docking kept");
 
         preset(&mut params, PhysicsPreset::Prototype);
-        assert!(admissible(&params));
+        assert!(admissible(&params).is_ok());
         assert_eq!(params.contact, ContactParams::default());
         assert_eq!(params.docking, DockingParams::default());
         assert_eq!(params.rollers.count, 6, "rollers kept");
@@ -327,26 +372,30 @@ mod tests {
     #[test]
     fn an_inadmissible_value_is_noticed() {
         let mut params = FloorParams::default();
-        assert!(admissible(&params));
+        assert!(admissible(&params).is_ok());
         params.contact.friction = 0.0;
-        assert!(!admissible(&params));
+        assert!(admissible(&params).is_err());
         params.contact.friction = 0.8;
         params.docking.heading = f64::NAN;
-        assert!(!admissible(&params));
+        assert!(admissible(&params).is_err());
     }
 
-    type State = (Model, FloorParams, bool);
+    type State = (Model, FloorParams, bool, Option<String>);
+
+    fn harness(model: Model, params: FloorParams) -> egui_kittest::Harness<'static, State> {
+        let mut harness = egui_kittest::Harness::new_ui_state(
+            |ui, state: &mut State| {
+                state.2 |= show(ui, &mut state.0, &mut state.1, &mut state.3);
+            },
+            (model, params, false, None),
+        );
+        harness.run();
+        harness
+    }
 
     #[test]
     fn the_buttons_apply_presets_and_report_the_change() {
-        let state: State = (Model::Kinematic, FloorParams::default(), false);
-        let mut harness = egui_kittest::Harness::new_ui_state(
-            |ui, state: &mut State| {
-                state.2 |= show(ui, &mut state.0, &mut state.1);
-            },
-            state,
-        );
-        harness.run();
+        let mut harness = harness(Model::Kinematic, FloorParams::default());
         assert!(!harness.state().2, "showing the panel changes nothing");
         assert_eq!(harness.state().1, FloorParams::default());
 
@@ -361,5 +410,68 @@ mod tests {
         harness.run();
         assert_eq!(harness.state().0, Model::Contact);
         assert!(harness.state().2);
+    }
+
+    #[test]
+    fn the_multibody_model_is_offered_with_its_own_parameters() {
+        let mut harness = harness(Model::Kinematic, FloorParams::default());
+        assert!(harness.query_by_label("Solver iterations").is_none());
+        harness.get_by_label("Multibody").click();
+        harness.run();
+        assert_eq!(harness.state().0, Model::Multibody);
+        assert!(harness.state().2);
+        assert!(
+            harness
+                .query_by_label_contains("every chassis, wheel and roller is a body")
+                .is_some()
+        );
+        // Its sliders, named by their labels, set its parameters within their ranges.
+        harness.state_mut().2 = false;
+        for (name, value) in [
+            ("Solver iterations", 8.0),
+            ("Time step", 0.5),
+            ("Roller bearing friction", 2.0),
+            ("Pin play", 0.5),
+            // Past the floor's range: the slider keeps to it.
+            ("Pin play", 9.0),
+        ] {
+            harness
+                .get_by_role_and_label(Role::Slider, name)
+                .set_value_accesskit(value);
+            harness.run();
+        }
+        let p = harness.state().1.multibody;
+        assert!(harness.state().2);
+        assert!((p.solver_iterations - 8.0).abs() < 1e-12);
+        assert!((p.dt - 0.0005).abs() < 1e-12, "{}", p.dt);
+        assert!((p.roller_bearing_friction - 2.0).abs() < 1e-12);
+        assert!((p.pin_play - 3.0).abs() < 1e-12, "clamped to 3 mm");
+        assert!(admissible(&harness.state().1).is_ok());
+    }
+
+    #[test]
+    fn a_change_the_floor_would_refuse_changes_nothing_and_says_why() {
+        // A step no slider gives (a hand-made value): any change is then refused.
+        let mut bad = FloorParams::default();
+        bad.multibody.dt = 0.5;
+        let mut harness = harness(Model::Multibody, bad);
+        harness.get_by_label("Ideal").click();
+        harness.run();
+        assert!(!harness.state().2, "nothing changed");
+        assert_eq!(harness.state().1, bad);
+        let why = harness.state().3.clone().unwrap_or_default();
+        assert!(why.contains("dt") && why.contains("0.005"), "{why}");
+        harness.run();
+        assert!(
+            harness
+                .query_by_label_contains("Not changed: dt must be between")
+                .is_some()
+        );
+        // Once the value is admissible again, a change goes through and the message goes.
+        harness.state_mut().1.multibody.dt = 0.002;
+        harness.get_by_label("Ideal").click();
+        harness.run();
+        assert!(harness.state().2);
+        assert_eq!(harness.state().3, None);
     }
 }

@@ -31,6 +31,7 @@ impl View for RoutinePanel {
         presets(ui, commands);
         ui.add_space(4.0);
         controls(ui, state.player(), commands);
+        super::run_status::show(ui, state);
         ui.add_space(4.0);
         let wheels = state.robot().wheels().len();
         segments(ui, state.player(), wheels, Modes::ANY, commands);

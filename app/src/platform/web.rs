@@ -42,6 +42,7 @@ pub fn start() {
                         map
                     });
                     let mut app = OmnimodApp::new(cc, None, link.as_deref());
+                    app.use_clock(crate::platform::clock::now);
                     if let Some(query) = &query {
                         app.open_exercises_query(query);
                     }

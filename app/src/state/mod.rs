@@ -16,6 +16,7 @@ mod exercising;
 mod handing;
 pub mod history;
 pub mod notice;
+pub mod pace;
 pub mod player;
 pub mod settings;
 mod snapshot;
@@ -99,6 +100,10 @@ pub struct AppState {
     designer: Designer,
     /// The designs saved from the designer, offered in the palette after the built-in ones.
     palette: Vec<omnimod_sim::Design>,
+    /// How fast the simulation keeps up with real time (`pace.rs`, `step.rs`).
+    pace: pace::Pace,
+    /// The selected robot's battery energy when the recorded run began (J).
+    energy_base: Option<f64>,
 }
 
 impl Default for AppState {
@@ -141,6 +146,8 @@ impl AppState {
             clock: 0.0,
             designer: Designer::default(),
             palette: Vec::new(),
+            pace: pace::Pace::default(),
+            energy_base: None,
         }
     }
 
@@ -323,12 +330,13 @@ impl AppState {
             return;
         }
         let before = self.floorplan();
-        self.remember(EditKind::Physics, "change the physics", before);
-        self.world.set_model(model);
-        self.loaded = None;
-        if let Err(e) = self.world.set_params(params) {
+        if let Err(e) = self.world.set_physics(model, params) {
             self.tell(format!("those parameters were refused: {e}"), true);
+            return;
         }
+        self.remember(EditKind::Physics, "change the physics", before);
+        self.loaded = None;
+        self.pace.forget();
         self.recording.clear();
     }
 
@@ -385,6 +393,7 @@ impl AppState {
         world.set_walls(std::mem::take(&mut scenario.floor.walls));
         let params = omnimod_sim::FloorParams {
             contact: scenario.floor.contact,
+            multibody: scenario.floor.multibody,
             docking: scenario.floor.docking,
             rollers: scenario.floor.rollers,
             latch: scenario.floor.latch,
@@ -394,6 +403,7 @@ impl AppState {
         let _ = world.set_params(params);
         world.set_model(scenario.floor.model);
         self.world = world;
+        self.pace.forget();
         self.floor_rebuilt();
         // A link or file opens at rest, paused at its routine's start.
         self.input.twist = omnimod_sim::Twist::ZERO;

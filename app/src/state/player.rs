@@ -20,6 +20,9 @@ pub struct RunSample {
     pub pose: Pose,
     pub twist: Twist,
     pub wheel_speeds: Vec<f64>,
+    /// Battery energy the robot has used since the run began (J); `None` in the
+    /// kinematic model, which has no motors.
+    pub energy: Option<f64>,
 }
 
 /// A bounded history of the run, oldest first.
@@ -251,6 +254,7 @@ mod tests {
                 pose: Pose::new(f64::from(i), 0.0, 0.0),
                 twist: Twist::ZERO,
                 wheel_speeds: vec![0.0; 4],
+                energy: None,
             });
         }
         assert!(r.records().len() <= RECORD_CAPACITY);

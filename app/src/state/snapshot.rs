@@ -36,6 +36,12 @@ impl AppState {
                 None => (body.track.pose(), twist, &speeds[..]),
             };
             let latch_angles = self.world.latch_angles(i);
+            // A scrubbed moment's tilt is not recorded: its chassis is drawn level.
+            let tilts = if scrubbed.is_some() {
+                Vec::new()
+            } else {
+                self.world.tilts(i)
+            };
             let mut view = RobotView::new(
                 &RobotState {
                     chain,
@@ -47,7 +53,8 @@ impl AppState {
                     latch_angles: &latch_angles,
                 },
                 &params.rollers,
-            );
+            )
+            .tilted(&tilts);
             if !show_icr {
                 view.show_icr = false;
                 view.free_rotation = None;

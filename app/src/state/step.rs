@@ -13,6 +13,52 @@ use super::{AppState, Lasts, Notice, Playback, Tab};
 const CONTACT_GONE_MM: f64 = 2.0;
 
 impl AppState {
+    /// Advances the simulation by a frame of `dt` seconds of real time, as [`Self::frame`],
+    /// but only by what fits in the frame's share of time, judged from what the last
+    /// frames cost (`pace.rs`): a model slower than real time then runs slower than real
+    /// time (the status line says by how much) rather than freezing the app. `now`
+    /// reads a wall clock in seconds (the platform's).
+    pub fn frame_paced(&mut self, dt: f64, now: &dyn Fn() -> f64) {
+        let allowed = self.pace.allow(dt, self.least_frame());
+        let stepped = self.world.stepped();
+        let start = now();
+        self.frame(allowed);
+        let wall = now() - start;
+        // A frame in which nothing was simulated (paused, at rest) costs nothing to learn from.
+        if self.world.stepped() > stepped {
+            self.pace.observe(dt, allowed, wall);
+        }
+    }
+
+    /// How fast the simulation keeps up with real time.
+    pub fn pace(&self) -> &super::pace::Pace {
+        &self.pace
+    }
+
+    /// How much faster than real time the floor runs when the app keeps up: the playback
+    /// speed while a routine plays, 1 while driving.
+    pub fn time_scale(&self) -> f64 {
+        match self.tab {
+            Tab::Drive => 1.0,
+            Tab::Routine | Tab::Exercises if self.exercises.is_checking() => self.check_speed(),
+            Tab::Routine | Tab::Exercises => self.player.speed,
+        }
+    }
+
+    /// The shortest frame that still takes one step of the model.
+    fn least_frame(&self) -> f64 {
+        self.world.model_step() / self.time_scale().max(1e-3)
+    }
+
+    /// The battery energy the selected robot has used in the recorded run (J), as the
+    /// last sample has it: `None` in the kinematic model, which has no motors.
+    pub fn energy_used(&self) -> Option<f64> {
+        match self.recording.records().last() {
+            Some(r) => r.energy,
+            None => self.world.energy(self.world.selected).map(|_| 0.0),
+        }
+    }
+
     /// Advances the simulation by a frame of `dt` seconds: the drive input in the Drive
     /// tab, the routine in the others; the mechanism and auto-docks run either way.
     pub fn frame(&mut self, dt: f64) {
@@ -156,9 +202,10 @@ impl AppState {
             };
             // Docking events run with the routine, as a scenario run and the checker run them.
             self.routine_events(t0, dt);
+            let energy = self.world.energy(self.world.selected);
             let said = self.world.step(Some(&command), dt);
             self.tell_events(&said);
-            self.record(t0 + dt);
+            self.record(t0 + dt, energy);
             last = Some(motion);
         }
         last
@@ -170,10 +217,11 @@ impl AppState {
             return;
         }
         let command = omnimod_sim::Command::Wheels(motion.wheel_speeds.clone());
+        let energy = self.world.energy(self.world.selected);
         let said = self.world.step(Some(&command), dt);
         self.tell_events(&said);
         let t = self.world.selected().track.time();
-        self.record(t);
+        self.record(t, energy);
     }
 
     /// A frame with nothing commanded: the mechanism and auto-docks still run.
@@ -184,15 +232,26 @@ impl AppState {
         }
     }
 
-    fn record(&mut self, t: f64) {
+    /// Records the selected robot at time `t`; `energy_before` is its battery energy
+    /// before this step, where a new run's count starts.
+    fn record(&mut self, t: f64, energy_before: Option<f64>) {
         let i = self.world.selected;
         let (twist, wheel_speeds) = self.world.live(i);
         let pose = self.world.selected().track.pose();
+        // The recording starts afresh when it is empty or time runs back (`Recording::push`).
+        if self.recording.records().last().is_none_or(|r| t < r.t) {
+            self.energy_base = energy_before;
+        }
+        let energy = self
+            .world
+            .energy(i)
+            .map(|e| e - self.energy_base.unwrap_or(0.0));
         self.recording.push(RunSample {
             t,
             pose,
             twist,
             wheel_speeds,
+            energy,
         });
     }
 

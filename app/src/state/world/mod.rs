@@ -11,6 +11,7 @@ use crate::state::chain_model::{ChainEdit, ChainModel};
 use crate::state::track::{MAX_DT, Track};
 
 pub mod capture;
+mod dynamics;
 
 /// At most this many robots on the floor (each a chain of up to 64 modules).
 pub const MAX_ROBOTS: usize = 16;
@@ -69,6 +70,8 @@ pub struct World {
     floor: Floor,
     /// Each body's module numbers on the floor, to notice a dock or undock.
     numbers: Vec<Vec<usize>>,
+    /// Floor seconds simulated, every rebuild included (`dynamics.rs`).
+    stepped: f64,
 }
 
 impl Default for World {
@@ -99,6 +102,7 @@ impl World {
             walls: Vec::new(),
             floor: empty_floor(),
             numbers: Vec::new(),
+            stepped: 0.0,
         };
         world.rebuild();
         world
@@ -139,6 +143,16 @@ impl World {
     /// New physical parameters; refused (nothing changes) if the floor does not accept them.
     pub fn set_params(&mut self, params: FloorParams) -> Result<(), String> {
         Floor::new(params, self.model).map_err(|e| e.to_string())?;
+        self.params = params;
+        self.rebuild();
+        Ok(())
+    }
+
+    /// A model and its parameters together; refused (nothing changes, the model
+    /// included) if the floor does not accept the parameters.
+    pub fn set_physics(&mut self, model: Model, params: FloorParams) -> Result<(), String> {
+        Floor::new(params, model).map_err(|e| e.to_string())?;
+        self.model = model;
         self.params = params;
         self.rebuild();
         Ok(())
@@ -272,11 +286,11 @@ impl World {
     }
 
     /// Whether anything moves on its own: the mechanism, an auto-dock, or (in the
-    /// contact model) a body still coasting.
+    /// dynamic models) a body still coasting.
     pub fn busy(&self) -> bool {
         self.floor.links().any(|l| l.stage != Stage::Locked)
             || self.floor.auto_docking()
-            || (self.model == Model::Contact
+            || (self.model != Model::Kinematic
                 && self
                     .floor
                     .modules()
@@ -316,6 +330,7 @@ impl World {
         for _ in 0..sub {
             self.floor.step(dt / sub as f64);
         }
+        self.stepped += dt;
         let events = self.floor.events();
         let new = (self.floor.event_count() - before).min(events.len());
         let happened = events[events.len() - new..].to_vec();

@@ -1,0 +1,202 @@
+//! Keeping the app responsive when the model is slower than real time: each frame
+//! simulates only as much as fits in its share of the frame, judged from what the last
+//! frames cost, and the ratio of simulated to real time is kept for the status line.
+//! The times come from the caller (the platform's clock): sim-core and this file read
+//! no clock, so a test drives them with made-up durations.
+
+/// The simulation's share of a frame's wall time: the rest is for the UI and the scene.
+pub const SHARE: f64 = 0.6;
+/// However short the frame, the simulation may take this long (s)...
+pub const MIN_BUDGET_S: f64 = 0.008;
+/// ...and however long, no more than this (s): the UI still answers within a frame.
+pub const MAX_BUDGET_S: f64 = 0.030;
+/// Below this ratio the status line says the simulation runs slower than real time.
+pub const BEHIND: f64 = 0.95;
+/// How much each new frame's measurement counts (the rest is the frames before): a
+/// single slow frame (a garbage collection in the browser) does not halve the pace.
+const SMOOTHING: f64 = 0.3;
+/// A frame's measurement counts at most this many times the cost known before it: a
+/// real slowdown is reached within a few frames, one stalled frame moves little.
+const MAX_JUMP: f64 = 4.0;
+
+/// What the last frames cost and how fast the simulation kept up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pace {
+    /// Wall seconds a second of frame time took to simulate (smoothed); `None` until
+    /// a frame has been measured.
+    cost: Option<f64>,
+    /// Simulated over real time in the last frames (smoothed), 1 when keeping up.
+    ratio: f64,
+}
+
+impl Default for Pace {
+    fn default() -> Self {
+        Self {
+            cost: None,
+            ratio: 1.0,
+        }
+    }
+}
+
+/// How much of a frame of `frame_dt` seconds to simulate, when a second of it costs
+/// `cost` wall seconds: what fits in the frame's budget, but never less than `least`
+/// (one step of the model, so that each frame still moves) nor more than the frame.
+#[must_use]
+pub fn plan(frame_dt: f64, cost: Option<f64>, least: f64) -> f64 {
+    if !(frame_dt.is_finite() && frame_dt > 0.0) {
+        return frame_dt;
+    }
+    let Some(cost) = cost.filter(|c| c.is_finite() && *c > 0.0) else {
+        return frame_dt;
+    };
+    let budget = (frame_dt * SHARE).clamp(MIN_BUDGET_S, MAX_BUDGET_S);
+    let least = if least.is_finite() {
+        least.max(0.0)
+    } else {
+        0.0
+    };
+    (budget / cost).max(least).min(frame_dt)
+}
+
+impl Pace {
+    /// The part of a frame of `frame_dt` seconds to simulate now (see [`plan`]).
+    #[must_use]
+    pub fn allow(&self, frame_dt: f64, least: f64) -> f64 {
+        plan(frame_dt, self.cost, least)
+    }
+
+    /// A frame of `frame_dt` seconds simulated `simulated` of them in `wall` seconds.
+    /// A frame that simulated nothing (paused, at rest) tells nothing and is ignored.
+    pub fn observe(&mut self, frame_dt: f64, simulated: f64, wall: f64) {
+        let fine = |v: f64| v.is_finite() && v > 0.0;
+        if !(fine(frame_dt) && fine(simulated) && wall.is_finite() && wall >= 0.0) {
+            return;
+        }
+        let cost = wall / simulated;
+        self.cost = Some(match self.cost {
+            Some(c) => c + SMOOTHING * (cost.min(MAX_JUMP * c) - c),
+            None => cost,
+        });
+        let ratio = (simulated / frame_dt).min(1.0);
+        self.ratio += SMOOTHING * (ratio - self.ratio);
+    }
+
+    /// Simulated over real time lately: 1 when the simulation keeps up.
+    #[must_use]
+    pub fn ratio(&self) -> f64 {
+        self.ratio
+    }
+
+    /// Whether the simulation has lately run slower than real time.
+    #[must_use]
+    pub fn behind(&self) -> bool {
+        self.ratio < BEHIND
+    }
+
+    /// Forgets the measurements: another model, or a floor of other robots, costs differently.
+    pub fn forget(&mut self) {
+        *self = Self::default();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FRAME: f64 = 1.0 / 60.0;
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() < 1e-15
+    }
+
+    #[test]
+    fn a_model_that_keeps_up_simulates_every_frame_whole() {
+        // 0.2 wall seconds per simulated second: a 60 Hz frame costs 3.3 ms.
+        let mut pace = Pace::default();
+        for _ in 0..30 {
+            let dt = pace.allow(FRAME, 0.001);
+            assert!((dt - FRAME).abs() < 1e-15);
+            pace.observe(FRAME, dt, 0.2 * dt);
+        }
+        assert!((pace.ratio() - 1.0).abs() < 1e-12);
+        assert!(!pace.behind());
+    }
+
+    #[test]
+    fn a_slow_model_gets_the_frames_budget_and_the_ratio_says_how_slow() {
+        // 2 wall seconds per simulated second: a 60 Hz frame's budget (10 ms, 60 % of
+        // it) covers 5 ms of simulation, 0.3 of real time.
+        let mut pace = Pace::default();
+        let first = pace.allow(FRAME, 0.001);
+        assert!((first - FRAME).abs() < 1e-15, "nothing measured yet");
+        pace.observe(FRAME, first, 2.0 * first);
+        for _ in 0..40 {
+            let dt = pace.allow(FRAME, 0.001);
+            assert!((dt - 0.005).abs() < 1e-9, "{dt}");
+            // The frame's simulation took its budget, not the 33 ms a whole frame would.
+            assert!(2.0 * dt <= 0.6 * FRAME + 1e-12);
+            pace.observe(FRAME, dt, 2.0 * dt);
+        }
+        assert!((pace.ratio() - 0.3).abs() < 1e-3, "{}", pace.ratio());
+        assert!(pace.behind());
+        // Back to a fast model: the pace recovers within a few frames.
+        pace.forget();
+        assert!(!pace.behind());
+        assert!(close(pace.allow(FRAME, 0.001), FRAME));
+    }
+
+    #[test]
+    fn a_model_far_too_slow_still_takes_one_step_a_frame() {
+        // 50 wall seconds per simulated second: the budget covers 0.2 ms, less than the
+        // model's 1 ms step, which each frame still takes (the frames get slower; the
+        // simulation does not stop).
+        let mut pace = Pace::default();
+        pace.observe(FRAME, FRAME, 50.0 * FRAME);
+        assert!((pace.allow(FRAME, 0.001) - 0.001).abs() < 1e-15);
+        // A step longer than the frame: the frame, no more.
+        assert!(close(pace.allow(FRAME, 0.1), FRAME));
+    }
+
+    #[test]
+    fn the_budget_is_bounded_for_very_short_and_very_long_frames() {
+        // 1 wall second per simulated second.
+        let cost = Some(1.0);
+        // A 240 Hz frame (4.2 ms) still gets 8 ms of budget: all of it simulated.
+        assert!(close(plan(1.0 / 240.0, cost, 0.0), 1.0 / 240.0));
+        // A 0.1 s frame gets 30 ms, not 60.
+        assert!((plan(0.1, cost, 0.0) - 0.030).abs() < 1e-12);
+    }
+
+    #[test]
+    fn one_slow_frame_moves_the_pace_only_part_way() {
+        let mut pace = Pace::default();
+        pace.observe(FRAME, FRAME, 0.1 * FRAME);
+        // A 100 ms pause in the middle (the browser collecting garbage).
+        pace.observe(FRAME, FRAME, 0.1);
+        assert!(close(pace.allow(FRAME, 0.001), FRAME));
+        assert!(
+            !pace.behind(),
+            "the ratio counts what was simulated, not the pause"
+        );
+    }
+
+    #[test]
+    fn frames_that_simulate_nothing_or_bad_times_change_nothing() {
+        let mut pace = Pace::default();
+        pace.observe(FRAME, FRAME, 2.0 * FRAME);
+        let before = pace;
+        for (frame, simulated, wall) in [
+            (FRAME, 0.0, 0.01),
+            (FRAME, FRAME, f64::NAN),
+            (FRAME, FRAME, -1.0),
+            (0.0, FRAME, 0.01),
+            (f64::INFINITY, FRAME, 0.01),
+        ] {
+            pace.observe(frame, simulated, wall);
+            assert_eq!(pace, before, "{frame} {simulated} {wall}");
+        }
+        assert!(plan(f64::NAN, Some(1.0), 0.0).is_nan());
+        assert!(close(plan(FRAME, Some(f64::NAN), 0.0), FRAME));
+        assert!(close(plan(FRAME, Some(1.0), f64::NAN), 0.6 * FRAME));
+    }
+}
