@@ -4,7 +4,6 @@
 //! modules there are, and all the labels with one more.
 
 use bytemuck::{Pod, Zeroable};
-use omnimod_sim::Pose;
 use omnimod_sim::glam::{DQuat, DVec2, DVec3};
 
 use crate::mesh::Kind;
@@ -236,7 +235,7 @@ mod tests {
     use crate::body;
     use crate::paint::colors;
     use crate::snapshot::{RobotState, RobotView, ZoneView};
-    use omnimod_sim::{Chain, ModuleType, Rollers, Twist, WheelPhases};
+    use omnimod_sim::{Chain, ModuleType, Pose, Rollers, Twist, WheelPhases};
 
     fn robot(types: &[ModuleType], twist: Twist) -> RobotView {
         let Ok(chain) = Chain::with_types(types) else {
