@@ -118,6 +118,20 @@ for f in dist/pkg/omnimod_bg.wasm dist/pkg/omnimod.js; do
 done
 printf '  %-26s %9d raw %9d gzip (%d KiB)\n' "wasm + JS" "$total_raw" "$total_gz" $((total_gz / 1024))
 
+# The page's download budget (issue 16: rapier's multibody model is linked in): the optimised
+# wasm, gzipped, within 3 MB. A build without wasm-opt is larger and only warned about.
+wasm_gz_limit=3000000
+wasm_gz=$(gzip -9 -c dist/pkg/omnimod_bg.wasm | wc -c)
+if [ "$wasm_gz" -gt "$wasm_gz_limit" ]; then
+    if $wasm_opt; then
+        echo "web-build.sh: the gzipped wasm is $wasm_gz bytes, over the $wasm_gz_limit-byte (3 MB) limit" >&2
+        exit 1
+    fi
+    echo "warning: the gzipped wasm is $wasm_gz bytes, over the 3 MB limit (--no-wasm-opt; wasm-opt makes it smaller)" >&2
+else
+    echo "gzipped wasm: $wasm_gz bytes, within the $wasm_gz_limit-byte (3 MB) limit"
+fi
+
 if $serve; then
     echo "open http://127.0.0.1:$port/ (Ctrl-C stops the server)"
     exec python3 scripts/web-serve.py --dir dist --bind 127.0.0.1 --port "$port"

@@ -3,7 +3,7 @@
 // playwright-core), once on WebGL2 (SwiftShader) and once on WebGPU (SwiftShader's Vulkan).
 //
 //   node scripts/web-e2e.mjs [--backend webgl2|webgpu|all] [--dist DIR] [--out DIR] [--bench N] [--bench-contact N]
-//                            [--only walkthrough|scorm]
+//                            [--only walkthrough|scorm|multibody]
 //
 // --bench N runs no checks: it loads the page N times on each backend, each time in a fresh
 // profile (no HTTP cache, no service worker), and reports the time from navigation start to
@@ -21,13 +21,15 @@
 //   - a damaged link (#scenario=!!!) still starts the app, with the default modules and the
 //     state's `error` set;
 //   - after the first visit the page starts with the server stopped (the service worker).
-// And once, on WebGL2: the SCORM package of a set in a stand-in LMS (scripts/web-scorm.mjs:
+// And once, on WebGL2: the multibody model picked in the physics panel and a preset played
+// (scripts/web-multibody.mjs: the state's model, real-time ratio and battery energy); the SCORM package of a set in a stand-in LMS (scripts/web-scorm.mjs:
 // scorm-again's API, the score, status and suspend data it is told, a resumed session); a new build on the server while the old one is cached is picked up
 // whole (the old build at the next load, the new one at the load after, no errors); and a
 // browser with neither WebGPU nor WebGL2 gets the message and no wasm download.
 //
 // The app's state is the JSON the app writes into the canvas's data-state attribute every
-// frame it draws: {"frame", "modules", "rank", "kind", "wheels", "pose": [x_mm, y_mm, theta], "link": "#scenario=...",
+// frame it draws: {"frame", "modules", "rank", "kind", "wheels", "model", "realtime" (simulated over wall time, 1
+// when keeping up), "energy" (J, null in the kinematic model), "pose": [x_mm, y_mm, theta], "link": "#scenario=...",
 // "error": null | "..."}. Screenshots and timings go to target/web-e2e/.
 
 import { spawn } from 'node:child_process';
@@ -37,6 +39,7 @@ import { inflateRawSync, inflateSync } from 'node:zlib';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { runMultibody } from './web-multibody.mjs';
 import { runScorm } from './web-scorm.mjs';
 import { runWalkthrough } from './web-walkthrough.mjs';
 
@@ -876,6 +879,20 @@ async function walkThrough() {
     }
 }
 
+// The multibody model picked and played (scripts/web-multibody.mjs), on WebGL2.
+async function multibody() {
+    const server = await startServer();
+    const browser = await launch(FLAGS.webgl2);
+    try {
+        timings.multibody = await runMultibody({ browser, serverUrl: server.url, newContext, openPage, waitForState, readState, screenshot, check, must });
+    } catch (err) {
+        check(false, 'multibody: ran to the end', err instanceof Abort ? err.message : String(err.stack ?? err));
+    } finally {
+        await browser.close();
+        await server.stop();
+    }
+}
+
 // The SCORM package in a stand-in LMS (scripts/web-scorm.mjs), on WebGL2.
 async function scormInLms() {
     const browser = await launch(FLAGS.webgl2);
@@ -931,12 +948,15 @@ async function main() {
         await walkThrough();
     } else if (args.only === 'scorm') {
         await scormInLms();
+    } else if (args.only === 'multibody') {
+        await multibody();
     } else {
         for (const backend of BACKENDS) {
             await runBackend(backend);
         }
         if (BACKENDS.includes('webgl2')) {
             await walkThrough();
+            await multibody();
             await scormInLms();
         }
         await runUpdate();

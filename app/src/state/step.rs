@@ -24,6 +24,10 @@ impl AppState {
         let start = now();
         self.frame(allowed);
         let wall = now() - start;
+        // The history merges a drag's edits by real time, not simulated time.
+        if allowed < dt && dt.is_finite() {
+            self.clock += dt - allowed.max(0.0);
+        }
         // A frame in which nothing was simulated (paused, at rest) costs nothing to learn from.
         if self.world.stepped() > stepped {
             self.pace.observe(dt, allowed, wall);

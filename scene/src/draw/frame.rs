@@ -9,10 +9,10 @@ use crate::snapshot::Tilt;
 /// Robot frame to world, as 3D points and rotations; a module's chassis may be tilted
 /// on its wheels first.
 #[derive(Clone, Copy)]
-pub(in crate::draw) struct Frame {
+pub(super) struct Frame {
     pose: Pose,
     /// The parts' rotation: the heading, then any tilt.
-    pub(in crate::draw) yaw: DQuat,
+    pub(super) yaw: DQuat,
     tilt: Option<Tilted>,
 }
 
@@ -25,7 +25,7 @@ struct Tilted {
 }
 
 impl Frame {
-    pub(in crate::draw) fn new(pose: Pose) -> Self {
+    pub(super) fn new(pose: Pose) -> Self {
         Self {
             pose,
             yaw: DQuat::from_rotation_z(pose.theta),
@@ -35,7 +35,7 @@ impl Frame {
 
     /// This frame with the chassis at `tilt` about `pivot` (robot frame): what is fixed
     /// to the chassis is drawn through it.
-    pub(in crate::draw) fn tilted(&self, pivot: DVec3, tilt: &Tilt) -> Self {
+    pub(super) fn tilted(&self, pivot: DVec3, tilt: &Tilt) -> Self {
         if tilt.is_level() {
             return *self;
         }
@@ -51,7 +51,7 @@ impl Frame {
         }
     }
 
-    pub(in crate::draw) fn point(&self, p: DVec3) -> DVec3 {
+    pub(super) fn point(&self, p: DVec3) -> DVec3 {
         let p = match self.tilt {
             Some(t) => t.pivot + t.turn * (p - t.pivot) + DVec3::Z * t.lift,
             None => p,
@@ -59,7 +59,7 @@ impl Frame {
         self.pose.transform_point(p.truncate()).extend(p.z)
     }
 
-    pub(in crate::draw) fn vector(&self, v: DVec2) -> DVec3 {
+    pub(super) fn vector(&self, v: DVec2) -> DVec3 {
         let (s, c) = self.pose.theta.sin_cos();
         DVec3::new(c * v.x - s * v.y, s * v.x + c * v.y, 0.0)
     }
