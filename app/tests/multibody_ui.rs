@@ -110,6 +110,16 @@ fn each_paper_routine_plays_in_the_multibody_model_and_uses_energy() {
             halfway > 0.0 && used > halfway,
             "{name}: {halfway} J then {used} J"
         );
+        // The scene draws each chassis as the multibody model holds it: on its rollers
+        // it is never exactly level and at rest height.
+        let state = h.state().state();
+        let drawn: Vec<_> = state.snapshot().robots[0]
+            .modules
+            .iter()
+            .map(|m| m.tilt)
+            .collect();
+        assert_eq!(drawn, state.world().tilts(0), "{name}");
+        assert!(drawn.iter().any(|t| !t.is_level()), "{name}: {drawn:?}");
         // The panel says it, to a tenth of a joule.
         let said = format!("Battery energy used: {used:.1} J");
         assert!(h.query_by_label(&said).is_some(), "{name}: no \"{said}\"");
