@@ -358,6 +358,40 @@ mod tests {
     }
 
     #[test]
+    fn a_routine_counted_the_energy_of_the_driving_before_it() {
+        let mut s = AppState::default();
+        s.set_physics(omnimod_sim::Model::Contact, *s.world().params());
+        // A second of driving in the Drive tab uses energy...
+        let mut input = s.input().clone();
+        input.twist = Twist::new(80.0, 0.0, 0.0);
+        s.set_input(input.clone());
+        for _ in 0..10 {
+            s.frame(0.1);
+        }
+        let driven = s.energy_used().unwrap_or_default();
+        assert!(driven > 0.0, "{driven} J");
+        input.twist = Twist::ZERO;
+        s.set_input(input);
+        // ...which the routine played from its start does not count.
+        s.set_routine(vec![Segment {
+            command: Command::Twist(Twist::new(0.0, 0.0, 0.3)),
+            duration: 2.0,
+        }]);
+        s.set_tab(Tab::Routine);
+        s.playback(Playback::Play);
+        s.frame(0.1);
+        let first = s.energy_used().unwrap_or_default();
+        assert!(
+            first > 0.0 && first < 0.5 * driven,
+            "{first} J after {driven} J"
+        );
+        for _ in 0..5 {
+            s.frame(0.1);
+        }
+        assert!(s.energy_used().unwrap_or_default() > first);
+    }
+
+    #[test]
     fn a_scenarios_wall_let_the_robot_through_unsaid() {
         let text = r#"{"version": 2, "chain": ["I"],
             "routine": [{"twist": {"vx": 60.0, "vy": 0.0, "omega": 0.0}, "duration": 6.0}],
