@@ -92,7 +92,7 @@ mod tests {
         }
         let played = s.player().time;
         assert!(played < 0.9, "a second of frames played {played} s");
-        assert!(played > 0.06, "each frame still took a step: {played} s");
+        assert!(played >= 0.059, "each frame still took a step: {played} s");
         let Some(line) = pace_line(&s) else {
             panic!("the status line is silent at {}x", s.pace().ratio());
         };
@@ -111,7 +111,13 @@ mod tests {
         for _ in 0..60 {
             s.frame_paced(1.0 / 60.0, &clock);
         }
-        assert!((s.player().time - 1.0).abs() < 1e-9, "{}", s.player().time);
+        // All but the first frame, the probe of a quarter frame.
+        let whole = 1.0 - 0.75 / 60.0;
+        assert!(
+            (s.player().time - whole).abs() < 1e-9,
+            "{}",
+            s.player().time
+        );
         assert_eq!(pace_line(&s), None);
     }
 

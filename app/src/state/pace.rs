@@ -15,6 +15,8 @@ pub const BEHIND: f64 = 0.95;
 /// How much each new frame's measurement counts (the rest is the frames before): a
 /// single slow frame (a garbage collection in the browser) does not halve the pace.
 const SMOOTHING: f64 = 0.3;
+/// The share of a frame simulated before anything is measured.
+const PROBE: f64 = 0.25;
 /// A frame's measurement counts at most this many times the cost known before it: a
 /// real slowdown is reached within a few frames, one stalled frame moves little.
 const MAX_JUMP: f64 = 4.0;
@@ -41,20 +43,22 @@ impl Default for Pace {
 /// How much of a frame of `frame_dt` seconds to simulate, when a second of it costs
 /// `cost` wall seconds: what fits in the frame's budget, but never less than `least`
 /// (one step of the model, so that each frame still moves) nor more than the frame.
+/// With nothing measured yet (a new model, a new floor) a quarter of the frame is the
+/// probe: a model far slower than real time costs one short frame, not a frozen one.
 #[must_use]
 pub fn plan(frame_dt: f64, cost: Option<f64>, least: f64) -> f64 {
     if !(frame_dt.is_finite() && frame_dt > 0.0) {
         return frame_dt;
     }
-    let Some(cost) = cost.filter(|c| c.is_finite() && *c > 0.0) else {
-        return frame_dt;
-    };
-    let budget = (frame_dt * SHARE).clamp(MIN_BUDGET_S, MAX_BUDGET_S);
     let least = if least.is_finite() {
         least.max(0.0)
     } else {
         0.0
     };
+    let Some(cost) = cost.filter(|c| c.is_finite() && *c > 0.0) else {
+        return (frame_dt * PROBE).max(least).min(frame_dt);
+    };
+    let budget = (frame_dt * SHARE).clamp(MIN_BUDGET_S, MAX_BUDGET_S);
     (budget / cost).max(least).min(frame_dt)
 }
 
@@ -73,10 +77,12 @@ impl Pace {
             return;
         }
         let cost = wall / simulated;
-        self.cost = Some(match self.cost {
-            Some(c) => c + SMOOTHING * (cost.min(MAX_JUMP * c) - c),
-            None => cost,
-        });
+        let Some(known) = self.cost else {
+            // The probe: short on purpose, so it says nothing about keeping up.
+            self.cost = Some(cost);
+            return;
+        };
+        self.cost = Some(known + SMOOTHING * (cost.min(MAX_JUMP * known) - known));
         let ratio = (simulated / frame_dt).min(1.0);
         self.ratio += SMOOTHING * (ratio - self.ratio);
     }
@@ -109,13 +115,33 @@ mod tests {
         (a - b).abs() < 1e-15
     }
 
+    /// A pace that has measured `cost` wall seconds per simulated second in its probe.
+    fn measured(cost: f64) -> Pace {
+        let mut pace = Pace::default();
+        let probe = pace.allow(FRAME, 0.0);
+        pace.observe(FRAME, probe, cost * probe);
+        pace
+    }
+
+    #[test]
+    fn the_first_frame_of_a_model_is_a_short_probe_that_says_nothing_about_keeping_up() {
+        let mut pace = Pace::default();
+        let probe = pace.allow(FRAME, 0.001);
+        assert!(close(probe, FRAME / 4.0));
+        pace.observe(FRAME, probe, 10.0 * probe);
+        assert!(!pace.behind());
+        assert!(close(pace.ratio(), 1.0));
+        // A model step longer than the probe: the probe takes the step.
+        assert!(close(Pace::default().allow(FRAME, 0.008), 0.008));
+    }
+
     #[test]
     fn a_model_that_keeps_up_simulates_every_frame_whole() {
         // 0.2 wall seconds per simulated second: a 60 Hz frame costs 3.3 ms.
-        let mut pace = Pace::default();
+        let mut pace = measured(0.2);
         for _ in 0..30 {
             let dt = pace.allow(FRAME, 0.001);
-            assert!((dt - FRAME).abs() < 1e-15);
+            assert!(close(dt, FRAME));
             pace.observe(FRAME, dt, 0.2 * dt);
         }
         assert!((pace.ratio() - 1.0).abs() < 1e-12);
@@ -126,10 +152,7 @@ mod tests {
     fn a_slow_model_gets_the_frames_budget_and_the_ratio_says_how_slow() {
         // 2 wall seconds per simulated second: a 60 Hz frame's budget (10 ms, 60 % of
         // it) covers 5 ms of simulation, 0.3 of real time.
-        let mut pace = Pace::default();
-        let first = pace.allow(FRAME, 0.001);
-        assert!((first - FRAME).abs() < 1e-15, "nothing measured yet");
-        pace.observe(FRAME, first, 2.0 * first);
+        let mut pace = measured(2.0);
         for _ in 0..40 {
             let dt = pace.allow(FRAME, 0.001);
             assert!((dt - 0.005).abs() < 1e-9, "{dt}");
@@ -139,10 +162,10 @@ mod tests {
         }
         assert!((pace.ratio() - 0.3).abs() < 1e-3, "{}", pace.ratio());
         assert!(pace.behind());
-        // Back to a fast model: the pace recovers within a few frames.
+        // Another model: measured afresh, from a probe.
         pace.forget();
         assert!(!pace.behind());
-        assert!(close(pace.allow(FRAME, 0.001), FRAME));
+        assert!(close(pace.allow(FRAME, 0.001), FRAME / 4.0));
     }
 
     #[test]
@@ -150,9 +173,8 @@ mod tests {
         // 50 wall seconds per simulated second: the budget covers 0.2 ms, less than the
         // model's 1 ms step, which each frame still takes (the frames get slower; the
         // simulation does not stop).
-        let mut pace = Pace::default();
-        pace.observe(FRAME, FRAME, 50.0 * FRAME);
-        assert!((pace.allow(FRAME, 0.001) - 0.001).abs() < 1e-15);
+        let pace = measured(50.0);
+        assert!(close(pace.allow(FRAME, 0.001), 0.001));
         // A step longer than the frame: the frame, no more.
         assert!(close(pace.allow(FRAME, 0.1), FRAME));
     }
@@ -169,8 +191,7 @@ mod tests {
 
     #[test]
     fn one_slow_frame_moves_the_pace_only_part_way() {
-        let mut pace = Pace::default();
-        pace.observe(FRAME, FRAME, 0.1 * FRAME);
+        let mut pace = measured(0.1);
         // A 100 ms pause in the middle (the browser collecting garbage).
         pace.observe(FRAME, FRAME, 0.1);
         assert!(close(pace.allow(FRAME, 0.001), FRAME));
@@ -182,7 +203,7 @@ mod tests {
 
     #[test]
     fn frames_that_simulate_nothing_or_bad_times_change_nothing() {
-        let mut pace = Pace::default();
+        let mut pace = measured(2.0);
         pace.observe(FRAME, FRAME, 2.0 * FRAME);
         let before = pace;
         for (frame, simulated, wall) in [
@@ -196,7 +217,7 @@ mod tests {
             assert_eq!(pace, before, "{frame} {simulated} {wall}");
         }
         assert!(plan(f64::NAN, Some(1.0), 0.0).is_nan());
-        assert!(close(plan(FRAME, Some(f64::NAN), 0.0), FRAME));
+        assert!(close(plan(FRAME, Some(f64::NAN), 0.0), FRAME / 4.0));
         assert!(close(plan(FRAME, Some(1.0), f64::NAN), 0.6 * FRAME));
     }
 }
