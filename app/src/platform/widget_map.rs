@@ -89,6 +89,8 @@ fn actionable(role: Role) -> bool {
             | Role::Link
             | Role::MenuItem
             | Role::Switch
+            // A collapsing header, such as the physics panel's, opens on a click.
+            | Role::DisclosureTriangle
     )
 }
 
@@ -110,13 +112,15 @@ mod tests {
                 let label = ui.label("Your answer");
                 ui.text_edit_singleline(&mut String::new())
                     .labelled_by(label.id);
+                egui::CollapsingHeader::new("Physics: model and parameters")
+                    .show(ui, |ui| ui.label("inside"));
             });
             // No renderer takes the font atlas here.
             out.textures_delta.clear();
         }
         let controls: serde_json::Value = serde_json::from_str(&map.latest()).unwrap();
         let controls = controls.as_array().unwrap();
-        assert_eq!(controls.len(), 2, "{controls:?}");
+        assert_eq!(controls.len(), 3, "{controls:?}");
         let named = |role: &str| {
             controls
                 .iter()
@@ -129,6 +133,10 @@ mod tests {
             "a field goes by the label that names it"
         );
         assert_eq!(named("Button"), Some("Lone II"));
+        assert_eq!(
+            named("DisclosureTriangle"),
+            Some("Physics: model and parameters")
+        );
         let c = controls
             .iter()
             .find(|c| c[0].as_str() == Some("Button"))
