@@ -141,6 +141,25 @@ impl OmnimodApp {
         self.clock = Some(now);
     }
 
+    /// Gives a comparison under way its slice of the frame: slices of steps until a
+    /// quarter of a 60 Hz frame has gone (by the clock), or one fixed slice where there
+    /// is no clock (tests, screenshots), so every frame stays responsive. True while it runs.
+    fn run_comparison(&mut self) -> bool {
+        const SLICE: usize = 200;
+        const BUDGET_S: f64 = 0.004;
+        const UNTIMED_SLICES: usize = 10;
+        let Some(now) = self.clock else {
+            return self.state.advance_comparison(SLICE * UNTIMED_SLICES);
+        };
+        let start = now();
+        while self.state.advance_comparison(SLICE) {
+            if now() - start > BUDGET_S {
+                return true;
+            }
+        }
+        false
+    }
+
     /// Uses `dialog` instead of the platform's file dialog (tests answer it themselves).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn use_file_dialog(&mut self, dialog: Box<dyn crate::io::files::Dialog>) {
@@ -201,6 +220,9 @@ impl eframe::App for OmnimodApp {
         match self.clock {
             Some(now) => self.state.frame_paced(dt, &now),
             None => self.state.frame(dt),
+        }
+        if self.run_comparison() {
+            ctx.request_repaint();
         }
         if self.state.moving() {
             ctx.request_repaint();

@@ -17,6 +17,22 @@ fn click(h: &mut Harness<'_, OmnimodApp>, label: &str) {
     h.get_by_label(label).click();
     // The click's command applies at the end of its frame; the window sizes itself over the next ones.
     h.run_steps(4);
+    settle(h);
+}
+
+/// Lets a comparison under way finish: it runs a slice of steps per frame.
+fn settle(h: &mut Harness<'_, OmnimodApp>) {
+    for _ in 0..2000 {
+        if h.state().state().comparing().is_none() {
+            break;
+        }
+        h.run_steps(1);
+    }
+    assert!(
+        h.state().state().comparing().is_none(),
+        "the comparison ran to its end"
+    );
+    h.run_steps(2);
 }
 
 fn view(h: &Harness<'_, OmnimodApp>) -> ComparisonView {
@@ -37,6 +53,7 @@ fn type_segment(h: &mut Harness<'_, OmnimodApp>, text: &str) {
     h.run_steps(1);
     h.key_press(egui::Key::Enter);
     h.run_steps(4);
+    settle(h);
 }
 
 fn notice(h: &Harness<'_, OmnimodApp>) -> String {
@@ -56,7 +73,7 @@ fn the_window_compares_either_model_in_both_frames_at_a_segment_length_it_says()
         ..Setup::default()
     });
     click(&mut h, "paper-2");
-    click(&mut h, "Compare kinematic and contact models");
+    click(&mut h, "Compare with the kinematic model");
     let first = view(&h);
     assert_eq!(first.model, Model::Contact);
     assert!(h.query_by_label("Kinematic vs contact model").is_some());
@@ -98,7 +115,12 @@ fn the_window_compares_either_model_in_both_frames_at_a_segment_length_it_says()
     assert_eq!(three.model, Model::Multibody);
     assert_eq!(three.segment_s, Some(3.0));
     assert!(!three.segment_assumed);
-    assert_eq!(three.samples, 12_001, "12 s at 1 ms and t = 0");
+    let dt = omnimod_sim::MultibodyParams::default().dt;
+    let samples = (12.0 / dt).round() as usize + 1;
+    assert_eq!(
+        three.samples, samples,
+        "12 s at the multibody step and t = 0"
+    );
     assert!((three.duration - 12.0).abs() < 1e-9);
     assert!(
         h.query_by_label_contains("3 s per segment, as chosen")
@@ -127,4 +149,32 @@ fn the_window_compares_either_model_in_both_frames_at_a_segment_length_it_says()
     // The routine itself keeps the presets' lengths: the window times only the comparison.
     let routine = &h.state().state().player().routine;
     assert!(routine.iter().all(|s| (s.duration - 5.0).abs() < 1e-12));
+}
+
+#[test]
+fn a_comparison_under_way_shows_how_far_it_is_and_can_be_stopped() {
+    let mut h = harness(Setup {
+        modules: vec![ModuleType::I, ModuleType::II],
+        size: [1600.0, 1000.0],
+        tab: Tab::Routine,
+        ..Setup::default()
+    });
+    h.get_by_label("paper-2").click();
+    h.run_steps(4);
+    h.get_by_label("Compare with the kinematic model").click();
+    // The click's frame starts it; the window's first frame only sizes it; the third shows it.
+    h.run_steps(3);
+    let Some((model, done)) = h.state().state().comparing() else {
+        panic!("the comparison finished in two frames");
+    };
+    assert_eq!(model, Model::Contact);
+    assert!(done > 0.0 && done < 1.0, "{done}");
+    assert!(
+        h.query_by_label_contains("Running the contact model beside the kinematic one")
+            .is_some()
+    );
+    h.get_by_label("Stop").click();
+    h.run_steps(2);
+    assert!(h.state().state().comparing().is_none());
+    assert!(h.state().state().comparison().is_none());
 }

@@ -140,9 +140,16 @@ fn the_comparisons_legends_covered_its_paths() {
     });
     h.get_by_label("paper-2").click();
     h.run_steps(2);
-    h.get_by_label("Compare kinematic and contact models")
-        .click();
+    h.get_by_label("Compare with the kinematic model").click();
     h.run_steps(4);
+    // The comparison runs a slice of steps per frame until the routine is done.
+    for _ in 0..2000 {
+        if h.state().state().comparing().is_none() {
+            break;
+        }
+        h.run_steps(1);
+    }
+    h.run_steps(2);
     for plot in ["Path of R plot", "theta plot", "x plot", "y plot"] {
         let plot = h.get_by_label(plot).rect();
         for run in ["kinematic", "contact"] {

@@ -270,10 +270,17 @@ fn comparing_the_models_shows_both_paths_and_the_papers_rmse() {
     h.run_steps(2);
     h.get_by_label("paper-2").click();
     h.run_steps(2);
-    h.get_by_label("Compare kinematic and contact models")
-        .click();
+    h.get_by_label("Compare with the kinematic model").click();
     // The click's command applies at the end of its frame; the window sizes itself over the next ones.
     h.run_steps(4);
+    // The comparison runs a slice of steps per frame until the routine is done.
+    for _ in 0..2000 {
+        if h.state().state().comparing().is_none() {
+            break;
+        }
+        h.run_steps(1);
+    }
+    h.run_steps(2);
     let rmse = h.state().state().comparison().expect("a comparison").rmse;
     assert!(rmse.y > 5.0 && rmse.y < 150.0, "{rmse:?}");
     assert!(h.query_by_label("Kinematic vs contact model").is_some());

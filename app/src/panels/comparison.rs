@@ -36,6 +36,9 @@ impl View for ComparisonPanel {
     fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
         let Some(view) = state.comparison() else {
             self.shown_for = None;
+            if let Some((model, done)) = state.comparing() {
+                running_window(ui, model, done, commands);
+            }
             return;
         };
         if self.shown_for != Some(view.segment_s) {
@@ -51,6 +54,9 @@ impl View for ComparisonPanel {
             .default_height(600.0)
             .show(ui.ctx(), |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
+                    if let Some((model, done)) = state.comparing() {
+                        running(ui, model, done);
+                    }
                     self.setup(ui, view, commands);
                     show(ui, view, rmse);
                 });
@@ -112,6 +118,35 @@ fn rows(view: &ComparisonView) -> [Row; 6] {
 }
 
 /// The plots, and with `rmse` the table of RMSE.
+/// The line a comparison under way shows: which model, and how far it is.
+fn running(ui: &mut Ui, model: Model, done: f64) {
+    let text = format!(
+        "Running the {} model beside the kinematic one: {:.0} %",
+        model.name(),
+        100.0 * done
+    );
+    ui.label(text);
+    ui.add(egui::ProgressBar::new(done as f32));
+}
+
+/// The window of a first comparison under way, with a button that stops it.
+fn running_window(ui: &mut Ui, model: Model, done: f64, commands: &mut Vec<Command>) {
+    let mut open = true;
+    egui::Window::new("Comparing the models")
+        .id(egui::Id::unique("comparison_window"))
+        .open(&mut open)
+        .default_width(420.0)
+        .show(ui.ctx(), |ui| {
+            running(ui, model, done);
+            if ui.button("Stop").clicked() {
+                commands.push(Command::CloseComparison);
+            }
+        });
+    if !open {
+        commands.push(Command::CloseComparison);
+    }
+}
+
 fn show(ui: &mut Ui, view: &ComparisonView, rmse: bool) {
     if rmse {
         ui.label(format!(

@@ -19,10 +19,11 @@ pub struct RoutinePanel;
 impl View for RoutinePanel {
     fn ui(&mut self, ui: &mut Ui, state: &AppState, commands: &mut Vec<Command>) {
         let compare = ui
-            .button("Compare kinematic and contact models")
+            .button("Compare with the kinematic model")
             .on_hover_text(
-                "Run the routine in both models and show both paths \
-                 and their RMSE, as the paper's Figs 7-10",
+                "Run the routine in the kinematic model and in the contact one (the \
+                 multibody one when the floor runs it); show both paths and their RMSE, \
+                 as the paper's Figs 7-10",
             )
             .clicked();
         if compare {

@@ -29,7 +29,7 @@ use omnimod_sim::{Motion, Pose, Preset, Scenario, Segment};
 use serde::{Deserialize, Serialize};
 
 use self::chain_model::ChainModel;
-use self::comparison::ComparisonView;
+use self::comparison::{ComparisonView, Pending};
 use self::designer::Designer;
 use self::drive::DriveInput;
 use self::exercises::Exercises;
@@ -86,6 +86,8 @@ pub struct AppState {
     notice: Option<Notice>,
     /// The last comparison of the routine (kinematic against contact or multibody), while its window is open.
     comparison: Option<ComparisonView>,
+    /// A comparison still running, a slice of steps per frame.
+    comparing: Option<Pending>,
     exercises: Exercises,
     /// What the selected robot's wheels were told in the last frame, for the scene's arrows.
     motion: Option<Motion>,
@@ -139,6 +141,7 @@ impl AppState {
             settings,
             notice: None,
             comparison: None,
+            comparing: None,
             exercises: Exercises::default(),
             motion: None,
             loaded: None,

@@ -8,8 +8,8 @@ mod setup;
 
 use omnimod_sim::glam::DVec2;
 use omnimod_sim::{
-    BodyRmse, Model, PAPER_SEGMENT_S, Preset, Rmse, Sample, Scenario, segment_seconds, step_count,
-    step_of,
+    BodyRmse, Comparing, Model, PAPER_SEGMENT_S, Preset, Rmse, Sample, Scenario, segment_seconds,
+    step_count, step_of,
 };
 
 pub use self::paper::paper_rmse;
@@ -17,8 +17,9 @@ pub use self::paper::paper_rmse;
 /// Most points kept per model: enough for a smooth plot, bounded for any routine.
 pub const MAX_POINTS: usize = 2000;
 
-/// Longest routine compared (s). The comparison runs synchronously in the UI
-/// thread at the compared model's step, so a longer one would freeze the app.
+/// Longest routine compared (s): the comparison advances a slice per frame, so a longer
+/// one only takes longer, but ten minutes of routine is already a long wait in the
+/// multibody model.
 pub const MAX_ROUTINE_S: f64 = 600.0;
 
 /// One kept sample of a run: time (s), pose of R (mm, rad) and body twist (mm/s, rad/s).
@@ -82,55 +83,115 @@ pub struct ComparisonView {
     compared: Vec<Point>,
 }
 
-/// Runs `scenario` in the kinematic and `setup`'s model and keeps at most
-/// `MAX_POINTS` points of each.
-pub fn run(scenario: &Scenario, setup: Setup) -> Result<ComparisonView, String> {
-    let duration = scenario.duration();
-    // A NaN duration is refused too.
-    if duration.is_nan() || duration > MAX_ROUTINE_S {
-        return Err(format!(
-            "the comparison runs routines of at most {MAX_ROUTINE_S:.0} s; this one lasts {duration:.1} s"
-        ));
-    }
-    let stride = stride(scenario, setup.model);
-    let mut kinematic = Vec::new();
-    let mut compared = Vec::new();
-    let mut last = None;
-    let mut index = 0usize;
-    let comparison = omnimod_sim::compare(scenario, setup.model, |kin, other| {
-        let pair = (Point::from(kin), Point::from(other));
-        // The cap holds even if the estimate of the samples were off; one place stays for the last.
-        if index.is_multiple_of(stride) && kinematic.len() < MAX_POINTS - 1 {
-            kinematic.push(pair.0);
-            compared.push(pair.1);
-            last = None;
-        } else {
-            last = Some(pair);
+/// A comparison under way: both runs advance a slice of steps at a time (the app
+/// gives it a slice per frame), keeping at most `MAX_POINTS` points of each.
+#[derive(Debug)]
+pub struct Pending {
+    comparing: Comparing,
+    setup: Setup,
+    duration: f64,
+    segment_s: Option<f64>,
+    stride: usize,
+    index: usize,
+    kinematic: Vec<Point>,
+    compared: Vec<Point>,
+    last: Option<(Point, Point)>,
+}
+
+impl Pending {
+    /// Sets both runs up; a routine too long, or one the model refuses, says why.
+    pub fn start(scenario: &Scenario, setup: Setup) -> Result<Self, String> {
+        let duration = scenario.duration();
+        // A NaN duration is refused too.
+        if duration.is_nan() || duration > MAX_ROUTINE_S {
+            return Err(format!(
+                "the comparison runs routines of at most {MAX_ROUTINE_S:.0} s; this one lasts {duration:.1} s"
+            ));
         }
-        index += 1;
-    })
-    .map_err(|e| e.to_string())?;
-    // The end of the routine is always shown, wherever the stride falls.
-    if let Some((kin, other)) = last {
-        kinematic.push(kin);
-        compared.push(other);
+        let comparing = Comparing::new(scenario, setup.model).map_err(|e| e.to_string())?;
+        Ok(Self {
+            comparing,
+            setup,
+            duration,
+            segment_s: segment_seconds(scenario),
+            stride: stride(scenario, setup.model),
+            index: 0,
+            kinematic: Vec::new(),
+            compared: Vec::new(),
+            last: None,
+        })
     }
-    let segment_s = segment_seconds(scenario);
-    Ok(ComparisonView {
-        model: setup.model,
-        rmse: comparison.rmse,
-        rmse_body: comparison.rmse_body,
-        preset: setup.preset,
-        duration,
-        samples: comparison.samples,
-        segment_s,
-        segment_assumed: setup.preset.is_some()
-            && setup.chosen_segment_s.is_none()
-            && segment_s == Some(PAPER_SEGMENT_S),
-        chosen_segment_s: setup.chosen_segment_s,
-        kinematic,
-        compared,
-    })
+
+    /// Compares up to `steps` more steps; true while the routine has more.
+    pub fn advance(&mut self, steps: usize) -> bool {
+        let Self {
+            comparing,
+            stride,
+            index,
+            kinematic,
+            compared,
+            last,
+            ..
+        } = self;
+        comparing.advance(steps, |kin, other| {
+            let pair = (Point::from(kin), Point::from(other));
+            // The cap holds even if the estimate of the samples were off; one place stays for the last.
+            if index.is_multiple_of(*stride) && kinematic.len() < MAX_POINTS - 1 {
+                kinematic.push(pair.0);
+                compared.push(pair.1);
+                *last = None;
+            } else {
+                *last = Some(pair);
+            }
+            *index += 1;
+        })
+    }
+
+    /// How far through the routine it is (0 to 1).
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        self.comparing.progress()
+    }
+
+    /// The model being compared.
+    #[must_use]
+    pub fn model(&self) -> Model {
+        self.setup.model
+    }
+
+    /// The comparison of what has run (the whole routine once `advance` returned false).
+    #[must_use]
+    pub fn finish(mut self) -> ComparisonView {
+        // The end of the routine is always shown, wherever the stride falls.
+        if let Some((kin, other)) = self.last.take() {
+            self.kinematic.push(kin);
+            self.compared.push(other);
+        }
+        let comparison = self.comparing.finish();
+        let setup = self.setup;
+        ComparisonView {
+            model: setup.model,
+            rmse: comparison.rmse,
+            rmse_body: comparison.rmse_body,
+            preset: setup.preset,
+            duration: self.duration,
+            samples: comparison.samples,
+            segment_s: self.segment_s,
+            segment_assumed: setup.preset.is_some()
+                && setup.chosen_segment_s.is_none()
+                && self.segment_s == Some(PAPER_SEGMENT_S),
+            chosen_segment_s: setup.chosen_segment_s,
+            kinematic: self.kinematic,
+            compared: self.compared,
+        }
+    }
+}
+
+/// Runs `scenario` in the kinematic and `setup`'s model to the end at once.
+pub fn run(scenario: &Scenario, setup: Setup) -> Result<ComparisonView, String> {
+    let mut pending = Pending::start(scenario, setup)?;
+    while pending.advance(usize::MAX) {}
+    Ok(pending.finish())
 }
 
 /// Every how many samples one is kept: the compare loop samples t = 0 and every step.

@@ -3,7 +3,7 @@
 
 use omnimod_sim::{Model, Preset, Scenario, segment_seconds};
 
-use super::{MAX_ROUTINE_S, Setup, run};
+use super::{MAX_ROUTINE_S, Pending, Setup};
 use crate::state::AppState;
 
 /// The segment length typed in the comparison window (s), checked: a positive, finite
@@ -89,15 +89,37 @@ impl AppState {
             preset: paper_routine(&scenario),
             chosen_segment_s,
         };
-        match run(&scenario, setup) {
-            Ok(view) => self.comparison = Some(view),
+        match Pending::start(&scenario, setup) {
+            Ok(pending) => self.comparing = Some(pending),
             Err(e) => self.tell(format!("cannot compare: {e}"), true),
         }
     }
 
-    /// Closing the comparison takes its paths out of the scene too.
+    /// Advances the comparison under way by up to `steps` steps and opens it once the
+    /// routine is done; true while it has more to run.
+    pub fn advance_comparison(&mut self, steps: usize) -> bool {
+        let Some(pending) = self.comparing.as_mut() else {
+            return false;
+        };
+        if pending.advance(steps) {
+            return true;
+        }
+        if let Some(done) = self.comparing.take() {
+            self.comparison = Some(done.finish());
+        }
+        false
+    }
+
+    /// How far the comparison under way is (0 to 1) and which model it runs, if one is.
+    #[must_use]
+    pub fn comparing(&self) -> Option<(Model, f64)> {
+        self.comparing.as_ref().map(|p| (p.model(), p.progress()))
+    }
+
+    /// Closing the comparison takes its paths out of the scene too, and stops one under way.
     pub fn close_comparison(&mut self) {
         self.comparison = None;
+        self.comparing = None;
     }
 }
 
