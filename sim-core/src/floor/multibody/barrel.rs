@@ -14,13 +14,14 @@ use glam::{DVec2, DVec3};
 
 /// Points along the arc (odd: one at the roller's middle).
 const ARC_POINTS: usize = 7;
-/// Points round each ring.
-const RING_POINTS: usize = 10;
+/// Points round each ring: the rounded ring's radius then varies by 0.03 mm as a roller
+/// turns (by 0.1 mm at 10 points, enough to slow a strafing pair measurably).
+const RING_POINTS: usize = 16;
 /// The thinnest a roller's end may be, as a share of its middle radius: a wheel of few
 /// rollers (each covering a wide arc) would otherwise need ends of no thickness.
 const END_SHARE: f64 = 0.35;
 /// The share of a roller's end radius its hull is rounded by ([`Barrel::border`]).
-const ROUNDING: f64 = 0.8;
+const ROUNDING: f64 = 0.95;
 
 /// One roller's shape and place on its wheel, in the roller's own frame (mm): x along
 /// its axle, the origin on the axle at its middle.

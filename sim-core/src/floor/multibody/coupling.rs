@@ -8,13 +8,18 @@
 //!   stiffness (`joint_stiffness`); pitch and roll are held by the seated cone; yaw is
 //!   free within the backlash (`ContactParams::backlash`, in total), where only the
 //!   joint's friction acts, and then meets the torsion stiffness (`joint_torsion`).
-//!   rapier softens one joint's constraints all alike, so translation and yaw are two
-//!   joints between the same two bodies, each with its own stiffness.
 //! - Separating (or no link): no joint.
+//!
+//! The stiffness beyond the play is a spring, not a softened limit: rapier's softness
+//! (a constraint's natural frequency) lets a loaded joint creep on step after step, and
+//! a pair of the paper's modules folds about its coupling (each module's free turn about
+//! its Q is a turn about the coupling point) under the little the rollers resist. So each
+//! step, [`World::hold_pins`] measures how far each pin stands in its play and sets the
+//! joint's motors: a spring (a motor towards the edge of the play, of the pin's stiffness,
+//! taken implicitly by rapier) on each axis beyond it, only friction inside.
 
 use rapier3d_f64::prelude::{
     GenericJoint, GenericJointBuilder, ImpulseJointHandle, JointAxesMask, JointAxis, MotorModel,
-    SpringCoefficients,
 };
 
 use super::convert::{KG_M2, M, pose};
@@ -57,6 +62,8 @@ pub(super) struct Coupling {
     pub(super) rear: usize,
     pub(super) hold: Hold,
     pub(super) joints: Vec<ImpulseJointHandle>,
+    /// A pin's springs beyond its play (none for the cone).
+    pub(super) springs: Option<Springs>,
 }
 
 /// A link as the world needs it: (front, rear, how it holds), with the two modules'
@@ -117,6 +124,7 @@ impl World {
             rear: w.rear,
             hold: w.hold,
             joints: handles,
+            springs: (w.hold == Hold::Pin).then(|| Springs::new(w.masses, p)),
         });
     }
 }
@@ -161,38 +169,90 @@ pub(super) fn joints(
             vec![b.build()]
         }
         Hold::Pin => {
-            let play = p.multibody.pin_play * M;
-            let soft = |k: f64, mass: f64| {
-                SpringCoefficients::new(
-                    (k / mass.max(f64::MIN_POSITIVE)).sqrt() / std::f64::consts::TAU,
-                    DAMPING_RATIO,
-                )
-            };
             let mut pin = frames(GenericJointBuilder::new(
                 JointAxesMask::ANG_X | JointAxesMask::ANG_Y,
-            ))
-            .softness(soft(kt, m));
-            if play > 0.0 {
-                for axis in [JointAxis::LinX, JointAxis::LinY, JointAxis::LinZ] {
-                    pin = pin.limits(axis, [-play, play]);
-                }
-            } else {
-                pin = pin.locked_axes(
-                    JointAxesMask::ANG_X | JointAxesMask::ANG_Y | JointAxesMask::LIN_AXES,
-                );
+            ));
+            for axis in SPRUNG {
+                pin = pin
+                    .motor_model(axis, MotorModel::ForceBased)
+                    .motor_velocity(axis, 0.0, 0.0);
             }
-            let half = c.backlash.to_radians() / 2.0;
-            let friction = PLAY_FRICTION * 2.0 * DAMPING_RATIO * (kr * inertia).sqrt();
-            let mut yaw = frames(GenericJointBuilder::new(JointAxesMask::empty()))
-                .softness(soft(kr, inertia))
-                .motor_model(JointAxis::AngZ, MotorModel::ForceBased)
-                .motor_velocity(JointAxis::AngZ, 0.0, friction);
-            yaw = if half > 0.0 {
-                yaw.limits(JointAxis::AngZ, [-half, half])
-            } else {
-                yaw.locked_axes(JointAxesMask::ANG_Z)
+            vec![pin.build()]
+        }
+    }
+}
+
+/// The pin's axes that are free within its play and sprung beyond it.
+const SPRUNG: [JointAxis; 4] = [
+    JointAxis::LinX,
+    JointAxis::LinY,
+    JointAxis::LinZ,
+    JointAxis::AngZ,
+];
+
+/// A pin's springs beyond its play: (half the play, stiffness, damping, friction inside)
+/// in translation (m, N/m, N s/m) and in yaw (rad, N m/rad, N m s/rad).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Springs {
+    pub(super) translation: [f64; 4],
+    pub(super) yaw: [f64; 4],
+}
+
+impl Springs {
+    pub(super) fn new(masses: [(f64, f64); 2], p: &FloorParams) -> Self {
+        let c = &p.contact;
+        let m = reduced(masses[0].0, masses[1].0);
+        let inertia = reduced(masses[0].1, masses[1].1) * KG_M2;
+        let (kt, kr) = (c.joint_stiffness * 1000.0, c.joint_torsion);
+        let (ct, cr) = (
+            2.0 * DAMPING_RATIO * (kt * m).sqrt(),
+            2.0 * DAMPING_RATIO * (kr * inertia).sqrt(),
+        );
+        Self {
+            translation: [p.multibody.pin_play * M, kt, ct, PLAY_FRICTION * ct],
+            yaw: [c.backlash.to_radians() / 2.0, kr, cr, PLAY_FRICTION * cr],
+        }
+    }
+}
+
+impl World {
+    /// Sets each pin's springs for where it stands in its play now (see the module's
+    /// documentation).
+    pub(super) fn hold_pins(&mut self) {
+        for c in &self.couplings {
+            let (Some(springs), Some(&joint)) = (c.springs, c.joints.first()) else {
+                continue;
             };
-            vec![pin.build(), yaw.build()]
+            let (Some(f), Some(r)) = (self.modules.get(c.front), self.modules.get(c.rear)) else {
+                continue;
+            };
+            let (Some(fb), Some(rb)) = (self.bodies.get(f.chassis), self.bodies.get(r.chassis))
+            else {
+                continue;
+            };
+            let (fp, rp) = (*fb.position(), *rb.position());
+            let Some(j) = self.joints.get_mut(joint, false) else {
+                continue;
+            };
+            let data = &mut j.data;
+            let rel = (fp * data.local_frame1).inverse() * (rp * data.local_frame2);
+            let (yaw, _, _) = rel
+                .rotation
+                .to_euler(rapier3d_f64::math::glamx::EulerRot::ZYX);
+            let at = [rel.translation.x, rel.translation.y, rel.translation.z, yaw];
+            for (k, axis) in SPRUNG.into_iter().enumerate() {
+                let [half, stiffness, damping, friction] = if k < 3 {
+                    springs.translation
+                } else {
+                    springs.yaw
+                };
+                let edge = at[k].clamp(-half, half);
+                if at[k] == edge {
+                    data.set_motor(axis, 0.0, 0.0, 0.0, friction);
+                } else {
+                    data.set_motor(axis, edge, 0.0, stiffness, damping);
+                }
+            }
         }
     }
 }

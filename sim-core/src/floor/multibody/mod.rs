@@ -54,6 +54,7 @@ impl Floor {
         let mut failed = false;
         for _ in 0..n {
             let duties = self.drive_motors(&mut world, &drive);
+            world.hold_pins();
             world.step(h);
             let sizes: Vec<usize> = self.modules.iter().map(|s| s.wheel_speed.len()).collect();
             let loads = world.loads(&sizes, h);

@@ -25,12 +25,13 @@ impl Default for MultibodyParams {
     fn default() -> Self {
         Self {
             // 2 ms in 4 substeps of 0.5 ms: the rollers (6 g on impulse joints under a
-            // 400 g chassis) need the 0.5 ms substeps to carry their load without
-            // bouncing (3 substeps do not); steps of 1 ms in them cost twice as much for
-            // the same motion (the contact stiffness follows the substep).
+            // 400 g chassis) need 0.5 ms substeps to carry their load without bouncing
+            // (fewer substeps do not); 1 ms steps of 4 substeps cost twice as much for
+            // the same motion.
             dt: 0.002,
             solver_iterations: 4.0,
-            roller_bearing_friction: 0.5,
+            // A plain bearing: friction 0.1 on the 1 mm pin of a roller carrying 1.5 N.
+            roller_bearing_friction: 0.15,
             pin_play: 0.2,
         }
     }

@@ -18,8 +18,9 @@ pub(super) const WALL: Group = Group::GROUP_2;
 pub(super) const CHASSIS: Group = Group::GROUP_3;
 pub(super) const TREAD: Group = Group::GROUP_4;
 
-/// A contact's natural frequency times the substep (see [`World::step`]).
-const CONTACT_STIFFNESS: f64 = 0.25;
+/// A contact's natural frequency (Hz) and damping ratio (see [`World::step`]).
+const CONTACT_FREQUENCY: f64 = 250.0;
+const CONTACT_DAMPING: f64 = 2.0;
 /// Height of a wall (mm): above any chassis.
 const WALL_HEIGHT: f64 = 200.0;
 
@@ -98,6 +99,11 @@ impl World {
             // Stiff chains of light rollers on heavier hubs converge better from the
             // last step's joint impulses.
             warmstart_joints: true,
+            // Coulomb friction at each contact point: rapier's simplified model adds a
+            // twist friction that resists a roller turning about the contact normal (a
+            // roller off the wheel's bottom has that turn), which a point contact does not
+            // resist, and it held a strafing pair to 80 % of its speed.
+            friction_model: FrictionModel::Coulomb,
             ..IntegrationParameters::default()
         };
         let mut colliders = ColliderSet::new();
@@ -156,13 +162,12 @@ impl World {
     /// One rapier step of `dt` seconds.
     pub(super) fn step(&mut self, dt: f64) {
         self.integration.dt = dt;
-        // rapier softens a contact by its effective mass, so a 6 g roller's contact is as
-        // soft as its mass makes it: rapier's default (60 Hz) lets a loaded roller sink
-        // millimetres. As stiff as the substep resolves (a quarter period per substep,
-        // 500 Hz at 0.5 ms) it sinks under a micrometre and stays stable; stiffer
-        // bounces the rollers.
-        let substep = dt / self.integration.num_solver_iterations.max(1) as f64;
-        let contact = SpringCoefficients::new(CONTACT_STIFFNESS / substep, 1.0);
+        // rapier softens a contact by its effective mass: at its default (60 Hz) a 6 g
+        // roller's contact is a 1 N/mm spring and a loaded roller sinks millimetres. At
+        // 250 Hz it is 15 N/mm, a rubber roller's (it sinks 0.15 mm under its 2.5 N), and
+        // overdamped as rubber is. Stiffer, at 0.5 ms substeps, the rollers chatter: at
+        // 500 Hz a lone module hopped off the floor within seconds of turning.
+        let contact = SpringCoefficients::new(CONTACT_FREQUENCY, CONTACT_DAMPING);
         self.integration.contact_softness = contact;
         self.integration.static_contact_softness = contact;
         self.pipeline.step(
