@@ -1,351 +1,328 @@
-//! The multibody model: what a student relies on.
+//! The multibody model: what a student relies on. A lone module drives where its wheels
+//! send it, a pair strafes and turns as the kinematic model says, the caster carries what
+//! the centre of mass puts on it, docking lifts the caster off the floor, walls stop
+//! bodies, runs repeat bit for bit and stay finite.
 #![allow(clippy::expect_used, clippy::unwrap_used)]
 
-use omnimod_sim::glam;
-use omnimod_sim::{Command, Floor, FloorParams, Model, ModuleType, Pose, Twist};
+use omnimod_sim::FloorEventKind as Kind;
+use omnimod_sim::floor::Stage;
+use omnimod_sim::{
+    Command, ContactParams, Floor, FloorParams, Latch, Model, ModuleType, Pose, Preset, Runner,
+    Scenario, Twist, Wall,
+};
 
-fn lone(twist: Twist) -> Floor {
-    let n: usize = std::env::var("MB_N")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1);
-    let types = [ModuleType::I, ModuleType::I, ModuleType::II, ModuleType::II];
-    let types: Vec<ModuleType> = if n == 1 {
-        vec![ModuleType::I]
-    } else if n == 2 {
-        vec![ModuleType::I, ModuleType::II]
-    } else {
-        types[..n].to_vec()
-    };
-    let mut p = FloorParams::default();
-    p.multibody.dt = dt();
-    let mut f = Floor::new(p, Model::Multibody).unwrap();
-    f.add_robot(&types, Pose::ORIGIN).unwrap();
-    f.set_command(0, Command::Twist(twist)).unwrap();
-    f
+/// The multibody model's step (s).
+const DT: f64 = 0.002;
+/// Gravity (m/s^2).
+const G: f64 = 9.81;
+
+fn floor(params: FloorParams) -> Floor {
+    Floor::new(params, Model::Multibody).expect("floor")
 }
 
-fn dt() -> f64 {
-    std::env::var("MB_DT")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0.001)
+fn run(f: &mut Floor, seconds: f64) {
+    for _ in 0..(seconds / DT).round() as usize {
+        f.step(DT);
+    }
+}
+
+/// Each module's wheel loads and caster load (N) and wheel speeds (rad/s), averaged over
+/// `seconds`: contacts on rollers that come and go make single steps jitter.
+fn mean_loads(f: &mut Floor, seconds: f64) -> Vec<(Vec<f64>, f64, Vec<f64>)> {
+    let n = (seconds / DT).round() as usize;
+    let mut out: Vec<(Vec<f64>, f64, Vec<f64>)> = f
+        .modules()
+        .iter()
+        .map(|s| {
+            (
+                vec![0.0; s.wheel_load.len()],
+                0.0,
+                vec![0.0; s.wheel_speed.len()],
+            )
+        })
+        .collect();
+    for _ in 0..n {
+        f.step(DT);
+        for (o, s) in out.iter_mut().zip(f.modules()) {
+            for (a, b) in o.0.iter_mut().zip(&s.wheel_load) {
+                *a += b / n as f64;
+            }
+            o.1 += s.caster_load / n as f64;
+            for (a, b) in o.2.iter_mut().zip(&s.wheel_speed) {
+                *a += b / n as f64;
+            }
+        }
+    }
+    out
+}
+
+/// The body twist of the robot of module 0, averaged over `seconds` (mm/s, rad/s).
+fn mean_twist(f: &mut Floor, seconds: f64) -> Twist {
+    let n = (seconds / DT).round() as usize;
+    let mut t = Twist::ZERO;
+    for _ in 0..n {
+        f.step(DT);
+        let (_, s) = f.robot_state(0).unwrap();
+        t = Twist::new(t.vx + s.vx, t.vy + s.vy, t.omega + s.omega);
+    }
+    let k = n as f64;
+    Twist::new(t.vx / k, t.vy / k, t.omega / k)
 }
 
 #[test]
-fn explore() {
-    let mut f = lone(Twist::new(80.0, 0.0, 0.0));
-    let t0 = std::time::Instant::now();
-    let (mut vy2, mut heave2, mut n, mut lmin, mut lmax) = (0.0, 0.0, 0.0, f64::MAX, 0.0f64);
-    let steps = (3.0 / dt()).round() as usize;
-    for i in 0..steps {
-        f.step(dt());
-        let s = &f.modules()[0];
-        if i > steps / 6 {
-            let local = glam::DVec2::from_angle(-s.pose.theta).rotate(s.velocity.truncate());
-            vy2 += local.y * local.y;
-            heave2 += s.heave * s.heave;
-            n += 1.0;
-            lmin = lmin.min(s.wheel_load[0]);
-            lmax = lmax.max(s.wheel_load[0]);
-        }
-    }
+fn a_lone_module_drives_straight_at_the_speed_its_wheels_give_and_does_not_strafe() {
+    let mut f = floor(FloorParams::default());
+    f.add_robot(&[ModuleType::I], Pose::ORIGIN).unwrap();
+    f.set_command(0, Command::Twist(Twist::new(80.0, 0.0, 0.0)))
+        .unwrap();
+    run(&mut f, 0.5);
+    let t = mean_twist(&mut f, 1.0);
+    let speeds = mean_loads(&mut f, 1.0)[0].2.clone();
     let s = &f.modules()[0];
-    println!(
-        "pose {:?} rms vy {:.3} heave {:.4} load {:.3}..{:.3} caster {:.3} E {:.3} {:?}",
-        s.pose,
-        (vy2 / n as f64).sqrt(),
-        (heave2 / n).sqrt(),
-        lmin,
-        lmax,
-        s.caster_load,
-        s.energy,
-        t0.elapsed()
+    // The wheels roll the chassis at r * speed (left forward positive, the right mirrored):
+    // stated tolerance 3 %, rollers and contacts give a little.
+    let rolled = 27.3 * (speeds[0] - speeds[1]) / 2.0;
+    assert!((t.vx - rolled).abs() < 0.03 * rolled, "{t:?} vs {rolled}");
+    // Open loop, a loaded motor turns a little slower than told (80 mm/s): within 5 %.
+    assert!(t.vx > 76.0 && t.vx <= 80.5, "{t:?}");
+    // No sideways drift (under 1 % of the speed) and no turn (under 0.01 rad in 2.5 s).
+    assert!(t.vy.abs() < 0.8, "{t:?}");
+    assert!(
+        s.pose.theta.abs() < 0.01 && s.pose.y.abs() < 2.0,
+        "{:?}",
+        s.pose
     );
+    assert!(s.energy > 0.0, "the battery gave the motors energy");
+}
+
+/// The RMSE of the multibody model against the kinematic one over `scenario`:
+/// (x, y, theta) in mm and rad.
+fn rmse_against_kinematic(scenario: &Scenario) -> [f64; 3] {
+    let dt = scenario.floor.multibody.dt;
+    let mut kin = Runner::with_step(scenario, Model::Kinematic, dt).unwrap();
+    let mut mb = Runner::with_step(scenario, Model::Multibody, dt).unwrap();
+    let (mut sum, mut n) = ([0.0; 3], 0.0);
+    loop {
+        let (a, b) = (kin.sample(), mb.sample());
+        let d = [
+            a.pose.x - b.pose.x,
+            a.pose.y - b.pose.y,
+            a.pose.theta - b.pose.theta,
+        ];
+        for (s, d) in sum.iter_mut().zip(d) {
+            *s += d * d;
+        }
+        n += 1.0;
+        if !(kin.advance() && mb.advance()) {
+            break;
+        }
+    }
+    sum.map(|s| (s / n).sqrt())
 }
 
 #[test]
-fn rest() {
-    let mut f = lone(Twist::new(0.0, 0.0, 0.0));
-    for _ in 0..500 {
-        f.step(0.001);
-    }
-    let s = &f.modules()[0];
-    println!(
-        "rest heave {:.5} pitch {:.6} loads {:?} caster {:.4}",
-        s.heave, s.pitch, s.wheel_load, s.caster_load
+fn the_pair_strafes_and_turns_in_place_as_the_kinematic_model_says() {
+    // Strafe left at 80 mm/s for 2 s, then turn in place at 0.3 rad/s for 2 s.
+    let mut s = Scenario::preset(Preset::Paper2, 2.0);
+    s.routine.truncate(2);
+    s.routine[0].command = Command::Twist(Twist::new(0.0, 80.0, 0.0));
+    s.routine[1].command = Command::Twist(Twist::new(0.0, 0.0, 0.3));
+    let [x, y, theta] = rmse_against_kinematic(&s);
+    // Stated tolerance: the open-loop motors lose some 9 % of the strafe's speed to the
+    // rollers' resistance, 15 mm over the 160 mm strafe, which the turn then carries
+    // along: y within 30 mm RMS, x within 10 mm, the heading within 0.05 rad.
+    assert!(
+        x < 10.0 && y < 30.0 && theta < 0.05,
+        "x {x} y {y} theta {theta}"
     );
-}
-
-#[test]
-fn paper() {
-    use omnimod_sim::{Preset, Runner, Scenario};
-    for preset in Preset::ALL {
-        let s = Scenario::preset(preset, 5.0);
-        let dt = s.floor.multibody.dt;
-        let mut kin = Runner::with_step(&s, Model::Kinematic, dt).unwrap();
-        let mut mb = Runner::with_step(&s, Model::Multibody, dt).unwrap();
-        let t0 = std::time::Instant::now();
-        let mut sum = [0.0; 6];
-        let mut n = 0.0;
-        loop {
-            let (a, b) = (kin.sample(), mb.sample());
-            let d = [
-                a.pose.x - b.pose.x,
-                a.pose.y - b.pose.y,
-                a.pose.theta - b.pose.theta,
-                a.twist.vx - b.twist.vx,
-                a.twist.vy - b.twist.vy,
-                a.twist.omega - b.twist.omega,
-            ];
-            for (s, d) in sum.iter_mut().zip(d) {
-                *s += d * d;
-            }
-            n += 1.0;
-            if !(kin.advance() && mb.advance()) {
-                break;
-            }
-        }
-        let r = sum.map(|s| (s / n).sqrt());
-        let e: f64 = mb.floor().modules().iter().map(|m| m.energy).sum();
-        println!(
-            "{} rmse x {:.2} y {:.2} th {:.4} vx {:.2} vy {:.2} om {:.4}  E {:.2} J  {:?}",
-            preset.name(),
-            r[0],
-            r[1],
-            r[2],
-            r[3],
-            r[4],
-            r[5],
-            e,
-            t0.elapsed()
-        );
-    }
-}
-
-#[test]
-fn motions() {
-    for (types, twist) in [
-        (vec![ModuleType::I], Twist::new(80.0, 0.0, 0.0)),
-        (vec![ModuleType::I], Twist::new(0.0, 0.0, 0.3)),
-        (
-            vec![ModuleType::I, ModuleType::II],
-            Twist::new(80.0, 0.0, 0.0),
-        ),
-        (
-            vec![ModuleType::I, ModuleType::II],
-            Twist::new(0.0, 80.0, 0.0),
-        ),
-        (
-            vec![ModuleType::I, ModuleType::II],
-            Twist::new(0.0, 0.0, 0.3),
-        ),
-    ] {
-        let mut p = FloorParams::default();
-        p.contact = omnimod_sim::ContactParams::paper_comparison();
-        p.multibody.roller_bearing_friction = std::env::var("MB_BF")
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(0.5);
-        let model = if std::env::var("MB_CONTACT").is_ok() {
-            Model::Contact
-        } else {
-            Model::Multibody
-        };
-        let mut f = Floor::new(p, model).unwrap();
-        f.add_robot(&types, Pose::ORIGIN).unwrap();
-        f.set_command(0, Command::Twist(twist)).unwrap();
-        let mut acc = [0.0; 3];
-        for i in 0..1000 {
-            f.step(0.002);
-            if i >= 500 {
-                let (_, t) = f.robot_state(0).unwrap();
-                acc[0] += t.vx / 500.0;
-                acc[1] += t.vy / 500.0;
-                acc[2] += t.omega / 500.0;
-            }
-        }
-        let s = &f.modules()[0];
-        println!(
-            "{:?} {:?} -> {:.2} {:.2} {:.4}  ws {:?} cmd {:?} rr {:?} slip {:?} load {:?} pitch {:.4} heave {:.3}",
-            types,
-            twist,
-            acc[0],
-            acc[1],
-            acc[2],
-            s.wheel_speed,
-            s.wheel_command,
-            s.roller_rate,
-            s.axle_slip,
-            s.wheel_load,
-            s.pitch,
-            s.heave
-        );
-    }
-}
-
-#[test]
-fn pair_debug() {
-    let mut p = FloorParams::default();
-    p.contact = omnimod_sim::ContactParams::paper_comparison();
-    p.multibody.roller_bearing_friction = std::env::var("MB_BF")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0.5);
-    p.contact.backlash = std::env::var("MB_BL")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1.5);
-    p.contact.joint_torsion = std::env::var("MB_JT")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(2.0);
-    let mut f = Floor::new(p, Model::Multibody).unwrap();
+    // And it does move: a pair that did not strafe would lag by 90 mm RMS.
+    let mut f = floor(FloorParams {
+        contact: ContactParams::paper_comparison(),
+        ..FloorParams::default()
+    });
     f.add_robot(&[ModuleType::I, ModuleType::II], Pose::ORIGIN)
         .unwrap();
     f.set_command(0, Command::Twist(Twist::new(0.0, 80.0, 0.0)))
         .unwrap();
-    for i in 0..1000 {
-        f.step(0.002);
-        if i % 100 == 99 {
-            for s in f.modules() {
-                println!("pose {:.2?}", s.pose);
-                println!(
-                    "t {:.1} v {:.2?} ws {:.3?} rr {:.2?} slip {:.2?} load {:.2?} caster {:.2} latch {:.3} pitch {:.4} roll {:.4} heave {:.3}",
-                    f.time(),
-                    s.velocity,
-                    s.wheel_speed,
-                    s.roller_rate,
-                    s.axle_slip,
-                    s.wheel_load,
-                    s.caster_load,
-                    s.latch,
-                    s.pitch,
-                    s.roll,
-                    s.heave
-                );
-            }
-        }
-    }
-}
-
-#[test]
-fn pair_avg() {
-    let mut p = FloorParams::default();
-    p.contact = omnimod_sim::ContactParams::paper_comparison();
-    let vx: f64 = std::env::var("MB_VX")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0.0);
-    let mut f = Floor::new(p, Model::Multibody).unwrap();
-    f.add_robot(&[ModuleType::I, ModuleType::II], Pose::ORIGIN)
-        .unwrap();
-    f.set_command(0, Command::Twist(Twist::new(vx, 80.0 - vx, 0.0)))
-        .unwrap();
-    let mut load = [[0.0; 2]; 2];
-    let mut slip = [[0.0; 2]; 2];
-    let mut ws = [[0.0; 2]; 2];
-    let mut rr = [[0.0; 2]; 2];
-    let mut vy = 0.0;
-    let mut zmin: f64 = 0.0;
-    let mut zmax: f64 = 0.0;
-    for i in 0..1500 {
-        f.step(0.002);
-        if i >= 500 {
-            for m in 0..2 {
-                let s = &f.modules()[m];
-                for w in 0..2 {
-                    load[m][w] += s.wheel_load[w] / 1000.0;
-                    slip[m][w] += s.axle_slip[w].abs() / 1000.0;
-                    ws[m][w] += s.wheel_speed[w] / 1000.0;
-                    rr[m][w] += s.roller_rate[w] / 1000.0;
-                }
-                zmin = zmin.min(s.heave);
-                zmax = zmax.max(s.heave);
-            }
-            vy += f.robot_state(0).unwrap().1.vy / 1000.0;
-        }
-    }
-    println!(
-        "vy {vy:.2} load {load:.2?} |slip| {slip:.2?} ws {ws:.3?} rr {rr:.2?} heave {zmin:.3}..{zmax:.3}"
+    run(&mut f, 0.5);
+    let t = mean_twist(&mut f, 1.0);
+    assert!(
+        t.vy > 70.0 && t.vx.abs() < 2.0 && t.omega.abs() < 0.01,
+        "{t:?}"
     );
 }
 
 #[test]
-fn paper1_trace() {
-    use omnimod_sim::{Preset, Runner, Scenario};
-    let s = Scenario::preset(Preset::Paper1, 5.0);
-    let dt = s.floor.multibody.dt;
-    let mut mb = Runner::with_step(&s, Model::Multibody, dt).unwrap();
-    let mut i = 0;
-    loop {
-        let tt = mb.floor().time();
-        if (tt > 2.55 && tt < 2.80) || i % 125 == 0 {
-            let m = &mb.floor().modules()[0];
-            let (p, t) = mb.floor().robot_state(0).unwrap();
-            println!(
-                "t {:.2} pose {:.1} {:.1} {:.3} twist {:.1} {:.1} {:.3} ws {:.2?} cmd {:.2?} load {:.2?} caster {:.2} pitch {:.4} roll {:.4} heave {:.3}",
-                mb.floor().time(),
-                p.x,
-                p.y,
-                p.theta,
-                t.vx,
-                t.vy,
-                t.omega,
-                m.wheel_speed,
-                m.wheel_command,
-                m.wheel_load,
-                m.caster_load,
-                m.pitch,
-                m.roll,
-                m.heave
-            );
-        }
-        i += 1;
-        if !mb.advance() {
-            break;
-        }
+fn the_chassis_rests_level_and_the_caster_carries_what_the_centre_of_mass_puts_on_it() {
+    let latch = Latch::default();
+    // The caster is 41.9 mm behind the axle; the axle's wheels carry the rest.
+    let caster_x = latch.caster_x(0.0);
+    assert!((caster_x + 41.92).abs() < 0.01, "{caster_x}");
+    // The module's centre of mass sits where `caster_load` says: 20 % puts it 8.4 mm
+    // behind the axle, 40 % at 16.8 mm. Moments about the axle then give the caster
+    // 0.2 (0.4) of the 0.625 kg x 9.81 = 6.13 N weight: 1.23 N (2.45 N).
+    for share in [0.2, 0.4] {
+        let mut f = floor(FloorParams {
+            contact: ContactParams {
+                caster_load: share,
+                ..ContactParams::default()
+            },
+            ..FloorParams::default()
+        });
+        f.add_robot(&[ModuleType::I], Pose::ORIGIN).unwrap();
+        run(&mut f, 0.3);
+        let loads = mean_loads(&mut f, 0.5);
+        let (wheel_load, caster_load) = (&loads[0].0, loads[0].1);
+        let s = &f.modules()[0];
+        let weight = 0.625 * G;
+        let com_x = share * caster_x;
+        let caster = weight * com_x / caster_x;
+        assert!(
+            (caster_load - caster).abs() < 0.02 * caster,
+            "{share}: caster {caster_load} N, statics {caster} N"
+        );
+        let wheels: f64 = wheel_load.iter().sum();
+        assert!(
+            (wheels - (weight - caster)).abs() < 0.02 * weight,
+            "{share}: wheels {wheels} N"
+        );
+        assert!(
+            (wheel_load[0] - wheel_load[1]).abs() < 0.02 * weight,
+            "{wheel_load:?}"
+        );
+        // Level within 0.3 deg: the rubber contacts and the servo give a tenth of a mm
+        // under the caster's load, 42 mm behind the axle.
+        assert!(s.pitch.abs() < 5e-3 && s.roll.abs() < 1e-3, "level: {s:?}");
+        assert!(s.heave.abs() < 0.5, "rests on its rollers: {} mm", s.heave);
     }
 }
 
 #[test]
-fn heading_trace() {
-    for (theta, twist) in [
-        (0.8, Twist::new(80.0, 0.0, 0.0)),
-        (0.0, Twist::new(80.0, 0.0, 0.3)),
-        (0.0, Twist::new(0.0, 0.0, 0.3)),
-    ] {
-        let mut p = FloorParams::default();
-        p.contact = omnimod_sim::ContactParams::paper_comparison();
-        p.motor_limit.enforce = false;
-        let mut f = Floor::new(p, Model::Multibody).unwrap();
-        f.add_robot(&[ModuleType::I], Pose::new(0.0, 0.0, theta))
-            .unwrap();
-        f.set_command(0, Command::Twist(twist)).unwrap();
-        let mut hmax: f64 = 0.0;
-        let mut at = 0.0;
-        for _ in 0..4000 {
-            f.step(0.002);
-            let h = f.modules()[0].heave.abs();
-            if (f.time() - 1.0).abs() < 1e-9 || (f.time() - 2.5).abs() < 1e-9 {
-                let (p, t) = f.robot_state(0).unwrap();
-                println!(
-                    "\nat {:.2} {:.1} {:.1} {:.3} {:.1} {:.1} {:.3}",
-                    f.time(),
-                    p.x,
-                    p.y,
-                    p.theta,
-                    t.vx,
-                    t.vy,
-                    t.omega
-                );
-            }
-            if h > hmax {
-                hmax = h;
-                at = f.time();
-            }
+fn a_docking_pair_is_captured_latches_lifts_its_casters_off_the_floor_and_moves_as_one() {
+    let mut f = floor(FloorParams::default());
+    f.add_robot(&[ModuleType::I], Pose::ORIGIN).unwrap();
+    // The rear module's cone tip 5 mm behind the front's socket, 2 mm to the side.
+    f.add_robot(&[ModuleType::II], Pose::new(-132.0 - 5.0, 2.0, 0.0))
+        .unwrap();
+    run(&mut f, 0.1);
+    let loads = mean_loads(&mut f, 0.1);
+    let before = [loads[0].1, loads[1].1];
+    assert!(before.iter().all(|&c| c > 1.0), "casters down: {before:?}");
+    f.dock(0, 1).expect("in capture");
+    let mut stages = Vec::new();
+    for _ in 0..1000 {
+        f.step(DT);
+        if let Some(l) = f.links().next()
+            && stages.last() != Some(&l.stage)
+        {
+            stages.push(l.stage);
         }
-        let (p, t) = f.robot_state(0).unwrap();
-        println!("\nstart {theta} {twist:?}: max heave {hmax:.3} at {at:.2} end {p:?} {t:?}");
     }
+    assert_eq!(stages, [Stage::Centring, Stage::Latching, Stage::Locked]);
+    assert_eq!(f.robots().len(), 1);
+    for m in 0..2 {
+        let s = &f.modules()[m];
+        assert!((s.latch - Latch::default().travel).abs() < 1e-9);
+        // The arm turned up and the ball left the floor: it carries nothing, the wheels all.
+        assert!(s.caster_load == 0.0, "module {m} caster {}", s.caster_load);
+    }
+    let wheels: f64 = mean_loads(&mut f, 0.2)
+        .iter()
+        .flat_map(|l| l.0.iter())
+        .sum();
+    assert!((wheels - 1.25 * G).abs() < 0.05 * 1.25 * G, "{wheels} N");
+    // Centred: one pitch apart, in line.
+    let (a, b) = (f.modules()[0].pose, f.modules()[1].pose);
+    assert!(
+        ((a.x - b.x).hypot(a.y - b.y) - 132.0).abs() < 1.0,
+        "{a:?} {b:?}"
+    );
+    assert!((a.y - b.y).abs() < 1.0 && (a.theta - b.theta).abs() < 0.03);
+    // As one: a strafe moves both modules sideways together.
+    f.set_command(0, Command::Twist(Twist::new(0.0, 60.0, 0.0)))
+        .unwrap();
+    run(&mut f, 1.5);
+    let (a2, b2) = (f.modules()[0].pose, f.modules()[1].pose);
+    assert!(a2.y - a.y > 60.0 && b2.y - b.y > 60.0, "{a2:?} {b2:?}");
+    assert!(((a2.y - a.y) - (b2.y - b.y)).abs() < 2.0);
+    assert!(((a2.x - b2.x).hypot(a2.y - b2.y) - 132.0).abs() < 1.0);
+}
+
+#[test]
+fn a_wall_stops_a_module_driven_into_it() {
+    let mut f = floor(FloorParams::default());
+    f.add_robot(&[ModuleType::I], Pose::ORIGIN).unwrap();
+    // A wall across the path, its face 100 mm ahead of the axle.
+    f.add_wall(Wall {
+        centre: omnimod_sim::glam::DVec2::new(110.0, 0.0),
+        theta: std::f64::consts::FRAC_PI_2,
+        length: 400.0,
+        width: 20.0,
+    })
+    .unwrap();
+    f.set_command(0, Command::Twist(Twist::new(80.0, 0.0, 0.0)))
+        .unwrap();
+    run(&mut f, 3.0);
+    // The chassis's front face (64 mm ahead of the axle) stops at the wall's face.
+    let x = f.modules()[0].pose.x;
+    assert!(x < 100.0 - 64.0 + 1.0 && x > 30.0, "stopped at {x}");
+    assert!(f.modules()[0].velocity.x.abs() < 2.0);
+    assert_eq!(
+        f.events()
+            .iter()
+            .filter(|e| e.kind == Kind::HitWall)
+            .count(),
+        1
+    );
+}
+
+/// A pair strafing and turning, then a lone module added beside it.
+fn scene() -> Floor {
+    let mut f = floor(FloorParams {
+        contact: ContactParams::paper_comparison(),
+        ..FloorParams::default()
+    });
+    f.add_robot(&[ModuleType::I, ModuleType::II], Pose::ORIGIN)
+        .unwrap();
+    f.set_command(0, Command::Twist(Twist::new(30.0, 60.0, 0.2)))
+        .unwrap();
+    run(&mut f, 0.4);
+    f.add_robot(&[ModuleType::II], Pose::new(0.0, -300.0, 0.5))
+        .unwrap();
+    f.set_command(2, Command::Twist(Twist::new(50.0, 0.0, 0.0)))
+        .unwrap();
+    run(&mut f, 0.4);
+    f
+}
+
+#[test]
+fn the_same_run_twice_gives_the_same_states_bit_for_bit() {
+    let (a, b) = (scene(), scene());
+    assert_eq!(a.modules(), b.modules());
+    // A copy of a floor goes on as the floor does.
+    let mut c = a.clone();
+    let mut a = a;
+    run(&mut a, 0.2);
+    run(&mut c, 0.2);
+    assert_eq!(a.modules(), c.modules());
+    assert!(a.modules()[2].pose.x > 10.0, "the added module drove");
+}
+
+#[test]
+fn a_minute_of_driving_stays_finite_on_the_floor() {
+    let mut f = floor(FloorParams::default());
+    f.add_robot(&[ModuleType::I], Pose::ORIGIN).unwrap();
+    let twists = [
+        Twist::new(80.0, 0.0, 0.3),
+        Twist::new(-60.0, 0.0, -0.5),
+        Twist::new(0.0, 0.0, 1.0),
+    ];
+    for k in 0..60 {
+        f.set_command(0, Command::Twist(twists[k % 3])).unwrap();
+        run(&mut f, 1.0);
+        let s = &f.modules()[0];
+        assert!(s.pose.is_finite() && s.velocity.is_finite(), "{k} s: {s:?}");
+        assert!(s.heave.abs() < 2.0 && s.pitch.abs() < 0.1, "{k} s: {s:?}");
+    }
+    assert!(f.modules()[0].energy.is_finite() && f.modules()[0].energy > 0.0);
 }

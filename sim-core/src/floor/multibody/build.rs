@@ -18,9 +18,16 @@ use rapier3d_f64::prelude::{
 use super::barrel::barrel;
 use super::convert::{KG_M2, M, dir, frame, metres, pose};
 use super::parts::{CHASSIS_CLEARANCE, CHASSIS_HEIGHT, Masses, masses, roller_count};
+use super::rollers::{ON, Seat};
 use super::world::{CHASSIS, GROUND, TREAD, WALL, World};
 use crate::design::{CASTOR_RADIUS, WheelSpec};
 use crate::floor::{FloorParams, ModuleState};
+
+/// A roller's radius at its middle on a wheel of `radius` (mm): the physics panel's, no
+/// more than 60 % of the wheel's, so a design's small wheel keeps rollers in proportion.
+fn roller_thickness(radius: f64, p: &FloorParams) -> f64 {
+    p.rollers.radius.min(0.6 * radius)
+}
 
 /// Half the width of a fixed wheel's tyre (mm).
 const TYRE_HALF_WIDTH: f64 = 10.0;
@@ -64,6 +71,8 @@ pub(super) struct Wheel {
     /// The axle in the chassis frame: a positive wheel speed turns the hub about it.
     pub(super) axle: DVec3,
     pub(super) rollers: Vec<Roller>,
+    /// Each roller's place on the hub, and whether it is a body now (see `rollers`).
+    pub(super) seats: Vec<Seat>,
 }
 
 /// Every body of one module.
@@ -195,12 +204,18 @@ impl World {
                 WheelSpec::Swedish { rollers, .. } => (count(*rollers), parts.hub),
                 _ => (0, parts.tyre),
             };
-            let across = hub_mass * w.radius() * w.radius() / 4.0 * KG_M2;
+            // The hub carries the rollers that are switched off (see `rollers`): their
+            // mass on the ring of their axles.
+            let off = n.saturating_sub(ON as u32);
+            let ring = f64::from(off) * parts.roller;
+            let ring_radius = w.radius() - roller_thickness(w.radius(), p);
+            let ring_inertia = ring * ring_radius * ring_radius * KG_M2;
+            let across = hub_mass * w.radius() * w.radius() / 4.0 * KG_M2 + ring_inertia / 2.0;
             let hub = self.bodies.insert(
                 moving(RigidBodyBuilder::dynamic(), hub_pose).additional_mass_properties(
                     MassProperties::new(
                         rapier3d_f64::prelude::Vector::ZERO,
-                        hub_mass,
+                        hub_mass + ring,
                         // The gear motor's inertia, seen at the wheel, turns with the hub.
                         rapier3d_f64::prelude::Vector::new(
                             2.0 * across + c.wheel_inertia * KG_M2,
@@ -220,7 +235,7 @@ impl World {
                 .motor_velocity(JointAxis::AngX, 0.0, 0.0)
                 .build();
             let joint = self.joints.insert(chassis, hub, axle_joint, true);
-            let rollers = if n > 0 {
+            let (rollers, seats) = if n > 0 {
                 self.add_rollers(m, driven, hub, hub_pose, w, n, &parts, p, &moving)
             } else {
                 let tyre = ColliderBuilder::cylinder(TYRE_HALF_WIDTH * M, w.radius() * M)
@@ -235,14 +250,17 @@ impl World {
                     .user_data(tag(m, driven as u64));
                 self.colliders
                     .insert_with_parent(tyre, hub, &mut self.bodies);
-                Vec::new()
+                (Vec::new(), Vec::new())
             };
-            wheels.push(Wheel {
+            let mut wheel = Wheel {
                 hub,
                 joint,
                 axle,
                 rollers,
-            });
+                seats,
+            };
+            self.seat_rollers(&mut wheel);
+            wheels.push(wheel);
             driven += 1;
         }
 
@@ -347,19 +365,18 @@ impl World {
         parts: &Masses,
         p: &FloorParams,
         moving: &impl Fn(RigidBodyBuilder, Pose3) -> RigidBodyBuilder,
-    ) -> Vec<Roller> {
+    ) -> (Vec<Roller>, Vec<Seat>) {
         let radius = w.radius();
-        // A roller no thicker than 60 % of its wheel's radius: a design's small wheel keeps
-        // the panel's 6 mm rollers in proportion.
-        let thickness = p.rollers.radius.min(0.6 * radius);
+        let thickness = roller_thickness(radius, p);
         let gamma = w.gamma();
         let Some(b) = barrel(radius, thickness, gamma, n) else {
-            return Vec::new();
+            return (Vec::new(), Vec::new());
         };
         let points: Vec<_> = b.points.iter().map(|&q| metres(q)).collect();
         let Some(shape) = SharedShape::round_convex_hull(&points, b.border * M) else {
-            return Vec::new();
+            return (Vec::new(), Vec::new());
         };
+        let mut seats = Vec::with_capacity(n as usize);
         let mr = parts.roller;
         let spin = 0.5 * mr * thickness * thickness * KG_M2;
         let tumble = mr * (3.0 * thickness * thickness + b.length * b.length) / 12.0 * KG_M2;
@@ -406,7 +423,13 @@ impl World {
             }
             let joint = self.joints.insert(hub, body, joint.build(), true);
             rollers.push(Roller { body, joint });
+            seats.push(Seat {
+                local,
+                angle: 0.0,
+                rate: 0.0,
+                on: true,
+            });
         }
-        rollers
+        (rollers, seats)
     }
 }

@@ -14,6 +14,7 @@
 //! | `coupling` | the couplings' joints, made and undone as links change stage |
 //! | `dofs` | the articulations' damping, motor inertia, bearing friction, servo and motor torque |
 //! | `motor` | the DC motor's torque-speed line as a velocity motor |
+//! | `rollers` | which rollers are bodies: the few nearest the floor |
 //! | `readback` | each module's state, wheel loads and caster load after a step |
 //!
 //! The world is built on the first step and kept in the floor. Modules and walls added
@@ -30,6 +31,7 @@ mod motor;
 mod params;
 mod parts;
 mod readback;
+mod rollers;
 mod world;
 
 pub use params::MultibodyParams;
@@ -55,6 +57,7 @@ impl Floor {
         for _ in 0..n {
             let duties = self.drive_motors(&mut world, &drive);
             world.hold_pins();
+            world.seat_all_rollers();
             world.step(h);
             let sizes: Vec<usize> = self.modules.iter().map(|s| s.wheel_speed.len()).collect();
             let loads = world.loads(&sizes, h);

@@ -138,7 +138,7 @@ impl World {
         let (roller, body) = wheel
             .rollers
             .iter()
-            .filter_map(|r| Some((r, bodies.get(r.body)?)))
+            .filter_map(|r| Some((r, bodies.get(r.body).filter(|b| b.is_enabled())?)))
             .min_by(|a, b| a.1.translation().z.total_cmp(&b.1.translation().z))?;
         let joint = self.joints.get(roller.joint)?;
         let frame1 = joint.data.local_frame1;
