@@ -190,9 +190,9 @@ fn the_chassis_rests_level_and_the_caster_carries_what_the_centre_of_mass_puts_o
             (wheel_load[0] - wheel_load[1]).abs() < 0.02 * weight,
             "{wheel_load:?}"
         );
-        // Level within 0.3 deg: the rubber contacts and the servo give a tenth of a mm
-        // under the caster's load, 42 mm behind the axle.
-        assert!(s.pitch.abs() < 5e-3 && s.roll.abs() < 1e-3, "level: {s:?}");
+        // Level within 0.6 deg: the rubber contacts, the caster's cup and the servo give
+        // a few tenths of a mm under the caster's load, 42 mm behind the axle.
+        assert!(s.pitch.abs() < 0.01 && s.roll.abs() < 1e-3, "level: {s:?}");
         assert!(s.heave.abs() < 0.5, "rests on its rollers: {} mm", s.heave);
     }
 }
@@ -254,7 +254,7 @@ fn a_wall_stops_a_module_driven_into_it() {
     f.add_robot(&[ModuleType::I], Pose::ORIGIN).unwrap();
     // A wall across the path, its face 100 mm ahead of the axle.
     f.add_wall(Wall {
-        centre: omnimod_sim::glam::DVec2::new(110.0, 0.0),
+        centre: glam::DVec2::new(110.0, 0.0),
         theta: std::f64::consts::FRAC_PI_2,
         length: 400.0,
         width: 20.0,

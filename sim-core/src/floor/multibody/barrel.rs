@@ -40,6 +40,14 @@ pub(super) struct Barrel {
     pub(super) length: f64,
 }
 
+/// The point of the roller's arc at wheel angle `phi` from its middle, as (along the
+/// roller's axle, from it) in mm, and the barrel's outward normal there.
+fn arc(wheel: f64, axle_radius: f64, gamma: f64, phi: f64) -> (DVec2, DVec2) {
+    let cos_g = gamma.cos();
+    let at = DVec2::new(wheel * phi.sin() / cos_g, wheel * phi.cos() - axle_radius);
+    (at, DVec2::new(phi.tan() * cos_g, 1.0).normalize())
+}
+
 /// The barrel of each of `count` rollers of middle radius `radius` on a wheel of outer
 /// radius `wheel`, its axle at `gamma` to the wheel's plane. `None` for a roller no
 /// wheel can carry (not thinner than the wheel, or gamma at 90 deg).
@@ -55,17 +63,19 @@ pub(super) fn barrel(wheel: f64, radius: f64, gamma: f64, count: u32) -> Option<
         .acos();
     let half_span = (std::f64::consts::PI / f64::from(count)).min(widest);
     let border = ROUNDING * (wheel * half_span.cos() - axle_radius);
-    let (arc_points, ring_points) = (ARC_POINTS, RING_POINTS);
-    let mut points = Vec::with_capacity(arc_points * ring_points);
-    for i in 0..arc_points {
-        let phi = half_span * (2.0 * i as f64 / (arc_points - 1) as f64 - 1.0);
+    let mut points = Vec::with_capacity(ARC_POINTS * RING_POINTS);
+    for i in 0..ARC_POINTS {
+        let phi = half_span * (2.0 * i as f64 / (ARC_POINTS - 1) as f64 - 1.0);
         // The arc's point, moved in along the barrel's normal by the rounding.
-        let normal = DVec2::new(phi.tan() * cos_g, 1.0).normalize();
-        let along = wheel * phi.sin() / cos_g - border * normal.x;
-        let ring = wheel * phi.cos() - axle_radius - border * normal.y;
-        for k in 0..ring_points {
-            let psi = std::f64::consts::TAU * k as f64 / ring_points as f64;
-            points.push(DVec3::new(along, ring * psi.cos(), ring * psi.sin()));
+        let (at, normal) = arc(wheel, axle_radius, gamma, phi);
+        let inner = at - border * normal;
+        for k in 0..RING_POINTS {
+            let psi = std::f64::consts::TAU * k as f64 / RING_POINTS as f64;
+            points.push(DVec3::new(
+                inner.x,
+                inner.y * psi.cos(),
+                inner.y * psi.sin(),
+            ));
         }
     }
     Some(Barrel {
@@ -86,16 +96,22 @@ mod tests {
         let Some(b) = barrel(27.3, 6.0, std::f64::consts::FRAC_PI_4, 10) else {
             panic!("a paper roller");
         };
+        // The rounded hull's radius: its inner ring's, grown by the border.
         let radius_at = |x: f64| {
             b.points
                 .iter()
                 .filter(|p| (p.x - x).abs() < 1e-9)
                 .map(|p| p.y.hypot(p.z))
                 .fold(0.0, f64::max)
+                + b.border
         };
         assert!((radius_at(0.0) - 6.0).abs() < 1e-9, "middle radius");
-        let end = b.length / 2.0;
-        assert!(radius_at(end) < 6.0 && radius_at(end) > 0.35 * 6.0 - 1e-9);
+        let end = b.points.iter().map(|p| p.x).fold(0.0, f64::max);
+        assert!(
+            radius_at(end) < 6.0 && radius_at(end) > 0.35 * 6.0,
+            "{}",
+            radius_at(end)
+        );
         // Ten rollers each cover 36 deg of the wheel: no gap, no overlap.
         assert!((b.half_span - std::f64::consts::PI / 10.0).abs() < 1e-12);
         // At 45 deg the roller is longer than the arc it covers by 1 / cos(45 deg).
@@ -105,16 +121,14 @@ mod tests {
 
     #[test]
     fn every_point_of_the_arc_lies_on_the_wheels_outer_cylinder() {
-        let (wheel, gamma) = (30.0, 0.5);
-        let Some(b) = barrel(wheel, 5.0, gamma, 8) else {
-            panic!("roller");
-        };
-        // The arc is the ring points at psi = 0 (pointing away from the wheel's centre).
-        for p in b.points.iter().step_by(RING_POINTS) {
-            // Back in the wheel's frame: radius direction r, axle direction along the roller.
-            let radial = b.axle_radius + p.y;
-            let in_plane = p.x * gamma.cos();
-            assert!((radial.hypot(in_plane) - wheel).abs() < 1e-9);
+        let (wheel, gamma, axle_radius) = (30.0, 0.5, 25.0);
+        for phi in [-0.4, -0.1, 0.0, 0.2, 0.4] {
+            let (at, normal) = arc(wheel, axle_radius, gamma, phi);
+            // Back in the wheel's frame: the radius, and the wheel's plane's share of the axle.
+            let radial = axle_radius + at.y;
+            let in_plane = at.x * gamma.cos();
+            assert!((radial.hypot(in_plane) - wheel).abs() < 1e-9, "{phi}");
+            assert!((normal.length() - 1.0).abs() < 1e-12);
         }
     }
 

@@ -2,13 +2,11 @@
 //! in mm, kg, s with glam 0.34; rapier is built in SI (metres) for conditioning, with
 //! the glam 0.33 types its maths crate (glamx) brings.
 
-use glam::{DVec2, DVec3};
+use glam::DVec3;
 use rapier3d_f64::math::{Mat3, Pose3, Rotation, Vector};
 
 /// Metres per millimetre.
 pub(super) const M: f64 = 1e-3;
-/// Newtons per kg mm/s^2, the floor's unit of force.
-pub(super) const N_PER_FLOOR: f64 = 1e-3;
 /// Newton metres per kg mm^2/s^2, the floor's unit of torque.
 pub(super) const NM_PER_FLOOR: f64 = 1e-6;
 /// kg m^2 per kg mm^2.
@@ -32,11 +30,6 @@ pub(super) fn dir(v: DVec3) -> Vector {
 /// See [`dir`]: the other way.
 pub(super) fn floor_dir(v: Vector) -> DVec3 {
     DVec3::new(v.x, v.y, v.z)
-}
-
-/// A module-plane point (mm) at height `z` (mm), in metres.
-pub(super) fn at(p: DVec2, z: f64) -> Vector {
-    metres(p.extend(z))
 }
 
 /// The rotation by `angle` (rad) about the world's z axis.

@@ -247,7 +247,7 @@ impl World {
                     springs.yaw
                 };
                 let edge = at[k].clamp(-half, half);
-                if at[k] == edge {
+                if at[k].abs() <= half {
                     data.set_motor(axis, 0.0, 0.0, 0.0, friction);
                 } else {
                     data.set_motor(axis, edge, 0.0, stiffness, damping);

@@ -10,9 +10,10 @@
 //! | `world` | rapier's sets, the solver's settings, the ground and the walls |
 //! | `parts` | the masses of a module's parts and where its centre of mass is |
 //! | `barrel` | a roller's shape: the wheel's outer cylinder swept about its axle |
-//! | `build` | one module's bodies and joints |
+//! | `build` | one module's bodies and joints: chassis, latch arm, caster and castors |
+//! | `wheel` | a wheel's hub on its motored axle and its rollers on their bearings |
 //! | `coupling` | the couplings' joints, made and undone as links change stage |
-//! | `dofs` | the articulations' damping, motor inertia, bearing friction, servo and motor torque |
+//! | `drive` | what each step sets: the wheels' motors, the latch servos, the balls' rolling resistance |
 //! | `motor` | the DC motor's torque-speed line as a velocity motor |
 //! | `rollers` | which rollers are bodies: the few nearest the floor |
 //! | `readback` | each module's state, wheel loads and caster load after a step |
@@ -26,12 +27,13 @@ mod barrel;
 mod build;
 mod convert;
 mod coupling;
-mod dofs;
+mod drive;
 mod motor;
 mod params;
 mod parts;
 mod readback;
 mod rollers;
+mod wheel;
 mod world;
 
 pub use params::MultibodyParams;
@@ -43,45 +45,37 @@ use motor::Drive;
 use super::Floor;
 use super::events::FloorEventKind;
 
+/// Most substeps one floor step is cut into: a caller's long frame is simulated, not
+/// hung on.
+const MAX_SUBSTEPS: f64 = 10_000.0;
+
 impl Floor {
     /// One multibody step of `dt` seconds, in substeps of at most `multibody.dt`.
     pub(super) fn step_multibody(&mut self, dt: f64) {
         self.command_wheels();
-        let mb = self.params.multibody;
-        let n = (dt / mb.dt).ceil().clamp(1.0, 1e4) as usize;
+        let n = (dt / self.params.multibody.dt)
+            .ceil()
+            .clamp(1.0, MAX_SUBSTEPS) as usize;
         let h = dt / n as f64;
         let mut world = self.world_now();
         world.sync_couplings(&self.wanted_couplings(), &self.params);
         let drive = Drive::new(&self.params.contact);
-        let mut failed = false;
+        let mut finite = true;
         for _ in 0..n {
             let duties = self.drive_motors(&mut world, &drive);
             world.hold_pins();
             world.seat_all_rollers();
             world.step(h);
-            let sizes: Vec<usize> = self.modules.iter().map(|s| s.wheel_speed.len()).collect();
-            let loads = world.loads(&sizes, h);
-            for m in 0..self.modules.len() {
-                let Some(mb) = world.modules.get(m) else {
-                    continue;
-                };
-                let s = &mut self.modules[m];
-                if !world.read_module(mb, s, &loads, m, &self.params.rollers, h) {
-                    failed = true;
-                    continue;
-                }
-                let power: f64 = duties[m]
-                    .iter()
-                    .zip(&s.wheel_speed)
-                    .map(|(&u, &w)| drive.battery_power(u, w))
-                    .sum();
-                s.energy += power * h;
-            }
-            if failed {
+            world.loads = world.loads(h);
+            finite = self.read_back(&world, &duties, &drive, h);
+            if !finite {
                 break;
             }
         }
-        if failed {
+        if finite {
+            world.written = self.modules.iter().map(|s| s.pose).collect();
+            self.world = Some(world);
+        } else {
             // Never reached for admissible inputs (tested); a safeguard against carrying
             // NaN: the modules stop where they were and the world is built again.
             for s in &mut self.modules {
@@ -96,13 +90,31 @@ impl Floor {
                 false,
                 "the multibody solver failed; the modules stopped".to_owned(),
             );
-        } else {
-            world.written = self.modules.iter().map(|s| s.pose).collect();
-            self.world = Some(world);
         }
         self.update_robots();
         self.note_contacts(&[]);
         self.note_wall_contacts();
+    }
+
+    /// Writes every module's state after a substep of `h` seconds at `duties`; `false`
+    /// if rapier gave something non-finite.
+    fn read_back(&mut self, world: &World, duties: &[Vec<f64>], drive: &Drive, h: f64) -> bool {
+        let mut finite = true;
+        for (m, (s, mb)) in self.modules.iter_mut().zip(&world.modules).enumerate() {
+            if !world.read_module(mb, s, &world.loads, m, h) {
+                finite = false;
+                continue;
+            }
+            let power: f64 = duties
+                .get(m)
+                .into_iter()
+                .flatten()
+                .zip(&s.wheel_speed)
+                .map(|(&u, &w)| drive.battery_power(u, w))
+                .sum();
+            s.energy += power * h;
+        }
+        finite
     }
 
     /// The world as the floor is now: kept, patched with new modules and walls, or built
@@ -126,9 +138,7 @@ impl Floor {
             world.add_wall(wall);
         }
         for m in world.modules.len()..self.modules.len() {
-            let Some(bodies) = world.add_module(m, &self.modules[m], &self.params) else {
-                break;
-            };
+            let bodies = world.add_module(m, &self.modules[m], &self.params);
             world.modules.push(bodies);
         }
         world
@@ -152,9 +162,10 @@ impl Floor {
             .collect()
     }
 
-    /// Sets every wheel's motor from its command and every latch servo's target; returns
-    /// each module's duties.
+    /// Sets every wheel's motor from its command, every latch servo's target and every
+    /// ball's rolling resistance; returns each module's duties.
     fn drive_motors(&self, world: &mut World, drive: &Drive) -> Vec<Vec<f64>> {
+        let resistance = self.params.contact.caster_resistance;
         let mut duties = Vec::with_capacity(self.modules.len());
         for (m, s) in self.modules.iter().enumerate() {
             let d: Vec<f64> = s
@@ -166,6 +177,8 @@ impl Floor {
             if let Some(mb) = world.modules.get(m).cloned() {
                 world.drive_wheels(&mb, &d, drive);
                 world.turn_servo(&mb, s.latch);
+                let loads = world.loads.balls.get(m).cloned().unwrap_or_default();
+                world.resist_rolling(&mb, &loads, resistance);
             }
             duties.push(d);
         }
@@ -176,7 +189,7 @@ impl Floor {
     fn update_robots(&mut self) {
         for i in 0..self.robots.len() {
             let modules = self.robots[i].modules.clone();
-            let Some((pose, twist)) = self.robot_state(modules[0]) else {
+            let Some((pose, twist)) = modules.first().and_then(|&m| self.robot_state(m)) else {
                 continue;
             };
             let speeds = modules

@@ -64,13 +64,12 @@ mod tests {
         assert!((d.torque(1.0, 0.0) - 0.1962).abs() < 1e-9);
         assert!(d.torque(1.0, std::f64::consts::PI).abs() < 1e-9);
         assert!((d.duty(0.5 * std::f64::consts::PI, 0.0) - 0.5).abs() < 1e-12);
-        assert_eq!(d.duty(100.0, 0.0), 1.0);
+        assert!((d.duty(100.0, 0.0) - 1.0).abs() < 1e-15, "saturates");
         // Free running draws nothing; a stalled motor draws its stall torque times full speed.
         assert!(d.battery_power(1.0, std::f64::consts::PI).abs() < 1e-12);
         assert!((d.battery_power(1.0, 0.0) - 0.1962 * std::f64::consts::PI).abs() < 1e-9);
-        assert_eq!(
-            d.battery_power(0.0, 3.0),
-            0.0,
+        assert!(
+            d.battery_power(0.0, 3.0).abs() < 1e-15,
             "braking is not counted as recovered"
         );
     }

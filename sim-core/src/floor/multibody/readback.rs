@@ -4,29 +4,39 @@
 
 use glam::{DVec2, DVec3};
 use rapier3d_f64::math::glamx::EulerRot;
-use rapier3d_f64::prelude::{RigidBody, RigidBodySet};
+use rapier3d_f64::prelude::RigidBody;
 
-use super::build::{CASTER_PART, ModuleBodies, part_of};
-use super::convert::{N_PER_FLOOR, floor_dir, mm};
+use super::build::{BALL_PART, ModuleBodies, part_of};
+use super::convert::{floor_dir, mm};
+use super::rollers::spin_angle;
+use super::wheel::Wheel;
 use super::world::World;
 use crate::design::WheelKind;
 use crate::floor::ModuleState;
-use crate::roller::Rollers;
 
-/// Normal loads on the floor after a step (N): each module's driven wheels and caster.
+/// Normal loads on the floor after a step (N): each module's driven wheels, and its
+/// balls (the latch's caster first, then its castors).
 #[derive(Clone, Debug, Default)]
 pub(super) struct Loads {
     pub(super) wheels: Vec<Vec<f64>>,
-    pub(super) caster: Vec<f64>,
+    pub(super) balls: Vec<Vec<f64>>,
 }
 
 impl World {
-    /// The floor's push on every tread (N), from the contact impulses of the last step's
-    /// step (`dt`, s): rapier keeps the impulse of the whole step.
-    pub(super) fn loads(&self, sizes: &[usize], dt: f64) -> Loads {
+    /// The floor's push on every tread (N), from the contact impulses of the last step
+    /// (`dt`, s): rapier keeps the impulse of the whole step.
+    pub(super) fn loads(&self, dt: f64) -> Loads {
         let mut loads = Loads {
-            wheels: sizes.iter().map(|&n| vec![0.0; n]).collect(),
-            caster: vec![0.0; sizes.len()],
+            wheels: self
+                .modules
+                .iter()
+                .map(|m| vec![0.0; m.wheels.len()])
+                .collect(),
+            balls: self
+                .modules
+                .iter()
+                .map(|m| vec![0.0; m.balls.len()])
+                .collect(),
         };
         for pair in self.narrow_phase.contact_pairs_with(self.ground) {
             let other = if pair.collider1 == self.ground {
@@ -39,15 +49,18 @@ impl World {
             };
             let (m, part) = part_of(c.user_data);
             let force = pair.total_impulse().z.abs() / dt;
-            if part == CASTER_PART {
-                if let Some(l) = loads.caster.get_mut(m) {
-                    *l += force;
-                }
-            } else if let Some(l) = loads
-                .wheels
-                .get_mut(m)
-                .and_then(|w| w.get_mut(part as usize))
-            {
+            let at = if part >= BALL_PART {
+                loads
+                    .balls
+                    .get_mut(m)
+                    .and_then(|b| b.get_mut((part - BALL_PART) as usize))
+            } else {
+                loads
+                    .wheels
+                    .get_mut(m)
+                    .and_then(|w| w.get_mut(part as usize))
+            };
+            if let Some(l) = at {
                 *l += force;
             }
         }
@@ -62,7 +75,6 @@ impl World {
         s: &mut ModuleState,
         loads: &Loads,
         m: usize,
-        rollers: &Rollers,
         dt: f64,
     ) -> bool {
         let Some(chassis) = self.bodies.get(mb.chassis) else {
@@ -106,12 +118,11 @@ impl World {
             } else {
                 slip.dot(rot.rotate(local.roller_axis()))
             };
-            if let Some((angle, rate)) = self.ground_roller(hub, wheel, &self.bodies) {
+            if let Some((angle, rate)) = self.ground_roller(hub, wheel) {
                 s.roller_angle[w] = angle.rem_euclid(tau);
                 s.roller_rate[w] = rate;
             } else {
                 // A fixed wheel: its tyre has no rollers.
-                let _ = rollers;
                 s.roller_rate[w] = 0.0;
             }
             s.wheel_angle[w] = (s.wheel_angle[w] + dt * s.wheel_speed[w]).rem_euclid(tau);
@@ -123,36 +134,27 @@ impl World {
                 .copied()
                 .unwrap_or(0.0);
         }
-        s.caster_load = loads.caster.get(m).copied().unwrap_or(0.0);
+        s.caster_load = loads
+            .balls
+            .get(m)
+            .and_then(|b| b.first())
+            .copied()
+            .unwrap_or(0.0);
         true
     }
 
     /// The angle (rad) and spin rate (rad/s, about its axle) of the roller of `wheel` now
     /// lowest, the one on the floor.
-    fn ground_roller(
-        &self,
-        hub: &RigidBody,
-        wheel: &super::build::Wheel,
-        bodies: &RigidBodySet,
-    ) -> Option<(f64, f64)> {
+    fn ground_roller(&self, hub: &RigidBody, wheel: &Wheel) -> Option<(f64, f64)> {
+        let bodies = &self.bodies;
         let (roller, body) = wheel
             .rollers
             .iter()
             .filter_map(|r| Some((r, bodies.get(r.body).filter(|b| b.is_enabled())?)))
             .min_by(|a, b| a.1.translation().z.total_cmp(&b.1.translation().z))?;
-        let joint = self.joints.get(roller.joint)?;
-        let frame1 = joint.data.local_frame1;
-        let rel = (*hub.rotation() * frame1.rotation).inverse() * *body.rotation();
-        let half = rel.x.clamp(-1.0, 1.0).asin();
-        let angle = if rel.w < 0.0 { -2.0 * half } else { 2.0 * half };
+        let angle = spin_angle(*hub.rotation() * roller.local.rotation, *body.rotation());
         let axle = *body.rotation() * rapier3d_f64::prelude::Vector::X;
         let rate = (body.angvel() - hub.angvel()).dot(axle);
         Some((angle, rate))
     }
-}
-
-/// The floor's force on a tread in newtons, from the floor's units.
-#[allow(dead_code)]
-pub(super) fn newtons(force: f64) -> f64 {
-    force * N_PER_FLOOR
 }

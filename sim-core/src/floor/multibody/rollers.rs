@@ -9,24 +9,13 @@
 //! a roller going up is switched off and keeps its angle and spin. A 10-roller wheel
 //! solves 3 rollers instead of 10, a 4-module chain 24 bodies instead of 80.
 
-use rapier3d_f64::prelude::{Pose3, RigidBodyHandle, Rotation, Vector};
+use rapier3d_f64::prelude::{Pose3, Rotation, Vector};
 
-use super::build::Wheel;
+use super::wheel::Wheel;
 use super::world::World;
 
 /// Rollers of a wheel that are bodies at once.
 pub(super) const ON: usize = 3;
-
-/// One roller's place on its hub and what it keeps while switched off.
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Seat {
-    /// The roller's frame on the hub at spin angle 0: x along its axle.
-    pub(super) local: Pose3,
-    /// Its spin angle (rad) and rate (rad/s) relative to the hub, kept while it is off.
-    pub(super) angle: f64,
-    pub(super) rate: f64,
-    pub(super) on: bool,
-}
 
 /// Whether roller `j` of `n` is among the [`ON`] nearest wheel angle `down` (rad, the
 /// floor's direction in the hub's frame measured like the rollers' places).
@@ -41,74 +30,72 @@ pub(super) fn near_floor(j: usize, n: usize, down: f64) -> bool {
 }
 
 impl World {
-    /// Switches each wheel's rollers on and off for where the floor is now.
+    /// Switches a wheel's rollers on and off for where the floor is now.
     pub(super) fn seat_rollers(&mut self, wheel: &mut Wheel) {
         let Some(hub) = self.bodies.get(wheel.hub) else {
             return;
         };
         let (hub_pose, hub_v, hub_w) = (*hub.position(), hub.linvel(), hub.angvel());
         let hub_com = hub.center_of_mass();
-        // The floor's direction in the hub's frame: radius direction (0, sin a, -cos a).
+        // The floor's direction in the hub's frame, where roller j's radius direction
+        // is (0, sin a, -cos a) at its wheel angle a.
         let d = hub_pose.rotation.inverse() * -Vector::Z;
         let down = d.y.atan2(-d.z);
         let n = wheel.rollers.len();
-        for j in 0..n {
+        for (j, roller) in wheel.rollers.iter_mut().enumerate() {
             let want = near_floor(j, n, down);
-            let (body, joint) = (wheel.rollers[j].body, wheel.rollers[j].joint);
-            let seat = &mut wheel.seats[j];
-            if want == seat.on {
+            if want == roller.on {
                 continue;
             }
-            seat.on = want;
-            let Some(rb) = self.bodies.get_mut(body) else {
+            roller.on = want;
+            let Some(rb) = self.bodies.get_mut(roller.body) else {
                 continue;
             };
+            let seat = hub_pose * roller.local;
             if want {
-                let place = hub_pose
-                    * seat.local
-                    * Pose3::from_rotation(Rotation::from_rotation_x(seat.angle));
+                let place = seat * Pose3::from_rotation(Rotation::from_rotation_x(roller.angle));
                 let axle = place.rotation * Vector::X;
                 rb.set_position(place, true);
                 rb.set_linvel(hub_v + hub_w.cross(place.translation - hub_com), true);
-                rb.set_angvel(hub_w + axle * seat.rate, true);
+                rb.set_angvel(hub_w + axle * roller.rate, true);
                 rb.set_enabled(true);
             } else {
-                let rel = (hub_pose * seat.local).inverse() * *rb.position();
-                let half = rel.rotation.x.clamp(-1.0, 1.0).asin();
-                seat.angle = if rel.rotation.w < 0.0 {
-                    -2.0 * half
-                } else {
-                    2.0 * half
-                };
-                let axle = rb.rotation() * Vector::X;
-                seat.rate = (rb.angvel() - hub_w).dot(axle);
+                roller.angle = spin_angle(seat.rotation, *rb.rotation());
+                roller.rate = (rb.angvel() - hub_w).dot(*rb.rotation() * Vector::X);
                 rb.set_enabled(false);
             }
-            let _ = joint;
         }
     }
 
     /// [`World::seat_rollers`] for every wheel of every module.
     pub(super) fn seat_all_rollers(&mut self) {
         let mut modules = std::mem::take(&mut self.modules);
-        for m in &mut modules {
-            for w in &mut m.wheels {
-                self.seat_rollers(w);
-            }
+        for w in modules.iter_mut().flat_map(|m| m.wheels.iter_mut()) {
+            self.seat_rollers(w);
         }
         self.modules = modules;
     }
 }
 
-/// Whether a body is a roller now switched off.
-#[allow(dead_code)]
-pub(super) fn is_off(world: &World, body: RigidBodyHandle) -> bool {
-    world.bodies.get(body).is_some_and(|b| !b.is_enabled())
+/// The angle (rad) a body at `turned` is turned about its seat's x axis from `seat`.
+pub(super) fn spin_angle(seat: Rotation, turned: Rotation) -> f64 {
+    let rel = seat.inverse() * turned;
+    let half = rel.x.clamp(-1.0, 1.0).asin();
+    if rel.w < 0.0 { -2.0 * half } else { 2.0 * half }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_spin_angle_is_measured_about_the_seats_axle_either_way_round() {
+        let seat = Rotation::from_rotation_z(0.7);
+        for angle in [0.3, -1.2, 3.0] {
+            let turned = seat * Rotation::from_rotation_x(angle);
+            assert!((spin_angle(seat, turned) - angle).abs() < 1e-12, "{angle}");
+        }
+    }
 
     #[test]
     fn the_roller_under_the_hub_and_its_neighbours_are_on() {

@@ -6,6 +6,7 @@ use rapier3d_f64::prelude::*;
 use super::build::ModuleBodies;
 use super::convert::{M, metres};
 use super::coupling::Coupling;
+use super::readback::Loads;
 use crate::floor::Wall;
 use crate::twist::Pose;
 
@@ -50,6 +51,8 @@ pub(in crate::floor) struct World {
     pub(super) modules: Vec<ModuleBodies>,
     /// The joints of the couplings now joined.
     pub(super) couplings: Vec<Coupling>,
+    /// The floor's push on each tread in the last step (N).
+    pub(super) loads: Loads,
     /// The poses this model wrote into the floor after its last step: a module found
     /// elsewhere was moved by someone else, and the world is built again.
     pub(super) written: Vec<Pose>,
@@ -73,6 +76,7 @@ impl Clone for World {
             walls: self.walls.clone(),
             modules: self.modules.clone(),
             couplings: self.couplings.clone(),
+            loads: self.loads.clone(),
             written: self.written.clone(),
         }
     }
@@ -134,6 +138,7 @@ impl World {
             walls: Vec::new(),
             modules: Vec::new(),
             couplings: Vec::new(),
+            loads: Loads::default(),
             written: Vec::new(),
         }
     }

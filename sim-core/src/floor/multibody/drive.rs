@@ -1,12 +1,5 @@
-//! The joints each step sets: the wheels' motors and the latch servos.
-//!
-//! The latch arm and the caster ball (and a design's castors) hang from the chassis in
-//! reduced coordinates (a rapier multibody rooted at the chassis): a light arm on a
-//! heavy chassis then never drifts off its pivot, and the servo is an implicit spring on
-//! the arm's one coordinate. rapier gives every free angle of a multibody a damping by
-//! default; none is wanted here but the servo's. The hubs and rollers are bodies on
-//! impulse joints: an articulation's cost grows with the square of its coordinates, and
-//! a module's 20 rollers made it ten times the cost of the rest of the step.
+//! What each step sets on the joints before rapier steps: every wheel's motor, every
+//! latch servo, and the balls' rolling resistance.
 
 use rapier3d_f64::prelude::JointAxis;
 
@@ -15,7 +8,7 @@ use super::motor::Drive;
 use super::world::World;
 
 impl World {
-    /// Turns the latch servo of a module towards `latch` (rad).
+    /// Turns a module's latch servo towards `latch` (rad).
     pub(super) fn turn_servo(&mut self, mb: &ModuleBodies, latch: f64) {
         if let Some(j) = self.joints.get_mut(mb.arm_joint, false) {
             j.data
@@ -33,6 +26,19 @@ impl World {
                     duty * drive.full_speed,
                     drive.damping(),
                 );
+            }
+        }
+    }
+
+    /// Resists each ball's rolling with a dry torque of `resistance` times its load
+    /// (`loads`, N, the last step's) times its radius: a rolling-resistance coefficient.
+    pub(super) fn resist_rolling(&mut self, mb: &ModuleBodies, loads: &[f64], resistance: f64) {
+        for (ball, &load) in mb.balls.iter().zip(loads) {
+            let torque = resistance * load * ball.radius * 1e-3;
+            if let Some(j) = self.joints.get_mut(ball.joint, false) {
+                for axis in [JointAxis::AngX, JointAxis::AngY, JointAxis::AngZ] {
+                    j.data.set_motor_max_force(axis, torque);
+                }
             }
         }
     }
