@@ -326,3 +326,96 @@ fn a_minute_of_driving_stays_finite_on_the_floor() {
     }
     assert!(f.modules()[0].energy.is_finite() && f.modules()[0].energy > 0.0);
 }
+
+/// A lone design `name` told `twist` for 1.5 s: its mean body twist over the last second.
+fn design_twist(name: &str, twist: Twist) -> Twist {
+    let g = omnimod_sim::Geometry::default();
+    let design = omnimod_sim::design::gallery_design(name, &g).unwrap();
+    let mut f = floor(FloorParams::default());
+    f.add_robot(&[design], Pose::ORIGIN).unwrap();
+    f.set_command(0, Command::Twist(twist)).unwrap();
+    run(&mut f, 0.5);
+    mean_twist(&mut f, 1.0)
+}
+
+#[test]
+fn a_differential_design_turns_on_its_tyres_without_sliding_sideways() {
+    // Fixed wheels grip across: turning in place at 0.5 rad/s, the axle midpoint stays
+    // put. The open-loop motors turn it some 20 % slower: each 20 mm tyre scrubs its
+    // width as it turns on the spot.
+    let t = design_twist("differential", Twist::new(0.0, 0.0, 0.5));
+    assert!(t.omega > 0.35 && t.omega < 0.52, "{t:?}");
+    assert!(t.vx.abs() < 2.0 && t.vy.abs() < 2.0, "{t:?}");
+    let t = design_twist("differential", Twist::new(60.0, 0.0, 0.0));
+    assert!(
+        t.vx > 55.0 && t.vy.abs() < 1.0 && t.omega.abs() < 0.01,
+        "{t:?}"
+    );
+}
+
+#[test]
+fn three_omni_wheels_strafe_alone_where_one_mecanum_module_cannot() {
+    let t = design_twist("omni-3", Twist::new(0.0, 60.0, 0.0));
+    assert!(
+        t.vy > 50.0 && t.vx.abs() < 3.0 && t.omega.abs() < 0.02,
+        "{t:?}"
+    );
+}
+
+#[test]
+fn an_undocked_pair_lowers_its_casters_and_the_rear_module_backs_away_unjoined() {
+    let mut f = floor(FloorParams::default());
+    f.add_robot(&[ModuleType::I, ModuleType::II], Pose::ORIGIN)
+        .unwrap();
+    run(&mut f, 0.2);
+    assert!(
+        mean_loads(&mut f, 0.1).iter().all(|l| l.1 == 0.0),
+        "casters up"
+    );
+    f.undock(0).unwrap();
+    run(&mut f, 2.5);
+    assert_eq!(f.links().count(), 0, "separated");
+    assert_eq!(f.robots().len(), 2);
+    let (a, b) = (f.modules()[0].pose, f.modules()[1].pose);
+    // The rear backed off by the mechanism's 60 mm, less what its open-loop motors lose.
+    let apart = a.x - b.x;
+    assert!(apart > 132.0 + 45.0 && apart < 132.0 + 65.0, "{apart}");
+    let loads = mean_loads(&mut f, 0.2);
+    assert!(loads.iter().all(|l| l.1 > 1.0), "casters down: {loads:?}");
+}
+
+#[test]
+fn the_stiffest_strongest_admissible_robot_stays_finite() {
+    let mut p = FloorParams {
+        contact: ContactParams {
+            friction: 50.0,
+            motor_no_load_rpm: 1000.0,
+            motor_stall_torque: 100.0,
+            wheel_inertia: 10.0,
+            joint_stiffness: 2000.0,
+            joint_torsion: 200.0,
+            ..ContactParams::default()
+        },
+        ..FloorParams::default()
+    };
+    p.motor_limit.enforce = false;
+    p.multibody.dt = 0.005;
+    p.multibody.solver_iterations = 1.0;
+    let mut f = floor(p);
+    f.add_robot(&[ModuleType::I, ModuleType::II], Pose::ORIGIN)
+        .unwrap();
+    f.set_command(0, Command::Twist(Twist::new(500.0, 300.0, 2.0)))
+        .unwrap();
+    for _ in 0..400 {
+        f.step(0.005);
+        for s in f.modules() {
+            assert!(s.pose.is_finite() && s.velocity.is_finite(), "{s:?}");
+            assert!(
+                s.wheel_load
+                    .iter()
+                    .chain(&s.wheel_speed)
+                    .all(|v| v.is_finite())
+            );
+        }
+    }
+}
