@@ -8,8 +8,10 @@
 pub const SHARE: f64 = 0.6;
 /// However short the frame, the simulation may take this long (s)...
 pub const MIN_BUDGET_S: f64 = 0.008;
-/// ...and however long, no more than this (s): the UI still answers within a frame.
-pub const MAX_BUDGET_S: f64 = 0.030;
+/// ...and however long, no more than this (s), so that a frame with the simulation in
+/// it is never more than a tenth of a second longer than one without. (Slow frames are
+/// mostly slow drawing, a software renderer's: the simulation still gets its share.)
+pub const MAX_BUDGET_S: f64 = 0.1;
 /// Below this ratio the status line says the simulation runs slower than real time.
 pub const BEHIND: f64 = 0.95;
 /// How much each new frame's measurement counts (the rest is the frames before): a
@@ -185,8 +187,9 @@ mod tests {
         let cost = Some(1.0);
         // A 240 Hz frame (4.2 ms) still gets 8 ms of budget: all of it simulated.
         assert!(close(plan(1.0 / 240.0, cost, 0.0), 1.0 / 240.0));
-        // A 0.1 s frame gets 30 ms, not 60.
-        assert!((plan(0.1, cost, 0.0) - 0.030).abs() < 1e-12);
+        // A 0.1 s frame gets 60 ms; a 0.5 s frame (a software renderer's) 100, not 300.
+        assert!((plan(0.1, cost, 0.0) - 0.060).abs() < 1e-12);
+        assert!((plan(0.5, cost, 0.0) - 0.1).abs() < 1e-12);
     }
 
     #[test]
