@@ -9,15 +9,16 @@
 
 use glam::DVec3;
 use rapier3d_f64::prelude::{
-    ColliderBuilder, GenericJointBuilder, Group, ImpulseJointHandle, InteractionGroups,
-    InteractionTestMode, JointAxesMask, JointAxis, MassProperties, MotorModel, Pose3,
-    RigidBodyBuilder, RigidBodyHandle, Rotation, Vector,
+    ColliderBuilder, GenericJointBuilder, ImpulseJointHandle, JointAxesMask, JointAxis,
+    MassProperties, MotorModel, Pose3, RigidBodyHandle, Rotation, Vector,
 };
 
+use super::World;
 use super::convert::{KG_M2, M, dir, frame, metres, pose, yaw};
 use super::parts::{CHASSIS_CLEARANCE, CHASSIS_HEIGHT, masses, roller_count};
+use super::placement::{Placement, about_x, groups};
 use super::wheel::Wheel;
-use super::world::{CHASSIS, GROUND, TREAD, WALL, World};
+use super::world::{CHASSIS, GROUND, TREAD, WALL};
 use crate::design::{CASTOR_RADIUS, WheelSpec};
 use crate::floor::{FloorParams, ModuleState};
 
@@ -42,10 +43,6 @@ pub(super) fn tag(module: usize, part: u64) -> u128 {
     ((module as u128) << 64) | u128::from(part)
 }
 
-pub(super) fn groups(member: Group, filter: Group) -> InteractionGroups {
-    InteractionGroups::new(member, filter, InteractionTestMode::And)
-}
-
 /// A free ball on a ball joint: the latch's caster or a design's castor.
 #[derive(Clone, Debug)]
 pub(super) struct Ball {
@@ -66,40 +63,9 @@ pub(super) struct ModuleBodies {
     pub(super) balls: Vec<Ball>,
 }
 
-/// Where a module being built is and how it moves: every body starts moving with its
-/// chassis.
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Placement {
-    pub(super) chassis: Pose3,
-    linvel: Vector,
-    angvel: Vector,
-}
-
-impl Placement {
-    /// A dynamic body at `at`, moving with the chassis.
-    pub(super) fn body(&self, at: Pose3) -> RigidBodyBuilder {
-        let r = at.translation - self.chassis.translation;
-        RigidBodyBuilder::dynamic()
-            .pose(at)
-            .linvel(self.linvel + self.angvel.cross(r))
-            .angvel(self.angvel)
-            .can_sleep(false)
-    }
-
-    /// The chassis's angular velocity (rad/s, world).
-    pub(super) fn angvel(&self) -> Vector {
-        self.angvel
-    }
-}
-
 /// Principal inertia (kg m^2) of a solid box of `mass` (kg) and sides (mm).
 fn box_inertia(mass: f64, l: f64, w: f64, h: f64) -> DVec3 {
     DVec3::new(w * w + h * h, l * l + h * h, l * l + w * w) * (mass / 12.0 * KG_M2)
-}
-
-/// The rotation of a frame turned by `angle` about its own x axis.
-pub(super) fn about_x(angle: f64) -> Rotation {
-    Rotation::from_rotation_x(angle)
 }
 
 impl World {

@@ -22,8 +22,8 @@ use rapier3d_f64::prelude::{
     GenericJoint, GenericJointBuilder, ImpulseJointHandle, JointAxesMask, JointAxis, MotorModel,
 };
 
+use super::World;
 use super::convert::{KG_M2, M, pose};
-use super::world::World;
 use crate::floor::contact::reduced;
 use crate::floor::{FloorParams, Stage};
 

@@ -3,9 +3,9 @@
 
 use rapier3d_f64::prelude::JointAxis;
 
+use super::World;
 use super::build::{ModuleBodies, SERVO_DAMPING, SERVO_STIFFNESS};
 use super::motor::Drive;
-use super::world::World;
 
 impl World {
     /// Turns a module's latch servo towards `latch` (rad).

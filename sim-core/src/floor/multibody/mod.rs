@@ -31,13 +31,13 @@ mod drive;
 mod motor;
 mod params;
 mod parts;
+mod placement;
 mod readback;
 mod rollers;
 mod wheel;
 mod world;
 
 pub use params::MultibodyParams;
-pub(super) use world::World;
 
 use coupling::{Hold, Wanted};
 use motor::Drive;
@@ -45,9 +45,83 @@ use motor::Drive;
 use super::Floor;
 use super::events::FloorEventKind;
 
+use rapier3d_f64::prelude::{
+    BroadPhaseBvh, CCDSolver, ColliderHandle, ColliderSet, ImpulseJointSet, IntegrationParameters,
+    IslandManager, MultibodyJointSet, NarrowPhase, PhysicsPipeline, RigidBodySet, SoftBodySet,
+};
+
+use build::ModuleBodies;
+use coupling::Coupling;
+use readback::Loads;
+
+use crate::twist::Pose;
+
 /// Most substeps one floor step is cut into: a caller's long frame is simulated, not
 /// hung on.
 const MAX_SUBSTEPS: f64 = 10_000.0;
+
+/// Everything rapier keeps between steps.
+pub(in crate::floor) struct World {
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    joints: ImpulseJointSet,
+    multibody: MultibodyJointSet,
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    soft: SoftBodySet,
+    ccd: CCDSolver,
+    /// Only workspace: a clone starts a fresh one.
+    pipeline: PhysicsPipeline,
+    integration: IntegrationParameters,
+    ground: ColliderHandle,
+    walls: Vec<ColliderHandle>,
+    /// Each module's bodies, by module number.
+    modules: Vec<ModuleBodies>,
+    /// The joints of the couplings now joined.
+    couplings: Vec<Coupling>,
+    /// The floor's push on each tread in the last step (N).
+    loads: Loads,
+    /// The poses this model wrote into the floor after its last step: a module found
+    /// elsewhere was moved by someone else, and the world is built again.
+    written: Vec<Pose>,
+}
+
+impl Clone for World {
+    fn clone(&self) -> Self {
+        Self {
+            bodies: self.bodies.clone(),
+            colliders: self.colliders.clone(),
+            joints: self.joints.clone(),
+            multibody: self.multibody.clone(),
+            islands: self.islands.clone(),
+            broad_phase: self.broad_phase.clone(),
+            narrow_phase: self.narrow_phase.clone(),
+            soft: self.soft.clone(),
+            ccd: self.ccd.clone(),
+            pipeline: PhysicsPipeline::new(),
+            integration: self.integration,
+            ground: self.ground,
+            walls: self.walls.clone(),
+            modules: self.modules.clone(),
+            couplings: self.couplings.clone(),
+            loads: self.loads.clone(),
+            written: self.written.clone(),
+        }
+    }
+}
+
+impl std::fmt::Debug for World {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("World")
+            .field("bodies", &self.bodies.len())
+            .field("colliders", &self.colliders.len())
+            .field("joints", &self.joints.len())
+            .field("modules", &self.modules.len())
+            .field("couplings", &self.couplings.len())
+            .finish_non_exhaustive()
+    }
+}
 
 impl Floor {
     /// One multibody step of `dt` seconds, in substeps of at most `multibody.dt`.

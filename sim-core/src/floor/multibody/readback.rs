@@ -6,11 +6,11 @@ use glam::{DVec2, DVec3};
 use rapier3d_f64::math::glamx::EulerRot;
 use rapier3d_f64::prelude::RigidBody;
 
+use super::World;
 use super::build::{BALL_PART, ModuleBodies, part_of};
 use super::convert::{floor_dir, mm};
 use super::rollers::spin_angle;
 use super::wheel::Wheel;
-use super::world::World;
 use crate::design::WheelKind;
 use crate::floor::ModuleState;
 

@@ -11,11 +11,8 @@
 
 use rapier3d_f64::prelude::{Pose3, Rotation, Vector};
 
-use super::wheel::Wheel;
-use super::world::World;
-
-/// Rollers of a wheel that are bodies at once.
-pub(super) const ON: usize = 3;
+use super::World;
+use super::wheel::{ON, Wheel};
 
 /// Whether roller `j` of `n` is among the [`ON`] nearest wheel angle `down` (rad, the
 /// floor's direction in the hub's frame measured like the rollers' places).

@@ -12,14 +12,17 @@ use rapier3d_f64::prelude::{
     MassProperties, MotorModel, Pose3, RigidBodyHandle, SharedShape, Vector,
 };
 
+use super::World;
 use super::barrel::barrel;
-use super::build::{Placement, about_x, groups};
 use super::convert::{KG_M2, M, dir, frame, metres, pose};
 use super::parts::Masses;
-use super::rollers::ON;
-use super::world::{GROUND, TREAD, World};
+use super::placement::{Placement, about_x, groups};
+use super::world::{GROUND, TREAD};
 use crate::design::WheelSpec;
 use crate::floor::FloorParams;
+
+/// Rollers of a wheel that are bodies at once.
+pub(super) const ON: usize = 3;
 
 /// Half the width of a fixed wheel's tyre (mm).
 const TYRE_HALF_WIDTH: f64 = 10.0;

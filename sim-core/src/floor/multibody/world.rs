@@ -3,12 +3,9 @@
 
 use rapier3d_f64::prelude::*;
 
-use super::build::ModuleBodies;
+use super::World;
 use super::convert::{M, metres};
-use super::coupling::Coupling;
-use super::readback::Loads;
 use crate::floor::Wall;
-use crate::twist::Pose;
 
 /// Collision groups: the ground, the walls, the chassis boxes, and what treads the floor
 /// (rollers, tyres, caster balls). Treads meet only the ground; a chassis meets the
@@ -30,69 +27,6 @@ const WALL_HEIGHT: f64 = 200.0;
 /// between rollers and the floor to solve), and penetration is pushed out at most at
 /// 0.3 m/s.
 const LENGTH_UNIT: f64 = 0.1;
-
-/// Everything rapier keeps between steps.
-pub(in crate::floor) struct World {
-    pub(super) bodies: RigidBodySet,
-    pub(super) colliders: ColliderSet,
-    pub(super) joints: ImpulseJointSet,
-    pub(super) multibody: MultibodyJointSet,
-    pub(super) islands: IslandManager,
-    pub(super) broad_phase: BroadPhaseBvh,
-    pub(super) narrow_phase: NarrowPhase,
-    pub(super) soft: SoftBodySet,
-    pub(super) ccd: CCDSolver,
-    /// Only workspace: a clone starts a fresh one.
-    pub(super) pipeline: PhysicsPipeline,
-    pub(super) integration: IntegrationParameters,
-    pub(super) ground: ColliderHandle,
-    pub(super) walls: Vec<ColliderHandle>,
-    /// Each module's bodies, by module number.
-    pub(super) modules: Vec<ModuleBodies>,
-    /// The joints of the couplings now joined.
-    pub(super) couplings: Vec<Coupling>,
-    /// The floor's push on each tread in the last step (N).
-    pub(super) loads: Loads,
-    /// The poses this model wrote into the floor after its last step: a module found
-    /// elsewhere was moved by someone else, and the world is built again.
-    pub(super) written: Vec<Pose>,
-}
-
-impl Clone for World {
-    fn clone(&self) -> Self {
-        Self {
-            bodies: self.bodies.clone(),
-            colliders: self.colliders.clone(),
-            joints: self.joints.clone(),
-            multibody: self.multibody.clone(),
-            islands: self.islands.clone(),
-            broad_phase: self.broad_phase.clone(),
-            narrow_phase: self.narrow_phase.clone(),
-            soft: self.soft.clone(),
-            ccd: self.ccd.clone(),
-            pipeline: PhysicsPipeline::new(),
-            integration: self.integration,
-            ground: self.ground,
-            walls: self.walls.clone(),
-            modules: self.modules.clone(),
-            couplings: self.couplings.clone(),
-            loads: self.loads.clone(),
-            written: self.written.clone(),
-        }
-    }
-}
-
-impl std::fmt::Debug for World {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("World")
-            .field("bodies", &self.bodies.len())
-            .field("colliders", &self.colliders.len())
-            .field("joints", &self.joints.len())
-            .field("modules", &self.modules.len())
-            .field("couplings", &self.couplings.len())
-            .finish_non_exhaustive()
-    }
-}
 
 impl World {
     /// An empty world: the ground, no walls, no modules. `iterations` substeps per step.
@@ -138,7 +72,7 @@ impl World {
             walls: Vec::new(),
             modules: Vec::new(),
             couplings: Vec::new(),
-            loads: Loads::default(),
+            loads: Default::default(),
             written: Vec::new(),
         }
     }
