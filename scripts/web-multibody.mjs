@@ -45,7 +45,7 @@ export async function runMultibody(h) {
     const moved = Math.hypot(played.pose[0] - picked.pose[0], played.pose[1] - picked.pose[1]);
     const fps = (played.frame - startFrame) / Math.max(wall, 1e-3);
     console.log(
-        `  2 s of paper-2 in the multibody model took ${wall.toFixed(1)} s of wall time at ${fps.toFixed(1)} frames/s; ` +
+        `  ${played.time.toFixed(2)} s of paper-2 in the multibody model took ${wall.toFixed(1)} s of wall time at ${fps.toFixed(1)} frames/s; ` +
             `the app's real-time ratio ${played.realtime.toFixed(2)}; ${moved.toFixed(1)} mm moved; ${played.energy} J used`,
     );
     check(played.model === 'multibody', 'multibody: the state names the model while it plays', JSON.stringify(played.model));
