@@ -52,8 +52,9 @@ const BACKENDS = args.backend === undefined || args.backend === 'all' ? ['webgl2
 const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 // The wasm is large and SwiftShader is slow: the first frame can take a while.
 const FIRST_FRAME_TIMEOUT_MS = 60_000;
-// The whole run, the SCORM session in a stand-in LMS included; a hung browser must not hang CI.
-const TOTAL_TIMEOUT_MS = 12 * 60_000;
+// The whole run, the multibody model and the SCORM session in a stand-in LMS included (about 13
+// minutes on a busy 2-core machine); a hung browser must not hang CI.
+const TOTAL_TIMEOUT_MS = 16 * 60_000;
 const VIEWPORT = { width: 1280, height: 800 };
 
 // Flags from shared/spec/PLATFORM.md. The network is closed, so nothing phones home.
