@@ -109,7 +109,15 @@ bash scripts/desktop-smoke.sh
 stage "web build"
 # Its own target dir (target/wasm); installs the wasm-bindgen CLI of Cargo.lock's version and the pinned
 # wasm-opt crate (binaryen 116) if missing, then runs wasm-opt -Oz after wasm-bindgen.
-bash scripts/web-build.sh
+# Over its download budget (exit 3) the page is still built: test it, and fail at the end.
+over_budget=false
+web_rc=0
+bash scripts/web-build.sh || web_rc=$?
+if [ "$web_rc" -eq 3 ]; then
+    over_budget=true
+elif [ "$web_rc" -ne 0 ]; then
+    exit "$web_rc"
+fi
 
 stage "browser test"
 # playwright-core from package-lock.json; Chromium is Debian's. Reinstalled when the lock is newer than the install.
@@ -120,3 +128,8 @@ fi
 echo "node $(node --version), $(chromium --version 2>/dev/null | head -n 1)"
 # Serves dist/ on 127.0.0.1 itself (a free port) and stops the server when done.
 node scripts/web-e2e.mjs
+
+if $over_budget; then
+    echo "check.sh: every test ran, but the page's gzipped wasm is over its 3 MB budget (web-build.sh above)" >&2
+    exit 1
+fi

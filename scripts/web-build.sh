@@ -125,7 +125,8 @@ wasm_gz=$(gzip -9 -c dist/pkg/omnimod_bg.wasm | wc -c)
 if [ "$wasm_gz" -gt "$wasm_gz_limit" ]; then
     if $wasm_opt; then
         echo "web-build.sh: the gzipped wasm is $wasm_gz bytes, over the $wasm_gz_limit-byte (3 MB) limit" >&2
-        exit 1
+        # Its own exit code: dist/ is built and can still be tested; only the budget failed.
+        exit 3
     fi
     echo "warning: the gzipped wasm is $wasm_gz bytes, over the 3 MB limit (--no-wasm-opt; wasm-opt makes it smaller)" >&2
 else

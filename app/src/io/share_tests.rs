@@ -56,13 +56,20 @@ const PAPER_2_FIRST_FORMAT: &str = "1473 #scenario=eyJjaGFpbiI6WyJJIiwiSUkiXSwiY
 
 #[test]
 fn a_link_of_the_first_format_still_opens() {
-    assert_eq!(from_link(PAPER_2_FIRST_FORMAT).unwrap(), Some(paper()));
+    // The link was written when the motors' speed loop had gain 3 (now 0, open loop): it
+    // keeps the value it says, and every field it predates takes its default.
+    let mut linked = paper();
+    linked.floor.contact.motor_gain = 3.0;
+    assert_eq!(
+        from_link(PAPER_2_FIRST_FORMAT).unwrap(),
+        Some(linked.clone())
+    );
     let url = format!("https://example.org/omnimod/{PAPER_2_FIRST_FORMAT}");
-    assert_eq!(from_link(&url).unwrap(), Some(paper()));
+    assert_eq!(from_link(&url).unwrap(), Some(linked.clone()));
     // The same, padded by a tool that "fixes" base64.
     assert_eq!(
         from_link(&format!("{PAPER_2_FIRST_FORMAT}==")).unwrap(),
-        Some(paper())
+        Some(linked)
     );
     for scenario in [paper(), hand_built()] {
         let old = format!(
