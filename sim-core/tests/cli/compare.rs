@@ -244,7 +244,12 @@ fn the_csv_of_a_contact_or_multibody_run_carries_the_energy_used() {
             .records()
             .map(|r| r.unwrap()[at].parse().unwrap())
             .collect();
-        assert_eq!(energy.len(), 4001, "{model}");
+        // Four 1 s segments at the model's own step, and t = 0.
+        let dt = match model {
+            "contact" => omnimod_sim::ContactParams::default().dt,
+            _ => omnimod_sim::MultibodyParams::default().dt,
+        };
+        assert_eq!(energy.len(), (4.0 / dt).round() as usize + 1, "{model}");
         // Drawn from the battery, never given back: it only grows.
         assert!(energy.windows(2).all(|w| w[1] >= w[0]), "{model}");
     }

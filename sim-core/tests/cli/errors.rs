@@ -199,7 +199,15 @@ fn a_refused_dock_is_reported_in_the_json_not_as_a_crash() {
         let e = &v["events"][0];
         assert_eq!(e["kind"], "dock");
         assert_eq!(e["ok"], false);
-        assert_eq!(e["message"], "heading differs by 11.5 deg; at most 5 deg");
+        // 0.2 rad is 11.46 deg; the multibody model's chassis settles on its wheels for
+        // half a second first, a few hundredths of a degree either way.
+        let message = e["message"].as_str().unwrap();
+        let deg: f64 = message
+            .strip_prefix("heading differs by ")
+            .and_then(|m| m.strip_suffix(" deg; at most 5 deg"))
+            .and_then(|d| d.parse().ok())
+            .unwrap_or_else(|| panic!("{model}: {message}"));
+        assert!((deg - 11.46).abs() < 0.15, "{model}: {message}");
         assert_eq!(v["unreached_events"], 0);
     }
     std::fs::remove_dir_all(&dir).unwrap();
