@@ -100,26 +100,8 @@ fn ci_runs_the_readme_test_command() {
 
 /// The packages in `cargo tree`'s normal-dependency tree for `args` (names only).
 fn dependency_tree(args: &[&str]) -> Vec<String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    let out = std::process::Command::new(cargo)
-        .current_dir(workspace_root())
-        .args([
-            "tree",
-            "--offline",
-            "--locked",
-            "-e",
-            "normal",
-            "--prefix",
-            "none",
-        ])
-        .args(args)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "cargo tree {args:?}: {stderr}");
-    let mut names: Vec<String> = String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
+    let mut names: Vec<String> = packages(args)
+        .iter()
         .filter_map(|l| l.split_whitespace().next().map(str::to_owned))
         .collect();
     names.sort();
