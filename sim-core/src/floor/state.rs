@@ -396,3 +396,23 @@ impl Floor {
         Pose::new(p.x, p.y, ref_theta + h / n)
     }
 }
+
+impl Floor {
+    /// Each robot's pose, twist and wheel speeds from its modules (both dynamic models).
+    pub(super) fn update_robots(&mut self) {
+        for i in 0..self.robots.len() {
+            let modules = self.robots[i].modules.clone();
+            let Some((pose, twist)) = modules.first().and_then(|&m| self.robot_state(m)) else {
+                continue;
+            };
+            let speeds = modules
+                .iter()
+                .flat_map(|&m| self.modules[m].wheel_speed.iter().copied())
+                .collect();
+            let r = &mut self.robots[i];
+            r.pose = pose;
+            r.twist = twist;
+            r.wheel_speeds = speeds;
+        }
+    }
+}

@@ -51,20 +51,7 @@ impl Floor {
         for island in push::islands(&groups, &contacts) {
             self.step_group(&island, &contacts, &walls, dt);
         }
-        for i in 0..self.robots.len() {
-            let modules = self.robots[i].modules.clone();
-            let Some((pose, twist)) = self.robot_state(modules[0]) else {
-                continue;
-            };
-            let speeds = modules
-                .iter()
-                .flat_map(|&m| self.modules[m].wheel_speed.iter().copied())
-                .collect();
-            let r = &mut self.robots[i];
-            r.pose = pose;
-            r.twist = twist;
-            r.wheel_speeds = speeds;
-        }
+        self.update_robots();
         self.note_contacts(&[]);
         self.note_wall_contacts();
     }
