@@ -237,7 +237,13 @@ fn a_docking_pair_is_captured_latches_lifts_its_casters_off_the_floor_and_moves_
         ((a.x - b.x).hypot(a.y - b.y) - 132.0).abs() < 1.0,
         "{a:?} {b:?}"
     );
-    assert!((a.y - b.y).abs() < 1.0 && (a.theta - b.theta).abs() < 0.03);
+    // In line: the rear module sits on the front one's axis (its frame, not the world's:
+    // the pair may have turned a little while it centred).
+    let lateral = -a.theta.sin() * (b.x - a.x) + a.theta.cos() * (b.y - a.y);
+    assert!(
+        lateral.abs() < 1.0 && (a.theta - b.theta).abs() < 0.03,
+        "{lateral:.3} mm off the front module's axis: {a:?} {b:?}"
+    );
     // As one: a strafe moves both modules sideways together.
     f.set_command(0, Command::Twist(Twist::new(0.0, 60.0, 0.0)))
         .unwrap();
@@ -418,4 +424,52 @@ fn the_stiffest_strongest_admissible_robot_stays_finite() {
             );
         }
     }
+}
+
+/// A lone module's mean wheel speed (rad/s) over its second second, every wheel told
+/// `command` rad/s forward, in the multibody model with `contact`'s motors.
+fn wheel_speed_told(command: f64, contact: ContactParams) -> f64 {
+    let mut f = floor(FloorParams {
+        contact,
+        ..FloorParams::default()
+    });
+    f.add_robot(&[ModuleType::I], Pose::ORIGIN).unwrap();
+    f.set_command(0, Command::Wheels(vec![command, command]))
+        .unwrap();
+    run(&mut f, 1.0);
+    let speeds = mean_loads(&mut f, 1.0)[0].2.clone();
+    speeds.iter().sum::<f64>() / speeds.len() as f64
+}
+
+#[test]
+fn the_multibody_wheels_follow_the_motor_settings_the_contact_model_reads() {
+    let base = ContactParams::default();
+    // Open loop a loaded wheel turns slower than told; the speed loop closes most of it.
+    let told = 0.5 * base.motor().full_speed();
+    let open = wheel_speed_told(told, base.clone());
+    let closed = wheel_speed_told(
+        told,
+        ContactParams {
+            motor_gain: 5.0,
+            ..base.clone()
+        },
+    );
+    assert!(
+        open < told && (told - closed) < 0.5 * (told - open),
+        "told {told:.3} rad/s: open loop {open:.3}, with the loop {closed:.3}"
+    );
+    // Told more than the motors give, the wheels run at full duty: a flatter battery
+    // caps them lower, in proportion to the voltage across the motor.
+    let full = wheel_speed_told(100.0, base.clone());
+    let flat_params = ContactParams {
+        battery_voltage: 6.4,
+        ..base.clone()
+    };
+    let flat = wheel_speed_told(100.0, flat_params.clone());
+    let expected = flat_params.motor().supply() / base.motor().supply();
+    assert!(
+        (flat / full - expected).abs() < 0.05 * expected,
+        "full duty: {full:.3} rad/s at 7.4 V, {flat:.3} at 6.4 V (ratio {:.3}, the supplies' {expected:.3})",
+        flat / full
+    );
 }

@@ -5,7 +5,8 @@ use rapier3d_f64::prelude::JointAxis;
 
 use super::World;
 use super::build::{ModuleBodies, SERVO_DAMPING, SERVO_STIFFNESS};
-use super::motor::Drive;
+use super::convert::NM_PER_FLOOR;
+use crate::dc_motor::DcMotor;
 
 impl World {
     /// Turns a module's latch servo towards `latch` (rad).
@@ -16,16 +17,21 @@ impl World {
         }
     }
 
-    /// Sets each wheel's motor to duty `duties`: a velocity motor at the speed the duty
-    /// gives a free wheel, with the line's slope as its damping.
-    pub(super) fn drive_wheels(&mut self, mb: &ModuleBodies, duties: &[f64], drive: &Drive) {
-        for (wheel, &duty) in mb.wheels.iter().zip(duties) {
+    /// Sets each wheel's motor from its command (rad/s) and its speed now: rapier's
+    /// velocity motor is the motor's torque line in the new speed (`DcMotor::linear`),
+    /// solved implicitly with the rest of the step, so no step overshoots.
+    pub(super) fn drive_wheels(
+        &mut self,
+        mb: &ModuleBodies,
+        commands: &[f64],
+        speeds: &[f64],
+        motor: &DcMotor,
+    ) {
+        for (wheel, (&command, &speed)) in mb.wheels.iter().zip(commands.iter().zip(speeds)) {
+            let (stiffness, set_point) = motor.linear(command, speed);
             if let Some(j) = self.joints.get_mut(wheel.joint, false) {
-                j.data.set_motor_velocity(
-                    JointAxis::AngX,
-                    duty * drive.full_speed,
-                    drive.damping(),
-                );
+                j.data
+                    .set_motor_velocity(JointAxis::AngX, set_point, stiffness * NM_PER_FLOOR);
             }
         }
     }

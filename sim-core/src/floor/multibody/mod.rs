@@ -14,7 +14,6 @@
 //! | `wheel` | a wheel's hub on its motored axle and its rollers on their bearings |
 //! | `coupling` | the couplings' joints, made and undone as links change stage |
 //! | `drive` | what each step sets: the wheels' motors, the latch servos, the balls' rolling resistance |
-//! | `motor` | the DC motor's torque-speed line as a velocity motor |
 //! | `rollers` | which rollers are bodies: the few nearest the floor |
 //! | `readback` | each module's state, wheel loads and caster load after a step |
 //!
@@ -28,7 +27,6 @@ mod build;
 mod convert;
 mod coupling;
 mod drive;
-mod motor;
 mod params;
 mod parts;
 mod placement;
@@ -39,8 +37,8 @@ mod world;
 
 pub use params::MultibodyParams;
 
+use crate::dc_motor::DcMotor;
 use coupling::{Hold, Wanted};
-use motor::Drive;
 
 use super::Floor;
 use super::events::FloorEventKind;
@@ -133,15 +131,15 @@ impl Floor {
         let h = dt / n as f64;
         let mut world = self.world_now();
         world.sync_couplings(&self.wanted_couplings(), &self.params);
-        let drive = Drive::new(&self.params.contact);
+        let motor = self.params.contact.motor();
         let mut finite = true;
         for _ in 0..n {
-            let duties = self.drive_motors(&mut world, &drive);
+            let duties = self.drive_motors(&mut world, &motor);
             world.hold_pins();
             world.seat_all_rollers();
             world.step(h);
             world.loads = world.loads(h);
-            finite = self.read_back(&world, &duties, &drive, h);
+            finite = self.read_back(&world, &duties, &motor, h);
             if !finite {
                 break;
             }
@@ -172,7 +170,7 @@ impl Floor {
 
     /// Writes every module's state after a substep of `h` seconds at `duties`; `false`
     /// if rapier gave something non-finite.
-    fn read_back(&mut self, world: &World, duties: &[Vec<f64>], drive: &Drive, h: f64) -> bool {
+    fn read_back(&mut self, world: &World, duties: &[Vec<f64>], motor: &DcMotor, h: f64) -> bool {
         let mut finite = true;
         for (m, (s, mb)) in self.modules.iter_mut().zip(&world.modules).enumerate() {
             if !world.read_module(mb, s, &world.loads, m, h) {
@@ -184,7 +182,7 @@ impl Floor {
                 .into_iter()
                 .flatten()
                 .zip(&s.wheel_speed)
-                .map(|(&u, &w)| drive.battery_power(u, w))
+                .map(|(&u, &w)| motor.battery_power(u, w))
                 .sum();
             s.energy += power * h;
         }
@@ -238,7 +236,7 @@ impl Floor {
 
     /// Sets every wheel's motor from its command, every latch servo's target and every
     /// ball's rolling resistance; returns each module's duties.
-    fn drive_motors(&self, world: &mut World, drive: &Drive) -> Vec<Vec<f64>> {
+    fn drive_motors(&self, world: &mut World, motor: &DcMotor) -> Vec<Vec<f64>> {
         let resistance = self.params.contact.caster_resistance;
         let mut duties = Vec::with_capacity(self.modules.len());
         for (m, s) in self.modules.iter().enumerate() {
@@ -246,10 +244,10 @@ impl Floor {
                 .wheel_command
                 .iter()
                 .zip(&s.wheel_speed)
-                .map(|(&cmd, &speed)| drive.duty(cmd, speed))
+                .map(|(&cmd, &speed)| motor.duty(cmd, speed))
                 .collect();
             if let Some(mb) = world.modules.get(m).cloned() {
-                world.drive_wheels(&mb, &d, drive);
+                world.drive_wheels(&mb, &s.wheel_command, &s.wheel_speed, motor);
                 world.turn_servo(&mb, s.latch);
                 let loads = world.loads.balls.get(m).cloned().unwrap_or_default();
                 world.resist_rolling(&mb, &loads, resistance);
