@@ -2,7 +2,7 @@
 // served on 127.0.0.1, in headless Chromium (Debian's /usr/bin/chromium, driven by
 // playwright-core), once on WebGL2 (SwiftShader) and once on WebGPU (SwiftShader's Vulkan).
 //
-//   node scripts/web-e2e.mjs [--backend webgl2|webgpu|all] [--dist DIR] [--out DIR] [--bench N] [--bench-contact N]
+//   node scripts/web-e2e.mjs [--backend webgl2|webgpu|all] [--dist DIR] [--out DIR] [--bench N] [--bench-models N]
 //                            [--only walkthrough|scorm|multibody]
 //
 // --bench N runs no checks: it loads the page N times on each backend, each time in a fresh
@@ -85,7 +85,7 @@ function parseArgs(argv) {
     const out = {};
     for (let i = 0; i < argv.length; i++) {
         const name = argv[i].replace(/^--/, '');
-        if (!['backend', 'dist', 'out', 'bench', 'bench-contact', 'only'].includes(name) || i + 1 >= argv.length) {
+        if (!['backend', 'dist', 'out', 'bench', 'bench-models', 'only'].includes(name) || i + 1 >= argv.length) {
             console.error(`web-e2e: unknown or incomplete argument ${argv[i]}`);
             process.exit(2);
         }
@@ -793,33 +793,38 @@ async function runUnsupported() {
     }
 }
 
-// --bench-contact N: the contact model's speed in the page's wasm. The app measures it at
-// start when its address ends in #bench-contact and publishes it in data-state.
-async function runContactBench(n) {
+// --bench-models N: the contact and multibody models' speed in the page's wasm. The app
+// measures them at start when its address ends in #bench-models and publishes them in
+// data-state.
+async function runModelBench(n) {
     const server = await startServer();
     const browser = await launch(FLAGS.webgl2);
     const runs = [];
     try {
         for (let i = 0; i < n; i++) {
             const context = await newContext(browser);
-            const { page, record } = await openPage(context, `contact bench ${i + 1}`);
-            await page.goto(`${server.url}#bench-contact`, { waitUntil: 'load' });
-            const state = await waitForState(page, record, { until: (s) => Array.isArray(s.contact_bench) });
-            runs.push(state.contact_bench);
+            const { page, record } = await openPage(context, `model bench ${i + 1}`);
+            await page.goto(`${server.url}#bench-models`, { waitUntil: 'load' });
+            const state = await waitForState(page, record, { until: (s) => Array.isArray(s.model_bench) });
+            runs.push(state.model_bench);
             await context.close();
         }
     } finally {
         await browser.close();
         await server.stop();
     }
-    const sizes = runs[0].map((r) => r.modules);
-    const summary = sizes.map((modules, k) => {
-        const v = runs.map((run) => run[k].steps_per_s).sort((a, b) => a - b);
+    const summary = runs[0].map((first, k) => {
+        const v = runs.map((run) => run[k]).sort((a, b) => a.steps_per_s - b.steps_per_s);
         const median = v[Math.floor(v.length / 2)];
-        return { modules, steps_per_s: Math.round(median), realtime: Number((median * 0.001).toFixed(2)) };
+        return {
+            model: first.model,
+            modules: first.modules,
+            steps_per_s: Math.round(median.steps_per_s),
+            realtime: Number(median.realtime.toFixed(2)),
+        };
     });
     for (const s of summary) {
-        console.log(`wasm contact model, ${s.modules} modules: ${s.steps_per_s} steps/s, ${s.realtime}x real time (median of ${n})`);
+        console.log(`wasm ${s.model} model, ${s.modules} modules: ${s.steps_per_s} steps/s, ${s.realtime}x real time (median of ${n})`);
     }
     return { loads: n, summary, runs };
 }
@@ -917,7 +922,7 @@ async function main() {
     }
     mkdirSync(OUT, { recursive: true });
     // This run's pictures only: an old webgl2-failed.png must not outlive its failure.
-    if (args.bench === undefined && args['bench-contact'] === undefined) {
+    if (args.bench === undefined && args['bench-models'] === undefined) {
         for (const name of readdirSync(OUT)) {
             if (name.endsWith('.png') || name === 'timings.json') {
                 rmSync(join(OUT, name));
@@ -928,11 +933,11 @@ async function main() {
         console.error(`web-e2e: gave up after ${TOTAL_TIMEOUT_MS / 60_000} minutes`);
         process.exit(1);
     }, TOTAL_TIMEOUT_MS);
-    if (args['bench-contact'] !== undefined) {
-        const result = await runContactBench(Math.max(1, Number.parseInt(args['bench-contact'], 10) || 1));
+    if (args['bench-models'] !== undefined) {
+        const result = await runModelBench(Math.max(1, Number.parseInt(args['bench-models'], 10) || 1));
         clearTimeout(timer);
-        writeFileSync(join(OUT, 'bench-contact.json'), `${JSON.stringify(result, null, 2)}\n`);
-        console.log(`bench-contact.json in ${OUT}`);
+        writeFileSync(join(OUT, 'bench-models.json'), `${JSON.stringify(result, null, 2)}\n`);
+        console.log(`bench-models.json in ${OUT}`);
         return;
     }
     if (args.bench !== undefined) {

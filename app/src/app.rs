@@ -52,7 +52,7 @@ pub struct OmnimodApp {
     #[cfg(not(target_arch = "wasm32"))]
     state_file: Option<crate::io::persist::StateFile>,
     /// The contact model's speed, measured at start when the page asks for it.
-    pub contact_bench: Option<Vec<crate::platform::bench::ContactSpeed>>,
+    pub model_bench: Option<Vec<crate::platform::bench::ModelSpeed>>,
     /// The wall clock (s) the simulation is paced by, so a slow model cannot freeze
     /// the UI; `None` (tests, screenshots) steps every frame whole.
     clock: Option<fn() -> f64>,
@@ -130,7 +130,7 @@ impl OmnimodApp {
             frame_limit,
             #[cfg(not(target_arch = "wasm32"))]
             state_file: None,
-            contact_bench: None,
+            model_bench: None,
             clock: None,
         }
     }
@@ -196,6 +196,10 @@ impl OmnimodApp {
 impl eframe::App for OmnimodApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        if self.ctx.is_none() {
+            // Before any text of the first pass is laid out, so it is set in these fonts.
+            crate::fonts::install(&ctx);
+        }
         self.ctx = Some(ctx.clone());
         if self.backend.is_none() {
             self.backend = frame

@@ -1,17 +1,50 @@
-//! The fonts the app's text is drawn with are egui's bundled ones (eframe's `default_fonts`):
-//! Ubuntu-Light, Hack for the monospace numbers, and egui's five icons. egui 0.37 leaves its emoji
-//! fonts out unless `monochrome_emoji_fonts` is on, which keeps about 450 KiB (gzipped) out of
-//! the page (BENCHMARKS.md, web section). A character these fonts lack is drawn by the browser on
-//! the web but as a box on the desktop, so the app's own text must stay within them: the test
-//! here reads every string and char literal of the workspace's shipped code and checks each
-//! non-ASCII character against the fonts.
+//! The fonts the app's text is drawn with: Ubuntu Light for text and Hack for numbers and code,
+//! the faces egui bundles, cut to a classroom's characters (`omnimod-fonts`, 110 KB of the page
+//! gzipped against 320 KB for egui's whole files). A character they lack is drawn as a box, on the
+//! web and on the desktop alike, so the app's own text must stay within them: the test here reads
+//! every string and char literal of the workspace's shipped code and checks each non-ASCII
+//! character against the fonts; another checks what students type (Spanish, Greek, Cyrillic).
+
+use std::sync::Arc;
+
+use egui::FontFamily;
+use egui::epaint::text::{FontData, FontDefinitions};
+use omnimod_fonts::{MONOSPACE, MONOSPACE_NAME, PROPORTIONAL, PROPORTIONAL_NAME};
+
+/// The app's fonts: each family falls back on the other face for what it lacks.
+#[must_use]
+pub fn definitions() -> FontDefinitions {
+    let mut d = FontDefinitions::empty();
+    d.font_data.insert(
+        PROPORTIONAL_NAME.to_owned(),
+        Arc::new(FontData::from_static(PROPORTIONAL)),
+    );
+    d.font_data.insert(
+        MONOSPACE_NAME.to_owned(),
+        Arc::new(FontData::from_static(MONOSPACE)),
+    );
+    d.families.insert(
+        FontFamily::Proportional,
+        vec![PROPORTIONAL_NAME.to_owned(), MONOSPACE_NAME.to_owned()],
+    );
+    d.families.insert(
+        FontFamily::Monospace,
+        vec![MONOSPACE_NAME.to_owned(), PROPORTIONAL_NAME.to_owned()],
+    );
+    d
+}
+
+/// Sets the app's fonts on `ctx`.
+pub fn install(ctx: &egui::Context) {
+    ctx.set_fonts(definitions());
+}
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
     use std::path::{Path, PathBuf};
 
-    use egui::epaint::text::{FontDefinitions, Fonts, TextOptions};
+    use egui::epaint::text::{Fonts, TextOptions};
     use egui::{FontFamily, FontId};
 
     /// The characters inside string and char literals of Rust source, comments skipped.
@@ -147,7 +180,7 @@ mod tests {
     }
 
     fn bundled_fonts() -> Fonts {
-        Fonts::new(TextOptions::default(), FontDefinitions::default())
+        Fonts::new(TextOptions::default(), super::definitions())
     }
 
     #[test]
@@ -200,6 +233,9 @@ mod tests {
                 "Ünïcode façade",
                 "θ ω ° × − · … §",
                 "Быстро",
+                "¿Por qué? ¡Año, pingüino, corazón, Núñez!",
+                "Łódź, Ærø, İstanbul, Đorđe",
+                "→ ← ↑ ↓ ≤ ≥ ≈ √ ■ ▶",
             ] {
                 assert!(fonts.has_glyphs(&id, text), "{text:?} in {id:?}");
             }

@@ -8,7 +8,6 @@
 
 pub mod app;
 pub mod command;
-#[cfg(test)]
 mod fonts;
 pub mod io;
 pub mod panels;

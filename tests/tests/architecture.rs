@@ -5,7 +5,7 @@ use omnimod_tests::imports::{Crate, code_of, cycles};
 use omnimod_tests::workspace_root;
 
 /// Every crate of the workspace with a `src/` folder.
-const CRATES: [&str; 5] = ["sim-core", "shaders", "scene", "app", "tests"];
+const CRATES: [&str; 6] = ["sim-core", "shaders", "fonts", "scene", "app", "tests"];
 
 #[test]
 fn no_crate_has_an_import_cycle() {

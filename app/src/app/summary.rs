@@ -30,7 +30,7 @@ impl OmnimodApp {
             "realtime": state.pace().ratio(),
             "energy": state.energy_used(),
             "comparison": state.comparison().map(|c| c.rmse),
-            "contact_bench": self.contact_bench,
+            "model_bench": self.model_bench,
             "pose": [pose.x, pose.y, pose.theta],
             "tab": format!("{:?}", state.tab()),
             "backend": self.backend,

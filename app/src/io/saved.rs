@@ -1,7 +1,8 @@
 //! What survives a restart: the robots on the floor, the routine, the drive input,
-//! the settings and the designs saved to the palette, in one versioned record under
-//! eframe's app key. A version 2 record from before the palette reads as one with
-//! none saved.
+//! the settings and the designs saved to the palette, in one versioned JSON record under
+//! eframe's app key. The desktop also reads the RON record of version 2 that builds
+//! before this one wrote (eframe's own format, which the web page no longer carries: its
+//! parser was 60 KB of the download); one from before the palette reads as none saved.
 //!
 //! A record this build cannot use (damaged, out of range, another version) is not
 //! half-used: the app starts from the defaults, and the record is kept aside under
@@ -18,8 +19,12 @@ use crate::state::settings::Settings;
 use crate::state::world::{Body, MAX_ROBOTS, World};
 use crate::state::{AppState, Tab};
 
-/// This build writes and reads version 2; anything else falls back to the defaults.
-pub const VERSION: u32 = 2;
+/// This build writes and reads version 3 (JSON); anything else falls back to the defaults.
+pub const VERSION: u32 = 3;
+
+/// The RON record older builds wrote, which the desktop still reads.
+#[cfg(not(target_arch = "wasm32"))]
+const RON_VERSION: u32 = 2;
 
 /// Where the last record this build could not read is kept (a later build, or a
 /// teacher, may still read it). Written only when a new record replaces it.
@@ -152,18 +157,37 @@ impl Saved {
                 text.len()
             ));
         }
-        match eframe::get_value::<Self>(&OneRecord(text), eframe::APP_KEY) {
-            Some(saved) => saved.into_restored(),
-            // Tell an older or newer build's record from a damaged one, where it says.
-            None => Err(
-                match eframe::get_value::<VersionOnly>(&OneRecord(text), eframe::APP_KEY) {
-                    Some(v) if v.version != VERSION => {
-                        format!("version {}, this build reads {VERSION}", v.version)
-                    }
-                    _ => "the record is damaged or not in this build's format".to_owned(),
-                },
-            ),
+        if let Ok(saved) = serde_json::from_str::<Self>(text) {
+            return saved.into_restored();
         }
+        if let Some(restored) = Self::read_ron(text) {
+            return restored;
+        }
+        // Tell an older or newer build's record from a damaged one, where it says.
+        Err(match serde_json::from_str::<VersionOnly>(text) {
+            Ok(v) if v.version != VERSION => {
+                format!("version {}, this build reads {VERSION}", v.version)
+            }
+            _ => "the record is damaged or not in this build's format".to_owned(),
+        })
+    }
+
+    /// A RON record of version 2, as the builds before JSON wrote it.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn read_ron(text: &str) -> Option<Result<Restored, String>> {
+        let mut saved = eframe::get_value::<Self>(&OneRecord(text), eframe::APP_KEY)?;
+        if saved.version != RON_VERSION {
+            return None;
+        }
+        saved.version = VERSION;
+        Some(saved.into_restored())
+    }
+
+    /// The page never read RON records from localStorage well enough to keep the parser:
+    /// one is kept aside like any unreadable record.
+    #[cfg(target_arch = "wasm32")]
+    fn read_ron(_text: &str) -> Option<Result<Restored, String>> {
+        None
     }
 
     fn into_restored(self) -> Result<Restored, String> {
@@ -228,7 +252,10 @@ impl Saved {
         {
             storage.set_string(UNREADABLE_KEY, old);
         }
-        eframe::set_value(storage, eframe::APP_KEY, self);
+        match serde_json::to_string(self) {
+            Ok(text) => storage.set_string(eframe::APP_KEY, text),
+            Err(e) => log::warn!("the state was not saved: {e}"),
+        }
     }
 }
 
@@ -239,8 +266,10 @@ struct VersionOnly {
 }
 
 /// One record's text as a storage, so eframe's own reader (RON) parses it.
+#[cfg(not(target_arch = "wasm32"))]
 struct OneRecord<'a>(&'a str);
 
+#[cfg(not(target_arch = "wasm32"))]
 impl eframe::Storage for OneRecord<'_> {
     fn get_string(&self, key: &str) -> Option<String> {
         (key == eframe::APP_KEY).then(|| self.0.to_owned())
@@ -298,7 +327,7 @@ mod tests {
         let mut storage = MemoryStorage::default();
         storage
             .0
-            .insert(eframe::APP_KEY.to_owned(), "not ron at all".to_owned());
+            .insert(eframe::APP_KEY.to_owned(), "not json at all".to_owned());
         let back = Saved::restore(Some(&storage));
         assert_eq!(
             back.world.selected().robot.modules(),
@@ -386,21 +415,21 @@ mod tests {
             bytes[at] = b'@';
             out.push(String::from_utf8_lossy(&bytes).into_owned());
         }
-        let version = format!("version:{VERSION}");
+        let version = format!("\"version\":{VERSION}");
         assert!(good.contains(&version), "{good}");
-        for other in ["version:1", "version:3", "version:-1"] {
+        for other in ["\"version\":1", "\"version\":4", "\"version\":-1"] {
             out.push(good.replacen(&version, other, 1));
         }
         for (from, to) in [
-            ("x:", "x:NaN,_x:"),
-            ("theta:", "theta:1e300,_t:"),
-            ("robots:[", "robots:[],_r:["),
+            ("\"x\":", "\"x\":NaN,\"_x\":"),
+            ("\"theta\":", "\"theta\":1e300,\"_t\":"),
+            ("\"robots\":[", "\"robots\":[],\"_r\":["),
         ] {
             assert!(good.contains(from), "{from}");
             out.push(good.replacen(from, to, 1));
         }
         out.push(String::new());
-        out.push("not ron at all".to_owned());
+        out.push("not json at all".to_owned());
         out.push(" ".repeat(MAX_RECORD_BYTES + 1));
         out
     }
@@ -467,9 +496,52 @@ mod tests {
     #[test]
     fn another_version_is_named() {
         let good = full_storage().0[eframe::APP_KEY].clone();
-        let older = good.replacen(&format!("version:{VERSION}"), "version:1", 1);
+        let older = good.replacen(&format!("\"version\":{VERSION}"), "\"version\":1", 1);
         let why = Saved::read(&older).err().unwrap_or_default();
         assert!(why.contains("version 1"), "{why}");
+    }
+
+    #[test]
+    fn the_desktop_still_reads_the_ron_record_older_builds_wrote() {
+        let mut world = World::default();
+        assert_eq!(
+            world.apply(crate::state::world::WorldEdit::AddRobot(
+                ModuleType::II.into()
+            )),
+            Ok(())
+        );
+        let routine = Preset::Paper3.routine(2.0);
+        let mut old = Saved::capture(
+            &world,
+            &routine,
+            &DriveInput::default(),
+            Settings::default(),
+            Tab::Routine,
+        );
+        old.version = RON_VERSION;
+        let mut storage = MemoryStorage::default();
+        eframe::set_value(&mut storage, eframe::APP_KEY, &old);
+        let text = storage.0[eframe::APP_KEY].clone();
+        assert!(text.starts_with('('), "RON: {text:.80}");
+        let back = Saved::restore(Some(&storage));
+        assert_eq!(back.unreadable, None);
+        assert_eq!(back.world.bodies.len(), 2);
+        assert_eq!(back.routine, routine);
+        // The next save writes this build's JSON, and keeps nothing aside: it was read.
+        Saved::capture(
+            &back.world,
+            &back.routine,
+            &back.input,
+            back.settings,
+            back.tab,
+        )
+        .store(&mut storage);
+        assert!(storage.0[eframe::APP_KEY].starts_with('{'));
+        assert!(!storage.0.contains_key(UNREADABLE_KEY));
+        // A RON record of any other version is not guessed at.
+        old.version = 1;
+        eframe::set_value(&mut storage, eframe::APP_KEY, &old);
+        assert!(Saved::restore(Some(&storage)).unreadable.is_some());
     }
 
     /// Found writing the saved-state fuzz target: any record was parsed whole, however long.
@@ -546,7 +618,14 @@ mod tests {
 
     #[test]
     fn a_record_from_before_the_palette_is_still_read() {
-        let good = full_storage().0[eframe::APP_KEY].clone();
+        // Those were RON, of version 2.
+        let mut old = Saved::read(&full_storage().0[eframe::APP_KEY])
+            .map(|r| Saved::capture(&r.world, &r.routine, &r.input, r.settings, r.tab))
+            .unwrap();
+        old.version = RON_VERSION;
+        let mut storage = MemoryStorage::default();
+        eframe::set_value(&mut storage, eframe::APP_KEY, &old);
+        let good = storage.0[eframe::APP_KEY].clone();
         assert!(good.contains("palette:[]"), "{good}");
         let older = good.replacen("palette:[],", "", 1);
         assert!(!older.contains("palette"), "{older}");

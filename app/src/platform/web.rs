@@ -22,12 +22,12 @@ pub fn start() {
         let link = web_sys::window().and_then(|w| w.location().hash().ok());
         // A teacher's link names built-in exercises in the query: `?exercises=id,id`.
         let query = web_sys::window().and_then(|w| w.location().search().ok());
-        // The browser test's measurement of the contact model in wasm (BENCHMARKS.md).
-        let bench = (link.as_deref() == Some("#bench-contact")).then(|| {
+        // The browser test's measurement of the dynamic models in wasm (BENCHMARKS.md).
+        let bench = (link.as_deref() == Some("#bench-models")).then(|| {
             let now = || js_sys::Date::now() / 1000.0;
-            crate::platform::bench::SIZES
+            crate::platform::bench::CASES
                 .iter()
-                .filter_map(|&n| crate::platform::bench::contact_speed(n, 0.5, now))
+                .filter_map(|&(model, n)| crate::platform::bench::model_speed(model, n, 1.0, now))
                 .collect::<Vec<_>>()
         });
         let started = eframe::WebRunner::new()
@@ -46,7 +46,7 @@ pub fn start() {
                     if let Some(query) = &query {
                         app.open_exercises_query(query);
                     }
-                    app.contact_bench = bench;
+                    app.model_bench = bench;
                     // The package's launch page asks for an LMS; without one found the
                     // page is as it always is.
                     let lms = query

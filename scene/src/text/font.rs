@@ -1,4 +1,4 @@
-//! The labels' typeface: Hack, egui's monospace font, from `epaint_default_fonts`,
+//! The labels' typeface: Hack, the app's monospace font, from `omnimod-fonts`,
 //! so the web page carries no second copy of it. Its serifed "I" keeps a module's
 //! type "I" / "II" from reading as a bar, "1" or "11", as egui's Ubuntu Light does.
 //! Outlines come from skrifa and are filled with `vello_cpu`, as egui does.
@@ -10,7 +10,7 @@ use vello_cpu::kurbo::{BezPath, Shape as _};
 use vello_cpu::{color, kurbo};
 
 /// The font file the labels are set in.
-pub const FONT_BYTES: &[u8] = epaint_default_fonts::HACK_REGULAR;
+pub const FONT_BYTES: &[u8] = omnimod_fonts::MONOSPACE;
 
 #[derive(Debug, thiserror::Error)]
 pub enum FontError {

@@ -13,6 +13,7 @@
 //! | `build` | one module's bodies and joints: chassis, latch arm, caster and castors |
 //! | `wheel` | a wheel's hub on its motored axle and its rollers on their bearings |
 //! | `coupling` | the couplings' joints, made and undone as links change stage |
+//! | `dispatch` | the narrow phase's contacts, convex shapes only (the default's cases for them) |
 //! | `drive` | what each step sets: the wheels' motors, the latch servos, the balls' rolling resistance |
 //! | `rollers` | which rollers are bodies: the few nearest the floor |
 //! | `readback` | each module's state, wheel loads and caster load after a step |
@@ -26,6 +27,7 @@ mod barrel;
 mod build;
 mod convert;
 mod coupling;
+mod dispatch;
 mod drive;
 mod params;
 mod parts;

@@ -5,6 +5,7 @@ use rapier3d_f64::prelude::*;
 
 use super::World;
 use super::convert::{M, metres};
+use super::dispatch::ConvexContacts;
 use crate::floor::Wall;
 
 /// Collision groups: the ground, the walls, the chassis boxes, and what treads the floor
@@ -63,7 +64,7 @@ impl World {
             multibody: MultibodyJointSet::new(),
             islands: IslandManager::new(),
             broad_phase: BroadPhaseBvh::default(),
-            narrow_phase: NarrowPhase::new(),
+            narrow_phase: NarrowPhase::with_query_dispatcher(ConvexContacts),
             soft: SoftBodySet::new(),
             ccd: CCDSolver::new(),
             pipeline: PhysicsPipeline::new(),
