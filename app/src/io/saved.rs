@@ -619,9 +619,10 @@ mod tests {
     #[test]
     fn a_record_from_before_the_palette_is_still_read() {
         // Those were RON, of version 2.
-        let mut old = Saved::read(&full_storage().0[eframe::APP_KEY])
-            .map(|r| Saved::capture(&r.world, &r.routine, &r.input, r.settings, r.tab))
-            .unwrap();
+        let Ok(r) = Saved::read(&full_storage().0[eframe::APP_KEY]) else {
+            panic!("the full storage's record reads");
+        };
+        let mut old = Saved::capture(&r.world, &r.routine, &r.input, r.settings, r.tab);
         old.version = RON_VERSION;
         let mut storage = MemoryStorage::default();
         eframe::set_value(&mut storage, eframe::APP_KEY, &old);

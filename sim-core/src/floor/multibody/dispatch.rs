@@ -144,7 +144,8 @@ impl QueryDispatcher for ConvexContacts {
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used)]
+    // Bit for bit is the point: the floats are compared exactly.
+    #![allow(clippy::unwrap_used, clippy::float_cmp)]
 
     use rapier3d_f64::prelude::NarrowPhase;
 
