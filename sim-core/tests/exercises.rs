@@ -924,3 +924,48 @@ fn a_conventional_wheel_cannot_strafe_and_each_wrong_reason_gets_its_misconcepti
         .unwrap();
     assert!(reasons(&e, &(weak + 1).to_string())[0].contains("whatever the motors' torque"));
 }
+
+/// A teacher's exercise on the multibody model: the pair strafes 400 mm on the
+/// prototype's open-loop motors. The kinematic duration falls short there (the loaded
+/// wheels turn slower than told), which a kinematic run would not show.
+const MULTIBODY_STRAFE: &str = r#"{
+  "version": 1,
+  "id": "multibody-strafe",
+  "level": 3,
+  "title": "Strafe on open-loop motors",
+  "concept": "In the multibody model each wheel's motor is driven open loop: loaded, it turns slower than told.",
+  "task": "Strafe the pair 400 mm to its left in the multibody model and bring it to rest there, within 15 mm.",
+  "start": {"chain": ["I", "II"], "floor": {"model": "multibody"}},
+  "allowed": {"max_segments": 4},
+  "goal": {"reach": {"pose": {"x": 0, "y": 400, "theta": 0}, "position": 15, "heading_deg": 5}},
+  "hints": ["Try the kinematic duration and measure how far it falls short."],
+  "explanation": "The open-loop motors fall short by a steady fraction: scale the duration by it.",
+  "solution": {"routine": [{"twist": {"vx": 0, "vy": 60, "omega": 0}, "duration": 7.2}]},
+  "wrong": [{"routine": [{"twist": {"vx": 0, "vy": 60, "omega": 0}, "duration": 6.6667}]}]
+}"#;
+
+#[test]
+fn an_exercise_may_choose_the_multibody_model_and_its_attempts_are_judged_in_it() {
+    let e = Exercise::from_json(MULTIBODY_STRAFE).unwrap();
+    assert_eq!(e.model(), omnimod_sim::Model::Multibody);
+    let right = check(&e, &e.solution);
+    assert!(right.passed, "{:?} at {:?}", right.reasons, right.end_pose);
+    // The kinematic duration: exact in the kinematic model, short in the multibody one.
+    let naive = &e.wrong[0];
+    let v = check(&e, naive);
+    assert!(
+        !v.passed,
+        "the kinematic duration passed at {:?}",
+        v.end_pose
+    );
+    let short = 400.0 - v.end_pose.unwrap().y;
+    assert!(short > 15.0, "{short} mm short");
+    let scenario = e.scenario(naive).unwrap();
+    let kinematic =
+        omnimod_sim::run_floor(&scenario, omnimod_sim::Model::Kinematic, |_, _| {}).unwrap();
+    assert!(
+        (kinematic.end_pose.y - 400.0).abs() < 1.0,
+        "the kinematic model reaches {}",
+        kinematic.end_pose.y
+    );
+}
