@@ -32,6 +32,7 @@ pub mod exercise;
 pub mod files;
 pub mod floor;
 mod geometry;
+mod identified;
 mod integrate;
 mod jacobian;
 mod kinematics;
@@ -62,6 +63,7 @@ pub use floor::{
     Model, MultibodyParams, Wall, WallTouch,
 };
 pub use geometry::Geometry;
+pub use identified::FITTED_ON;
 pub use integrate::Integrator;
 pub use jacobian::{Jacobian, Mobility, RANK_TOLERANCE, RobotKind};
 pub use kinematics::{Closure, ForwardResult, Kinematics, WheelCommand};

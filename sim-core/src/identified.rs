@@ -1,0 +1,127 @@
+//! The paper's multibody comparison: the RMSEs its section IV reports, and the
+//! prototype's values it does not give, identified on its routines 1 and 2 with the
+//! multibody model (`cargo run --release -p omnimod-sim --example identify`, which
+//! prints the table of `sim-core/README.md`). Routines 3 and 4 are then predicted.
+
+use crate::floor::{ContactParams, Model, MultibodyParams};
+use crate::routine::Preset;
+use crate::scenario::Scenario;
+
+/// The paper's routines the unknowns are fitted on; the others are predicted.
+pub const FITTED_ON: [Preset; 2] = [Preset::Paper1, Preset::Paper2];
+
+impl Preset {
+    /// The RMSE the paper reports between its multibody simulation and its kinematic
+    /// model for this routine (mm, rad, mm/s, rad/s; velocities along the world's `X_I`,
+    /// `Y_I`), by the names of [`crate::Rmse::NAMES`].
+    #[must_use]
+    pub fn reported_rmse(self) -> &'static [(&'static str, f64)] {
+        match self {
+            Self::Paper1 => &[
+                ("x", 8.7312),
+                ("y", 20.1492),
+                ("theta", 0.0398),
+                ("vx", 2.7257),
+                ("vy", 3.7885),
+                ("omega", 0.0305),
+            ],
+            // The paper gives no velocity errors for its second routine.
+            Self::Paper2 => &[
+                ("x", 72.55),
+                ("y", 24.79),
+                ("theta", 0.0541),
+                ("omega", 0.0306),
+            ],
+            Self::Paper3 => &[
+                ("x", 32.47),
+                ("y", 57.74),
+                ("theta", 0.13),
+                ("vx", 8.67),
+                ("vy", 11.91),
+                ("omega", 0.027),
+            ],
+            // Its x and y for the fourth routine repeat the third's (32.47, 57.74) word
+            // for word, a copying slip, so they are left out.
+            Self::Paper4 => &[
+                ("theta", 0.0364),
+                ("vx", 3.6488),
+                ("vy", 7.0566),
+                ("omega", 0.0173),
+            ],
+        }
+    }
+
+    /// The preset as the comparison with `model` runs it: the multibody model with the
+    /// values identified for it, the others with [`ContactParams::paper_comparison`].
+    #[must_use]
+    pub fn comparison_scenario(self, segment_s: f64, model: Model) -> Scenario {
+        let mut s = Scenario::preset(self, segment_s);
+        if model == Model::Multibody {
+            s.floor.contact = ContactParams::multibody_comparison();
+            s.floor.multibody = MultibodyParams::paper_comparison();
+        }
+        s
+    }
+}
+
+impl ContactParams {
+    /// The prototype as the multibody model reproduces the paper's routines 1 and 2:
+    /// floor friction and the motors' line identified within the data sheet's band
+    /// (stall torque 2 kg cm and the comparison's 120 rpm, each +-20 %) by
+    /// `examples/identify.rs`. Everything else is [`ContactParams::paper_comparison`].
+    #[must_use]
+    pub fn multibody_comparison() -> Self {
+        Self {
+            friction: 0.8,
+            motor_stall_torque: 2.0,
+            motor_no_load_rpm: 120.0,
+            ..Self::paper_comparison()
+        }
+    }
+}
+
+impl MultibodyParams {
+    /// The multibody model for the paper's comparison: the rollers' bearing friction
+    /// identified with [`ContactParams::multibody_comparison`] by `examples/identify.rs`.
+    #[must_use]
+    pub fn paper_comparison() -> Self {
+        Self {
+            roller_bearing_friction: 0.5,
+            ..Self::default()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_identified_values_are_admissible_and_inside_the_stated_bands() {
+        let c = ContactParams::multibody_comparison();
+        assert_eq!(c.validate(), Ok(()));
+        assert_eq!(MultibodyParams::paper_comparison().validate(), Ok(()));
+        assert!((1.6..=2.4).contains(&c.motor_stall_torque), "{c:?}");
+        assert!((96.0..=144.0).contains(&c.motor_no_load_rpm), "{c:?}");
+    }
+
+    #[test]
+    fn only_the_multibody_comparison_takes_the_identified_values() {
+        let contact = Preset::Paper2.comparison_scenario(5.0, Model::Contact);
+        assert_eq!(contact, Scenario::preset(Preset::Paper2, 5.0));
+        let mb = Preset::Paper2.comparison_scenario(5.0, Model::Multibody);
+        assert_eq!(mb.floor.contact, ContactParams::multibody_comparison());
+        assert_eq!(mb.floor.multibody, MultibodyParams::paper_comparison());
+        assert_eq!(mb.routine, contact.routine);
+    }
+
+    #[test]
+    fn every_reported_quantity_is_one_the_comparison_measures() {
+        for p in Preset::ALL {
+            for (name, value) in p.reported_rmse() {
+                assert!(crate::Rmse::default().by_name(name).is_some(), "{name}");
+                assert!(*value > 0.0);
+            }
+        }
+    }
+}
