@@ -53,6 +53,9 @@ pub struct OmnimodApp {
     state_file: Option<crate::io::persist::StateFile>,
     /// The contact model's speed, measured at start when the page asks for it.
     pub contact_bench: Option<Vec<crate::platform::bench::ContactSpeed>>,
+    /// The wall clock (s) the simulation is paced by, so a slow model cannot freeze
+    /// the UI; `None` (tests, screenshots) steps every frame whole.
+    clock: Option<fn() -> f64>,
 }
 
 impl OmnimodApp {
@@ -128,7 +131,33 @@ impl OmnimodApp {
             #[cfg(not(target_arch = "wasm32"))]
             state_file: None,
             contact_bench: None,
+            clock: None,
         }
+    }
+
+    /// Paces the simulation by `now` (seconds): each frame simulates only what fits in
+    /// its share of the frame (`state/pace.rs`).
+    pub fn use_clock(&mut self, now: fn() -> f64) {
+        self.clock = Some(now);
+    }
+
+    /// Gives a comparison under way its slice of the frame: slices of steps until a
+    /// quarter of a 60 Hz frame has gone (by the clock), or one fixed slice where there
+    /// is no clock (tests, screenshots), so every frame stays responsive. True while it runs.
+    fn run_comparison(&mut self) -> bool {
+        const SLICE: usize = 200;
+        const BUDGET_S: f64 = 0.004;
+        const UNTIMED_SLICES: usize = 10;
+        let Some(now) = self.clock else {
+            return self.state.advance_comparison(SLICE * UNTIMED_SLICES);
+        };
+        let start = now();
+        while self.state.advance_comparison(SLICE) {
+            if now() - start > BUDGET_S {
+                return true;
+            }
+        }
+        false
     }
 
     /// Uses `dialog` instead of the platform's file dialog (tests answer it themselves).
@@ -187,7 +216,14 @@ impl eframe::App for OmnimodApp {
         for command in std::mem::take(&mut self.commands) {
             self.handle(command);
         }
-        self.state.frame(f64::from(ctx.input(|i| i.stable_dt)));
+        let dt = f64::from(ctx.input(|i| i.stable_dt));
+        match self.clock {
+            Some(now) => self.state.frame_paced(dt, &now),
+            None => self.state.frame(dt),
+        }
+        if self.run_comparison() {
+            ctx.request_repaint();
+        }
         if self.state.moving() {
             ctx.request_repaint();
         }

@@ -4,7 +4,6 @@
 //! modules there are, and all the labels with one more.
 
 use bytemuck::{Pod, Zeroable};
-use omnimod_sim::Pose;
 use omnimod_sim::glam::{DQuat, DVec2, DVec3};
 
 use crate::mesh::Kind;
@@ -45,11 +44,14 @@ impl DrawList {
 mod chassis;
 mod docking;
 mod floor;
+mod frame;
 mod goal;
 mod overlays;
 mod robot;
 mod walls;
 mod wheel;
+
+use self::frame::Frame;
 
 /// How far arrows reach: the distance covered in this many seconds.
 pub const ARROW_SECONDS: f64 = 1.0;
@@ -227,38 +229,13 @@ pub fn build_themed(
     b.list
 }
 
-/// Robot frame to world, as 3D points and rotations.
-#[derive(Clone, Copy)]
-pub(super) struct Frame {
-    pose: Pose,
-    yaw: DQuat,
-}
-
-impl Frame {
-    pub(super) fn new(pose: Pose) -> Self {
-        Self {
-            pose,
-            yaw: DQuat::from_rotation_z(pose.theta),
-        }
-    }
-
-    pub(super) fn point(&self, p: DVec3) -> DVec3 {
-        self.pose.transform_point(p.truncate()).extend(p.z)
-    }
-
-    pub(super) fn vector(&self, v: DVec2) -> DVec3 {
-        let (s, c) = self.pose.theta.sin_cos();
-        DVec3::new(c * v.x - s * v.y, s * v.x + c * v.y, 0.0)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::body;
     use crate::paint::colors;
     use crate::snapshot::{RobotState, RobotView, ZoneView};
-    use omnimod_sim::{Chain, ModuleType, Rollers, Twist, WheelPhases};
+    use omnimod_sim::{Chain, ModuleType, Pose, Rollers, Twist, WheelPhases};
 
     fn robot(types: &[ModuleType], twist: Twist) -> RobotView {
         let Ok(chain) = Chain::with_types(types) else {

@@ -16,6 +16,7 @@ mod exercising;
 mod handing;
 pub mod history;
 pub mod notice;
+pub mod pace;
 pub mod player;
 pub mod settings;
 mod snapshot;
@@ -28,7 +29,7 @@ use omnimod_sim::{Motion, Pose, Preset, Scenario, Segment};
 use serde::{Deserialize, Serialize};
 
 use self::chain_model::ChainModel;
-use self::comparison::ComparisonView;
+use self::comparison::{ComparisonView, Pending};
 use self::designer::Designer;
 use self::drive::DriveInput;
 use self::exercises::Exercises;
@@ -85,6 +86,8 @@ pub struct AppState {
     notice: Option<Notice>,
     /// The last comparison of the routine (kinematic against contact or multibody), while its window is open.
     comparison: Option<ComparisonView>,
+    /// A comparison still running, a slice of steps per frame.
+    comparing: Option<Pending>,
     exercises: Exercises,
     /// What the selected robot's wheels were told in the last frame, for the scene's arrows.
     motion: Option<Motion>,
@@ -99,6 +102,10 @@ pub struct AppState {
     designer: Designer,
     /// The designs saved from the designer, offered in the palette after the built-in ones.
     palette: Vec<omnimod_sim::Design>,
+    /// How fast the simulation keeps up with real time (`pace.rs`, `step.rs`).
+    pace: pace::Pace,
+    /// The selected robot's battery energy when the recorded run began (J).
+    energy_base: Option<f64>,
 }
 
 impl Default for AppState {
@@ -134,6 +141,7 @@ impl AppState {
             settings,
             notice: None,
             comparison: None,
+            comparing: None,
             exercises: Exercises::default(),
             motion: None,
             loaded: None,
@@ -141,6 +149,8 @@ impl AppState {
             clock: 0.0,
             designer: Designer::default(),
             palette: Vec::new(),
+            pace: pace::Pace::default(),
+            energy_base: None,
         }
     }
 
@@ -323,12 +333,13 @@ impl AppState {
             return;
         }
         let before = self.floorplan();
-        self.remember(EditKind::Physics, "change the physics", before);
-        self.world.set_model(model);
-        self.loaded = None;
-        if let Err(e) = self.world.set_params(params) {
+        if let Err(e) = self.world.set_physics(model, params) {
             self.tell(format!("those parameters were refused: {e}"), true);
+            return;
         }
+        self.remember(EditKind::Physics, "change the physics", before);
+        self.loaded = None;
+        self.pace.forget();
         self.recording.clear();
     }
 
@@ -385,6 +396,7 @@ impl AppState {
         world.set_walls(std::mem::take(&mut scenario.floor.walls));
         let params = omnimod_sim::FloorParams {
             contact: scenario.floor.contact,
+            multibody: scenario.floor.multibody,
             docking: scenario.floor.docking,
             rollers: scenario.floor.rollers,
             latch: scenario.floor.latch,
@@ -394,6 +406,7 @@ impl AppState {
         let _ = world.set_params(params);
         world.set_model(scenario.floor.model);
         self.world = world;
+        self.pace.forget();
         self.floor_rebuilt();
         // A link or file opens at rest, paused at its routine's start.
         self.input.twist = omnimod_sim::Twist::ZERO;
