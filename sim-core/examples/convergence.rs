@@ -24,7 +24,7 @@ fn main() {
             dt.contact.dt
         };
         println!(
-            "{} model, {} ms to {} ms: change of each RMSE in % (of the floor where the RMSE is below it)",
+            "{} model, {} ms to {} ms: change of each RMSE in %, fine less coarse (of the floor where the RMSE is below it)",
             model.name(),
             dt * 1e3,
             dt * 5e2
@@ -36,7 +36,7 @@ fn main() {
             let row: Vec<String> = changes
                 .iter()
                 .filter(|c| c.preset == preset)
-                .map(|c| format!("{:.2}", 100.0 * c.relative()))
+                .map(|c| format!("{:+.2}", 100.0 * c.change()))
                 .collect();
             println!("| {} | {} |", preset.name(), row.join(" | "));
         }

@@ -14,6 +14,8 @@ mod effects;
 use std::fmt::Write as _;
 use std::path::Path;
 
+use omnimod_sim::ContactParams;
+
 fn write(dir: &Path, name: &str, text: &str) -> Result<(), String> {
     let path = dir.join(name);
     std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
@@ -32,13 +34,22 @@ fn main() -> Result<(), String> {
         let _ = writeln!(csv, "{},{},{},{},{}", s.t, s.vx, s.front, s.rear, s.pitch);
     }
     write(dir, "load_shift.csv", &csv)?;
+    let (physical, statics) = effects::expected_shift(shift.accel, effects::WHEEL_SPIN_INERTIA);
+    // What the model's hubs spin with: the gear motor's inertia seen at the wheel too.
+    let spin = ContactParams::multibody_comparison().wheel_inertia + effects::WHEEL_SPIN_INERTIA;
+    let (modelled, _) = effects::expected_shift(shift.accel, spin);
+    let (lo, hi) = effects::ACCEL_WINDOW;
+    write(
+        dir,
+        "load_meta.csv",
+        &format!(
+            "window_from_s,window_to_s,accel_mm_s2,front_change_n,rear_change_n,statics_n,with_wheels_n,with_hub_inertia_n\n{lo},{hi},{},{},{},{statics},{physical},{modelled}\n",
+            shift.accel, shift.front_change, shift.rear_change
+        ),
+    )?;
     println!(
-        "load shift: weight {:.3} N, mean acceleration {:.0} mm/s^2 over {:?} s, front {:+.3} N, rear {:+.3} N",
-        shift.weight,
-        shift.accel,
-        effects::ACCEL_WINDOW,
-        shift.front_change,
-        shift.rear_change
+        "load shift: weight {:.3} N, mean acceleration {:.0} mm/s^2 over {lo} to {hi} s, front {:+.3} N, rear {:+.3} N; m a h / p {statics:.3} N, with the wheels' spin {physical:.3} N, with the hubs' {spin:.0} kg mm^2 {modelled:.3} N",
+        shift.weight, shift.accel, shift.front_change, shift.rear_change
     );
 
     let mut rmse = String::from("n,theta_rmse_rad\n");
@@ -82,12 +93,14 @@ fn main() -> Result<(), String> {
             .join(", ")
     };
     println!(
-        "rollers: wheels at {:.3} rad/s, {} rollers: {:.3} Hz; acceleration lines {}; heave lines {}",
+        "rollers: wheels at {:.3} rad/s, {} rollers: {:.3} Hz; acceleration lines {} ({:.0} % of its power at the harmonics); heave lines {} ({:.0} %)",
         sp.wheel_speed,
         sp.rollers,
         sp.roller_hz,
         show(&sp.accel),
-        show(&sp.heave)
+        100.0 * sp.harmonic_share(&sp.accel),
+        show(&sp.heave),
+        100.0 * sp.harmonic_share(&sp.heave)
     );
     Ok(())
 }

@@ -65,16 +65,18 @@ impl Preset {
 }
 
 impl ContactParams {
-    /// The prototype as the multibody model reproduces the paper's routines 1 and 2:
-    /// floor friction and the motors' line identified within the data sheet's band
-    /// (stall torque 2 kg cm and the comparison's 120 rpm, each +-20 %) by
-    /// `examples/identify.rs`. Everything else is [`ContactParams::paper_comparison`].
+    /// The prototype as the multibody model best reproduces the paper's routines 1 and
+    /// 2: floor friction and the motors' line identified within their bands (friction 0.3
+    /// to 1.2; stall torque 2 kg cm and the comparison's 120 rpm, each +-20 %) by
+    /// `examples/identify.rs`. Three of the four end at an edge of their band: the stiffest
+    /// motors and the least friction allowed. Everything else is
+    /// [`ContactParams::paper_comparison`].
     #[must_use]
     pub fn multibody_comparison() -> Self {
         Self {
-            friction: 0.8,
-            motor_stall_torque: 2.0,
-            motor_no_load_rpm: 120.0,
+            friction: 0.3,
+            motor_stall_torque: 2.375,
+            motor_no_load_rpm: 96.0,
             ..Self::paper_comparison()
         }
     }
@@ -82,11 +84,12 @@ impl ContactParams {
 
 impl MultibodyParams {
     /// The multibody model for the paper's comparison: the rollers' bearing friction
-    /// identified with [`ContactParams::multibody_comparison`] by `examples/identify.rs`.
+    /// identified with [`ContactParams::multibody_comparison`] by `examples/identify.rs`
+    /// (band 0.05 to 5 N mm).
     #[must_use]
     pub fn paper_comparison() -> Self {
         Self {
-            roller_bearing_friction: 0.5,
+            roller_bearing_friction: 0.67,
             ..Self::default()
         }
     }
@@ -101,6 +104,7 @@ mod tests {
         let c = ContactParams::multibody_comparison();
         assert_eq!(c.validate(), Ok(()));
         assert_eq!(MultibodyParams::paper_comparison().validate(), Ok(()));
+        assert!((0.3..=1.2).contains(&c.friction), "{c:?}");
         assert!((1.6..=2.4).contains(&c.motor_stall_torque), "{c:?}");
         assert!((96.0..=144.0).contains(&c.motor_no_load_rpm), "{c:?}");
     }

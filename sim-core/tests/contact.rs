@@ -1,6 +1,7 @@
-//! The contact model against the kinematic one: the ideal limit tracks it, the
-//! defaults differ by the paper's amounts, backlash makes long chains turn wrong,
-//! halving the step changes little, and nothing blows up.
+//! The contact model against the kinematic one: the ideal limit tracks it, backlash
+//! makes long chains turn wrong, halving the step changes little, and nothing blows
+//! up. The paper's own RMSEs are those of its multibody simulation: the multibody
+//! model is identified against them (`tests/identification.rs`).
 #![allow(clippy::expect_used, clippy::unwrap_used)]
 
 use omnimod_sim::{
@@ -28,52 +29,6 @@ fn stiff_frictional_couplings_without_backlash_track_the_kinematic_model() {
         // Stated tolerance: 2 mm in position, 0.005 rad in heading over 20 s routines.
         assert!(r.x < 2.0 && r.y < 2.0, "{}: {r:?}", preset.name());
         assert!(r.theta < 0.005, "{}: {r:?}", preset.name());
-    }
-}
-
-#[test]
-fn the_defaults_differ_from_the_kinematic_model_by_the_papers_amounts() {
-    // The paper's reported RMSEs (section IV) and ours must agree within a factor of 6.
-    let paper: [(Preset, &[(&str, f64)]); 4] = [
-        (Preset::Paper1, &[("x", 8.73), ("y", 20.15)]),
-        (
-            Preset::Paper2,
-            &[
-                ("x", 72.55),
-                ("y", 24.79),
-                ("omega", 0.0306),
-                ("theta", 0.0541),
-            ],
-        ),
-        (Preset::Paper3, &[("x", 32.47), ("y", 57.74)]),
-        (
-            Preset::Paper4,
-            &[
-                ("vx", 3.65),
-                ("vy", 7.06),
-                ("omega", 0.0173),
-                ("theta", 0.0364),
-            ],
-        ),
-    ];
-    for (preset, reported) in paper {
-        let r = rmse(&Scenario::preset(preset, 5.0));
-        for &(field, want) in reported {
-            let got = match field {
-                "x" => r.x,
-                "y" => r.y,
-                "theta" => r.theta,
-                "vx" => r.vx,
-                "vy" => r.vy,
-                _ => r.omega,
-            };
-            let ratio = got / want;
-            assert!(
-                (1.0 / 6.0..=6.0).contains(&ratio),
-                "{} {field}: {got:.4} vs the paper's {want}",
-                preset.name()
-            );
-        }
     }
 }
 

@@ -20,7 +20,7 @@ fn check(model: Model) {
                 c.quantity,
                 c.coarse,
                 c.fine,
-                100.0 * c.relative()
+                100.0 * c.change()
             )
         })
         .collect();

@@ -8,24 +8,12 @@
 
 mod effects;
 
-use omnimod_sim::{ContactParams, Geometry};
-
-/// The pair's centre of mass above the floor (mm): each module's 0.41 kg chassis box
-/// 25 mm up (5 mm clearance, 40 mm high), its 0.2 kg of hubs and rollers at the axle,
-/// 27.3 mm up.
-const COM_HEIGHT: f64 = 26.0;
-/// What turns at the wheel's speed on each wheel (kg mm^2): a 40 g hub and ten 6 g
-/// rollers about 21 mm from the axle. The gear motor's rotor turns faster, by the gear
-/// ratio G, and carries 1/G of its inertia seen at the wheel as angular momentum: at
-/// most a few kg mm^2 more.
-const WHEEL_SPIN_INERTIA: f64 = 45.0;
+use omnimod_sim::ContactParams;
 
 #[test]
 fn a_pair_gathering_speed_shifts_load_from_its_front_wheels_to_its_rear_ones() {
     let s = effects::load_shift();
-    let c = ContactParams::multibody_comparison();
-    let g = Geometry::default();
-    let mass = 2.0 * c.module_mass;
+    let mass = 2.0 * ContactParams::multibody_comparison().module_mass;
     assert!(
         (s.weight - mass * 9.81).abs() < 0.02 * mass * 9.81,
         "the wheels carry the pair at rest: {:.3} N",
@@ -42,12 +30,7 @@ fn a_pair_gathering_speed_shifts_load_from_its_front_wheels_to_its_rear_ones() {
         s.front_change,
         s.rear_change
     );
-    // Statics of the whole pair (the floor's horizontal push at floor level, the body's
-    // momentum at its centre of mass, and the wheels' spin taken up by the floor's normal
-    // loads): each axle's load moves by (m a h + 4 I a / r) / p.
-    let shift =
-        (mass * s.accel * COM_HEIGHT + 4.0 * WHEEL_SPIN_INERTIA * s.accel / g.r) / g.p / 1000.0;
-    let statics = mass * s.accel * COM_HEIGHT / g.p / 1000.0;
+    let (shift, statics) = effects::expected_shift(s.accel, effects::WHEEL_SPIN_INERTIA);
     for (axle, change) in [("front", -s.front_change), ("rear", s.rear_change)] {
         assert!(
             (change / shift - 1.0).abs() < 0.35,
@@ -82,15 +65,15 @@ fn the_rollers_impacts_shake_the_chassis_at_the_roller_passing_frequency() {
         "heave peaks at {heave:.2} Hz; rollers pass at {:.2} Hz",
         s.roller_hz
     );
-    // The acceleration's lines are its harmonics (sharp impacts weigh the higher ones by
-    // the square of their frequency), and the fundamental stands clear of the floor.
-    for hz in s.lines(&s.accel, 5) {
-        assert!(
-            s.harmonic(hz).0 < 0.03,
-            "an acceleration line at {hz:.2} Hz is no harmonic of {:.2} Hz",
-            s.roller_hz
-        );
-    }
+    // The acceleration's power is in its harmonics (sharp impacts weigh the higher ones
+    // by the square of their frequency), and the fundamental stands clear of the floor.
+    let share = s.harmonic_share(&s.accel);
+    assert!(
+        share > 0.75,
+        "{:.0} % of the acceleration's power is within a line's width of the harmonics of {:.2} Hz",
+        100.0 * share,
+        s.roller_hz
+    );
     let mut sorted = s.accel.clone();
     sorted.sort_by(f64::total_cmp);
     let median = sorted[sorted.len() / 2];

@@ -8,7 +8,8 @@
 use std::f64::consts::TAU;
 
 use omnimod_sim::{
-    Chain, Command, Floor, Model, PAPER_SEGMENT_S, Preset, Scenario, Twist, compare, floor_of,
+    Chain, Command, ContactParams, Floor, Geometry, Model, PAPER_SEGMENT_S, Preset, Scenario,
+    Twist, compare, floor_of,
 };
 
 /// The pair the loads are measured on, and the module the rollers are.
@@ -32,6 +33,28 @@ pub struct LoadSample {
     pub rear: f64,
     /// The pair's mean pitch (rad, nose down positive).
     pub pitch: f64,
+}
+
+/// The pair's centre of mass above the floor (mm): each module's 0.41 kg chassis box
+/// 25 mm up (5 mm clearance, 40 mm high), its 0.2 kg of hubs and rollers at the axle,
+/// 27.3 mm up.
+pub const COM_HEIGHT: f64 = 26.0;
+/// What turns at the wheel's speed on each wheel (kg mm^2): a 40 g hub and ten 6 g
+/// rollers about 21 mm from the axle. The gear motor's rotor turns faster, by the gear
+/// ratio G, and carries only 1/G of its inertia seen at the wheel as angular momentum:
+/// a few kg mm^2 more at most.
+pub const WHEEL_SPIN_INERTIA: f64 = 45.0;
+
+/// What each axle's load should move by (N) while the pair gains `accel` (mm/s^2):
+/// the statics of the whole pair (the floor's push at floor level, the body's momentum
+/// at its centre of mass, the wheels' spin taken up by the floor's normal loads),
+/// `(m a h + 4 I a / r) / p`, with `spin` (kg mm^2) turning on each wheel; and
+/// `m a h / p` alone.
+pub fn expected_shift(accel: f64, spin: f64) -> (f64, f64) {
+    let (c, g) = (ContactParams::multibody_comparison(), Geometry::default());
+    let mass = 2.0 * c.module_mass;
+    let body = mass * accel * COM_HEIGHT / g.p / 1000.0;
+    (body + 4.0 * spin * accel / g.r / g.p / 1000.0, body)
 }
 
 /// The pair's loads at rest and while it gathers speed.
@@ -212,6 +235,22 @@ impl Spectrum {
     pub fn harmonic(&self, hz: f64) -> (f64, u32) {
         let k = (hz / self.roller_hz).round().max(1.0);
         ((hz - k * self.roller_hz).abs() / self.roller_hz, k as u32)
+    }
+
+    /// The share of the power (amplitude squared) of `amplitude` within a line's width of
+    /// a multiple of the roller-passing frequency: the Hann window's main lobe, +-2/T for
+    /// a record of T seconds.
+    pub fn harmonic_share(&self, amplitude: &[f64]) -> f64 {
+        let lobe = 2.0 / (SPECTRUM_RUN_S - SPECTRUM_SETTLE_S);
+        let (mut on, mut all) = (0.0, 0.0);
+        for (&hz, a) in self.freqs.iter().zip(amplitude) {
+            let k = (hz / self.roller_hz).round().max(1.0);
+            if (hz - k * self.roller_hz).abs() <= lobe {
+                on += a * a;
+            }
+            all += a * a;
+        }
+        on / all.max(f64::MIN_POSITIVE)
     }
 
     /// `amplitude` at the candidate frequency nearest `hz`.

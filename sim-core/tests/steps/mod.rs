@@ -24,13 +24,19 @@ pub struct Change {
 }
 
 impl Change {
-    /// The change as a share of the coarse RMSE, or of the floor where that is larger.
-    pub fn relative(&self) -> f64 {
+    /// The change, fine less coarse, as a share of the coarse RMSE, or of the floor
+    /// where that is larger.
+    pub fn change(&self) -> f64 {
         let i = Rmse::NAMES
             .iter()
             .position(|n| *n == self.quantity)
             .unwrap_or(0);
-        (self.fine - self.coarse).abs() / self.coarse.max(FLOOR[i])
+        (self.fine - self.coarse) / self.coarse.max(FLOOR[i])
+    }
+
+    /// The size of [`Change::change`].
+    pub fn relative(&self) -> f64 {
+        self.change().abs()
     }
 }
 

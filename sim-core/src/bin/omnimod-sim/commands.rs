@@ -99,7 +99,9 @@ pub fn load_scenario(flags: &RunArgs) -> Result<Scenario, String> {
                     args::readable(segment_s)
                 ));
             }
-            Scenario::preset(preset, segment_s)
+            // The multibody model runs the paper's routines with the values identified on them.
+            let model = flags.model.as_deref().map(args::model).transpose()?;
+            preset.comparison_scenario(segment_s, model.unwrap_or(Model::Kinematic))
         }
         // clap requires one of the two.
         (None, None) => {
