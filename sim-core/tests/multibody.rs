@@ -446,12 +446,12 @@ fn the_multibody_wheels_follow_the_motor_settings_the_contact_model_reads() {
     let base = ContactParams::default();
     // Open loop a loaded wheel turns slower than told; the speed loop closes most of it.
     let told = 0.5 * base.motor().full_speed();
-    let open = wheel_speed_told(told, base.clone());
+    let open = wheel_speed_told(told, base);
     let closed = wheel_speed_told(
         told,
         ContactParams {
             motor_gain: 5.0,
-            ..base.clone()
+            ..base
         },
     );
     assert!(
@@ -460,12 +460,12 @@ fn the_multibody_wheels_follow_the_motor_settings_the_contact_model_reads() {
     );
     // Told more than the motors give, the wheels run at full duty: a flatter battery
     // caps them lower, in proportion to the voltage across the motor.
-    let full = wheel_speed_told(100.0, base.clone());
+    let full = wheel_speed_told(100.0, base);
     let flat_params = ContactParams {
         battery_voltage: 6.4,
-        ..base.clone()
+        ..base
     };
-    let flat = wheel_speed_told(100.0, flat_params.clone());
+    let flat = wheel_speed_told(100.0, flat_params);
     let expected = flat_params.motor().supply() / base.motor().supply();
     assert!(
         (flat / full - expected).abs() < 0.05 * expected,
