@@ -5,7 +5,7 @@
 //!
 //! | file | holds |
 //! | --- | --- |
-//! | `params` | [`MultibodyParams`]: the step, the solver's iterations, bearings, pin play |
+//! | `params` | [`MultibodyParams`]: the step, the solver's substeps and passes, bearings, pin play, rollers as bodies |
 //! | `convert` | the one boundary between the floor's mm and glam and rapier's metres |
 //! | `world` | rapier's sets, the solver's settings, the ground and the walls |
 //! | `parts` | the masses of a module's parts and where its centre of mass is |
@@ -202,7 +202,7 @@ impl Floor {
         let mut world = match self.world.take() {
             Some(w) if !moved => w,
             _ => Box::new(World::new(
-                self.params.multibody.solver_iterations as usize,
+                &self.params.multibody,
                 self.params.contact.friction,
             )),
         };

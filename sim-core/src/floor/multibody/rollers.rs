@@ -1,9 +1,10 @@
-//! Which rollers are bodies: the few nearest the floor.
+//! Which rollers are bodies: the few nearest the floor
+//! (`MultibodyParams::active_rollers`, by default 3).
 //!
 //! Of a wheel's rollers only the one under the hub and its two neighbours can touch a
 //! level floor (each covers 360/n deg of the wheel; the next ones out sit well clear of
 //! it). The others are switched off in rapier: no body, no joint, no contact to solve,
-//! their mass carried by the hub (`build` gives the hub the mass and ring inertia of the
+//! their mass carried by the hub (`wheel` gives the hub the mass and ring inertia of the
 //! rollers that are off at any time, a constant number). As the wheel turns, a roller
 //! coming down is switched on where its hub puts it, spinning as it was when it left;
 //! a roller going up is switched off and keeps its angle and spin. A 10-roller wheel
@@ -12,18 +13,32 @@
 use rapier3d_f64::prelude::{Pose3, Rotation, Vector};
 
 use super::World;
-use super::wheel::{ON, Wheel};
+use super::wheel::Wheel;
 
-/// Whether roller `j` of `n` is among the [`ON`] nearest wheel angle `down` (rad, the
-/// floor's direction in the hub's frame measured like the rollers' places).
-pub(super) fn near_floor(j: usize, n: usize, down: f64) -> bool {
-    if n <= ON {
+/// Whether roller `j` of `n` is among the `on` nearest wheel angle `down` (rad, the
+/// floor's direction in the hub's frame measured like the rollers' places); of two
+/// as near, the lower-numbered.
+pub(super) fn near_floor(j: usize, n: usize, down: f64, on: usize) -> bool {
+    if n <= on {
         return true;
     }
     let span = std::f64::consts::TAU / n as f64;
     let nearest = (down / span).round().rem_euclid(n as f64) as usize;
+    // Rollers by how many places they sit from the one under the hub; at an equal
+    // count, the side `down` leans to first.
+    let lean = (down / span - (down / span).round()) >= 0.0;
     let d = (j + n - nearest) % n;
-    d.min(n - d) <= ON / 2
+    let (places, side) = if d <= n - d {
+        (d, lean)
+    } else {
+        (n - d, !lean)
+    };
+    let rank = if places == 0 {
+        0
+    } else {
+        2 * places - usize::from(side)
+    };
+    rank < on
 }
 
 impl World {
@@ -40,7 +55,7 @@ impl World {
         let down = d.y.atan2(-d.z);
         let n = wheel.rollers.len();
         for (j, roller) in wheel.rollers.iter_mut().enumerate() {
-            let want = near_floor(j, n, down);
+            let want = near_floor(j, n, down, wheel.active);
             if want == roller.on {
                 continue;
             }
@@ -97,14 +112,34 @@ mod tests {
     #[test]
     fn the_roller_under_the_hub_and_its_neighbours_are_on() {
         let span = std::f64::consts::TAU / 10.0;
-        let on: Vec<usize> = (0..10).filter(|&j| near_floor(j, 10, 0.1)).collect();
+        let on: Vec<usize> = (0..10).filter(|&j| near_floor(j, 10, 0.1, 3)).collect();
         assert_eq!(on, [0, 1, 9]);
-        let on: Vec<usize> = (0..10).filter(|&j| near_floor(j, 10, 4.6 * span)).collect();
+        let on: Vec<usize> = (0..10)
+            .filter(|&j| near_floor(j, 10, 4.6 * span, 3))
+            .collect();
         assert_eq!(on, [4, 5, 6]);
-        assert_eq!((0..10).filter(|&j| near_floor(j, 10, -7.0)).count(), ON);
+        assert_eq!((0..10).filter(|&j| near_floor(j, 10, -7.0, 3)).count(), 3);
         assert!(
-            (0..3).all(|j| near_floor(j, 3, 1.0)),
+            (0..3).all(|j| near_floor(j, 3, 1.0, 3)),
             "three rollers: all on"
         );
+    }
+
+    #[test]
+    fn any_number_of_the_nearest_rollers_can_be_on() {
+        let span = std::f64::consts::TAU / 10.0;
+        let nearest = |down: f64, on: usize| -> Vec<usize> {
+            (0..10).filter(|&j| near_floor(j, 10, down, on)).collect()
+        };
+        assert_eq!(nearest(0.1, 1), [0]);
+        // Leaning towards roller 1: it comes before roller 9.
+        assert_eq!(nearest(0.2 * span, 2), [0, 1]);
+        assert_eq!(nearest(-0.2 * span, 2), [0, 9]);
+        assert_eq!(nearest(4.6 * span, 4), [3, 4, 5, 6]);
+        assert_eq!(nearest(0.1, 10), (0..10).collect::<Vec<_>>());
+        assert_eq!(nearest(0.1, 64), (0..10).collect::<Vec<_>>());
+        for on in 1..=10 {
+            assert_eq!(nearest(2.3, on).len(), on, "{on}");
+        }
     }
 }

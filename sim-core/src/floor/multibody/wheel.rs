@@ -21,9 +21,6 @@ use super::world::{GROUND, TREAD};
 use crate::design::WheelSpec;
 use crate::floor::FloorParams;
 
-/// Rollers of a wheel that are bodies at once.
-pub(super) const ON: usize = 3;
-
 /// Half the width of a fixed wheel's tyre (mm).
 const TYRE_HALF_WIDTH: f64 = 10.0;
 /// How hard a dry-friction motor (a roller's bearing, a ball's rolling resistance)
@@ -52,6 +49,8 @@ pub(super) struct Wheel {
     /// The axle in the chassis frame: a positive wheel speed turns the hub about it.
     pub(super) axle: DVec3,
     pub(super) rollers: Vec<Roller>,
+    /// How many of its rollers are bodies at once (see `rollers`).
+    pub(super) active: usize,
 }
 
 /// A roller's radius at its middle on a wheel of `radius` (mm): the physics panel's, no
@@ -86,7 +85,9 @@ impl World {
         let hub_mass = if n > 0 { parts.hub } else { parts.tyre };
         // The hub carries the rollers that are switched off (see `rollers`): their mass
         // on the ring of their axles.
-        let ring = f64::from(n.saturating_sub(ON as u32)) * parts.roller;
+        let active = p.multibody.rollers_on();
+        let off = (n as usize).saturating_sub(active);
+        let ring = off as f64 * parts.roller;
         let ring_radius = radius - roller_thickness(radius, p);
         let ring_inertia = ring * ring_radius * ring_radius * KG_M2;
         let across = hub_mass * radius * radius / 4.0 * KG_M2 + ring_inertia / 2.0;
@@ -131,6 +132,7 @@ impl World {
             joint,
             axle,
             rollers,
+            active,
         };
         self.seat_rollers(&mut wheel);
         wheel

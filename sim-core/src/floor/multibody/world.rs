@@ -3,8 +3,8 @@
 
 use rapier3d_f64::prelude::*;
 
-use super::World;
 use super::convert::{M, metres};
+use super::{MultibodyParams, World};
 use crate::floor::Wall;
 
 /// Collision groups: the ground, the walls, the chassis boxes, and what treads the floor
@@ -16,7 +16,7 @@ pub(super) const WALL: Group = Group::GROUP_2;
 pub(super) const CHASSIS: Group = Group::GROUP_3;
 pub(super) const TREAD: Group = Group::GROUP_4;
 
-/// A contact's natural frequency (Hz) and damping ratio (see [`World::step`]).
+/// A contact's natural frequency (Hz) and damping ratio (see [`World::new`]).
 const CONTACT_FREQUENCY: f64 = 250.0;
 const CONTACT_DAMPING: f64 = 2.0;
 /// Height of a wall (mm): above any chassis.
@@ -29,11 +29,21 @@ const WALL_HEIGHT: f64 = 200.0;
 const LENGTH_UNIT: f64 = 0.1;
 
 impl World {
-    /// An empty world: the ground, no walls, no modules. `iterations` substeps per step.
-    pub(super) fn new(iterations: usize, friction: f64) -> Self {
+    /// An empty world: the ground, no walls, no modules, stepped as `p` says.
+    pub(super) fn new(p: &MultibodyParams, friction: f64) -> Self {
+        // rapier softens a contact by its effective mass: at its default (60 Hz) a 6 g
+        // roller's contact is a 1 N/mm spring and a loaded roller sinks millimetres. At
+        // 250 Hz it is 15 N/mm, a rubber roller's (it sinks 0.15 mm under its 2.5 N), and
+        // overdamped as rubber is. Stiffer, at 0.5 ms substeps, the rollers chatter: at
+        // 500 Hz a lone module hopped off the floor within seconds of turning. Stated in
+        // Hz, the spring is the same whatever the step.
+        let contact = SpringCoefficients::new(CONTACT_FREQUENCY, CONTACT_DAMPING);
         let integration = IntegrationParameters {
             length_unit: LENGTH_UNIT,
-            num_solver_iterations: iterations.max(1),
+            num_solver_iterations: (p.solver_iterations.round() as usize).max(1),
+            num_internal_pgs_iterations: (p.pgs_iterations.round() as usize).max(1),
+            contact_softness: contact,
+            static_contact_softness: contact,
             // Stiff chains of light rollers on heavier hubs converge better from the
             // last step's joint impulses.
             warmstart_joints: true,
@@ -101,14 +111,6 @@ impl World {
     /// One rapier step of `dt` seconds.
     pub(super) fn step(&mut self, dt: f64) {
         self.integration.dt = dt;
-        // rapier softens a contact by its effective mass: at its default (60 Hz) a 6 g
-        // roller's contact is a 1 N/mm spring and a loaded roller sinks millimetres. At
-        // 250 Hz it is 15 N/mm, a rubber roller's (it sinks 0.15 mm under its 2.5 N), and
-        // overdamped as rubber is. Stiffer, at 0.5 ms substeps, the rollers chatter: at
-        // 500 Hz a lone module hopped off the floor within seconds of turning.
-        let contact = SpringCoefficients::new(CONTACT_FREQUENCY, CONTACT_DAMPING);
-        self.integration.contact_softness = contact;
-        self.integration.static_contact_softness = contact;
         self.pipeline.step(
             Vector::new(0.0, 0.0, -crate::floor::params::GRAVITY * M),
             &self.integration,
