@@ -5,7 +5,7 @@
 //!
 //! | file | holds |
 //! | --- | --- |
-//! | `params` | [`MultibodyParams`]: the step, the solver's substeps and passes, bearings, pin play, rollers as bodies |
+//! | `params` | [`MultibodyParams`]: the step, substeps, passes, bearings, pin play, rollers on |
 //! | `convert` | the one boundary between the floor's mm and glam and rapier's metres |
 //! | `world` | rapier's sets, the solver's settings, the ground and the walls |
 //! | `parts` | the masses of a module's parts and where its centre of mass is |

@@ -35,16 +35,16 @@ impl Default for MultibodyParams {
             // the same motion.
             dt: 0.002,
             solver_iterations: 4.0,
-            // One pass a substep: more passes (or more substeps) move the paper's RMSEs
-            // by as much as halving the step does, at a cost the 4-module chain's 5x
-            // real time cannot pay (sim-core/README.md, "Convergence in the step").
+            // One pass a substep: with 2 or 4 (or 8 or 16 substeps) halving the step still
+            // moves the paper's RMSEs by 3 to 20 %, so they buy no convergence, and the
+            // identified values hold here (sim-core/README.md, "Convergence in the step").
             pgs_iterations: 1.0,
             // A plain bearing: friction 0.1 on the 1 mm pin of a roller carrying 1.5 N.
             roller_bearing_friction: 0.15,
             pin_play: 0.2,
             // The roller under the hub and its two neighbours: the only ones a level floor
-            // reaches; every roller a body gives paper-1's and paper-2's RMSEs within 7.3 % at twice the
-            // cost (sim-core/README.md).
+            // reaches; every roller a body gives paper-1's and paper-2's RMSEs within 7.3 %
+            // at twice the cost (sim-core/README.md).
             active_rollers: 3.0,
         }
     }
@@ -89,7 +89,8 @@ mod tests {
     #[test]
     fn a_file_from_before_the_solver_passes_and_active_rollers_loads_with_their_defaults() {
         let p = serde_json::from_str::<MultibodyParams>(
-            r#"{"dt": 0.001, "solver_iterations": 8, "roller_bearing_friction": 0.5, "pin_play": 0.1}"#,
+            r#"{"dt": 0.001, "solver_iterations": 8,
+                "roller_bearing_friction": 0.5, "pin_play": 0.1}"#,
         );
         let want = MultibodyParams {
             dt: 0.001,
