@@ -429,6 +429,8 @@ mod tests {
         harness.state_mut().2 = false;
         for (name, value) in [
             ("Solver iterations", 8.0),
+            ("Solver passes", 4.0),
+            ("Rollers as bodies", 100.0),
             ("Time step", 0.5),
             ("Roller bearing friction", 2.0),
             ("Pin play", 0.5),
@@ -443,6 +445,11 @@ mod tests {
         let p = harness.state().1.multibody;
         assert!(harness.state().2);
         assert!((p.solver_iterations - 8.0).abs() < 1e-12);
+        assert!((p.pgs_iterations - 4.0).abs() < 1e-12);
+        assert!(
+            (p.active_rollers - 100.0).abs() < 1e-12,
+            "every roller a body"
+        );
         assert!((p.dt - 0.0005).abs() < 1e-12, "{}", p.dt);
         assert!((p.roller_bearing_friction - 2.0).abs() < 1e-12);
         assert!((p.pin_play - 3.0).abs() < 1e-12, "clamped to 3 mm");

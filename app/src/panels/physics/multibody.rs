@@ -1,5 +1,6 @@
 //! The multibody model's own parameters in the physics panel: its step, the solver's
-//! iterations, the rollers' bearing friction and the coupling pin's free play. The
+//! substeps and passes, the rollers' bearing friction, the coupling pin's free play and
+//! how many rollers of a wheel are bodies. The
 //! sliders' ranges are the ones the floor accepts (`MultibodyParams::fields`).
 
 use egui::{Slider, Ui};
@@ -49,8 +50,18 @@ pub(super) fn show(ui: &mut Ui, p: &mut MultibodyParams) {
                 Slider::new(&mut p.solver_iterations, lo..=hi)
                     .step_by(1.0)
                     .fixed_decimals(0),
-                "How many times a step the solver goes over the contacts and joints: more \
-                 iterations hold the couplings and rollers tighter, and cost time.",
+                "How many substeps a step is solved in: shorter substeps hold the couplings \
+                 and rollers tighter, and cost time.",
+            );
+            let (lo, hi) = range("pgs_iterations");
+            knob(
+                ui,
+                "Solver passes",
+                Slider::new(&mut p.pgs_iterations, lo..=hi)
+                    .step_by(1.0)
+                    .fixed_decimals(0),
+                "How many times each substep the solver goes over the contacts and joints: \
+                 more passes solve them more exactly, and cost time.",
             );
             let (lo, hi) = range("roller_bearing_friction");
             knob(
@@ -67,6 +78,17 @@ pub(super) fn show(ui: &mut Ui, p: &mut MultibodyParams) {
                 Slider::new(&mut p.pin_play, lo..=hi).suffix(" mm"),
                 "Radial free play of the coupling pin in its hole: the modules of a chain \
                  shift against each other by this much before the pin takes the load.",
+            );
+            let (lo, hi) = range("active_rollers");
+            knob(
+                ui,
+                "Rollers as bodies",
+                Slider::new(&mut p.active_rollers, lo..=hi)
+                    .step_by(1.0)
+                    .fixed_decimals(0),
+                "How many rollers of each wheel, those nearest the floor, are solved as \
+                 bodies; the others turn with their hub until they come down. A wheel's \
+                 roller count or more makes every roller a body, at about twice the cost.",
             );
         });
 }
