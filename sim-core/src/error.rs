@@ -7,7 +7,7 @@ pub enum ModelError {
     #[error("a chain has 1 to {max} modules, got {0}", max = crate::MAX_MODULES)]
     ChainLength(usize),
     /// A length of the geometry outside `Geometry::RANGE`.
-    #[error("geometry {field} must be between {lo} and {hi} mm, got {value}", lo = crate::Geometry::RANGE.start(), hi = crate::Geometry::RANGE.end())]
+    #[error("geometry {field} must be between {lo} and {hi} mm, got {}", crate::text::quoted_number(*.value), lo = crate::Geometry::RANGE.start(), hi = crate::Geometry::RANGE.end())]
     Geometry {
         /// Which length (`r`, `w` or `p`).
         field: &'static str,
@@ -23,7 +23,7 @@ pub enum ModelError {
         got: usize,
     },
     /// A quantity that must be finite is not.
-    #[error("{what} must be a finite number, got {value}")]
+    #[error("{what} must be a finite number, got {}", crate::text::quoted_number(*.value))]
     NotFinite {
         /// What it is.
         what: &'static str,

@@ -128,4 +128,47 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn the_papers_values_are_those_it_reports_and_nothing_else() {
+        let value = |p: Preset, name: &str| {
+            p.reported_rmse()
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map(|&(_, v)| v)
+        };
+        let expected = [
+            (Preset::Paper1, "x", 8.7312),
+            (Preset::Paper1, "y", 20.1492),
+            (Preset::Paper1, "vx", 2.7257),
+            (Preset::Paper1, "vy", 3.7885),
+            (Preset::Paper1, "omega", 0.0305),
+            (Preset::Paper1, "theta", 0.0398),
+            (Preset::Paper2, "x", 72.55),
+            (Preset::Paper2, "y", 24.79),
+            (Preset::Paper2, "omega", 0.0306),
+            (Preset::Paper2, "theta", 0.0541),
+            (Preset::Paper3, "x", 32.47),
+            (Preset::Paper3, "y", 57.74),
+            (Preset::Paper3, "vx", 8.67),
+            (Preset::Paper3, "vy", 11.91),
+            (Preset::Paper3, "omega", 0.027),
+            (Preset::Paper3, "theta", 0.13),
+            (Preset::Paper4, "vx", 3.6488),
+            (Preset::Paper4, "vy", 7.0566),
+            (Preset::Paper4, "omega", 0.0173),
+            (Preset::Paper4, "theta", 0.0364),
+        ];
+        for (p, name, v) in expected {
+            assert_eq!(value(p, name), Some(v), "{} {name}", p.name());
+        }
+        let count: usize = Preset::ALL
+            .into_iter()
+            .map(|p| p.reported_rmse().len())
+            .sum();
+        assert_eq!(count, expected.len(), "nothing the paper does not report");
+        // Routine 4's x and y repeat routine 3's in the paper: left out.
+        assert_eq!(value(Preset::Paper4, "x"), None);
+        assert_eq!(value(Preset::Paper2, "vx"), None);
+    }
 }

@@ -29,6 +29,17 @@ pub fn one_line_within(s: &str, max_chars: usize) -> String {
     out
 }
 
+/// A number as a refusal quotes it: `1e300` rather than its 301 digits, `1e-7` rather
+/// than `0.0000001`; any other exactly as given.
+#[must_use]
+pub fn quoted_number(v: f64) -> String {
+    if v.is_finite() && v != 0.0 && !(1e-4..1e9).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// A number as a person writes it: at most three decimals, no trailing zeros
 /// (`2`, `0.5`, `3.142`), and `inf` or `NaN` as they are.
 #[must_use]

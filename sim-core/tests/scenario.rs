@@ -232,3 +232,26 @@ proptest::proptest! {
         }
     }
 }
+
+/// Found reading a refusal: a speed of 1e300 was quoted with all its 301 digits.
+#[test]
+fn a_huge_number_is_quoted_as_written_not_in_301_digits() {
+    for (edit, quoted) in [
+        (
+            (|v: &mut serde_json::Value| v["routine"][0]["twist"]["vx"] = 1e300.into())
+                as fn(&mut serde_json::Value),
+            "got 1e300",
+        ),
+        (
+            |v: &mut serde_json::Value| v["multibody"] = serde_json::json!({"dt": 1e300}),
+            "got 1e300",
+        ),
+        (
+            |v: &mut serde_json::Value| v["contact"] = serde_json::json!({"friction": 1e-300}),
+            "got 1e-300",
+        ),
+    ] {
+        let why = refused(edit);
+        assert!(why.contains(quoted) && why.len() < 200, "{why}");
+    }
+}

@@ -11,7 +11,7 @@ use omnimod_sim::{Model, segment_note};
 use super::view::View;
 use crate::command::Command;
 use crate::state::AppState;
-use crate::state::comparison::{ComparisonView, Point, paper_rmse};
+use crate::state::comparison::{ComparisonView, Point};
 use crate::widgets::format::{hidden_line, num};
 use crate::widgets::run_plot;
 
@@ -173,7 +173,10 @@ fn show(ui: &mut Ui, view: &ComparisonView, rmse: bool) {
 }
 
 fn table(ui: &mut Ui, view: &ComparisonView) {
-    let paper = view.preset.map(paper_rmse).unwrap_or_default();
+    let paper = view
+        .preset
+        .map(|p| p.reported_rmse().to_vec())
+        .unwrap_or_default();
     egui::Grid::new("compare_rmse")
         .num_columns(4)
         .striped(true)

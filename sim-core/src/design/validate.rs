@@ -17,7 +17,7 @@ const MIN_COS_GAMMA: f64 = 1e-3;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum DesignError {
     /// A field outside its range, or not a finite number.
-    #[error("{field}: {why}, got {}", shown(*.value))]
+    #[error("{field}: {why}, got {}", crate::text::quoted_number(*.value))]
     Field {
         /// The field, e.g. `wheels[1].gamma`.
         field: String,
@@ -40,15 +40,6 @@ pub enum DesignError {
     /// A name that is empty, too long or not printable.
     #[error("name: a design needs a name of 1 to 40 letters, digits, spaces or - _ ( ), got {0:?}")]
     Name(String),
-}
-
-/// A number as a refusal quotes it: `1e300` rather than its 301 digits.
-fn shown(v: f64) -> String {
-    if v.is_finite() && v != 0.0 && !(1e-4..1e9).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
 }
 
 fn field(field: String, why: &'static str, value: f64) -> DesignError {

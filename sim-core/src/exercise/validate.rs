@@ -105,7 +105,10 @@ fn validate_goal(e: &Exercise) -> Result<(), ScenarioError> {
         } else {
             Err(invalid(
                 format!("goal.{field}"),
-                format!("must be more than 0 and at most {max}, got {v}"),
+                format!(
+                    "must be more than 0 and at most {max}, got {}",
+                    crate::text::quoted_number(v)
+                ),
             ))
         }
     };

@@ -40,7 +40,7 @@ pub const CASTER_LIFT: RangeInclusive<f64> = 1.0..=40.0;
 
 /// One physical parameter outside its admissible range.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
-#[error("{field} must be between {lo} and {hi} {unit}, got {value}")]
+#[error("{field} must be between {lo} and {hi} {unit}, got {}", crate::text::quoted_number(*.value))]
 pub struct ParamError {
     /// The field's name, as files write it.
     pub field: &'static str,

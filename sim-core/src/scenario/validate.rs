@@ -26,7 +26,10 @@ fn param(section: &str, e: ParamError) -> ScenarioError {
         format!("{section}.{}", e.field),
         format!(
             "must be between {} and {} {}, got {}",
-            e.lo, e.hi, e.unit, e.value
+            e.lo,
+            e.hi,
+            e.unit,
+            crate::text::quoted_number(e.value)
         ),
     )
 }
@@ -56,12 +59,21 @@ pub(super) fn check_range(
     unit: &str,
 ) -> Result<(), ScenarioError> {
     if !v.is_finite() {
-        return Err(invalid(field, format!("must be a finite number, got {v}")));
+        return Err(invalid(
+            field,
+            format!(
+                "must be a finite number, got {}",
+                crate::text::quoted_number(v)
+            ),
+        ));
     }
     if v < lo || v > hi {
         return Err(invalid(
             field,
-            format!("must be between {lo} and {hi} {unit}, got {v}"),
+            format!(
+                "must be between {lo} and {hi} {unit}, got {}",
+                crate::text::quoted_number(v)
+            ),
         ));
     }
     Ok(())

@@ -3,7 +3,6 @@
 //! world and the robot frame beside the paper's values, and the points of both runs
 //! kept for the plots and the scene.
 
-mod paper;
 mod setup;
 
 use omnimod_sim::glam::DVec2;
@@ -11,8 +10,6 @@ use omnimod_sim::{
     BodyRmse, Comparing, Model, PAPER_SEGMENT_S, Preset, Rmse, Sample, Scenario, segment_seconds,
     step_count, step_of,
 };
-
-pub use self::paper::paper_rmse;
 
 /// Most points kept per model: enough for a smooth plot, bounded for any routine.
 pub const MAX_POINTS: usize = 2000;
