@@ -379,9 +379,19 @@ mod tests {
         );
     }
 
-    /// A storage as eframe leaves it: our record beside egui's and the window's.
-    fn full_storage() -> MemoryStorage {
-        let mut storage = MemoryStorage::default();
+    /// The record a restored state saves again.
+    fn recaptured(back: &Restored) -> Saved {
+        Saved::capture(
+            &back.world,
+            &back.routine,
+            &back.input,
+            back.settings,
+            back.tab,
+        )
+    }
+
+    /// The default floor with a lone module II added.
+    fn default_and_a_lone_ii() -> World {
         let mut world = World::default();
         assert_eq!(
             world.apply(crate::state::world::WorldEdit::AddRobot(
@@ -389,6 +399,13 @@ mod tests {
             )),
             Ok(())
         );
+        world
+    }
+
+    /// A storage as eframe leaves it: our record beside egui's and the window's.
+    fn full_storage() -> MemoryStorage {
+        let mut storage = MemoryStorage::default();
+        let world = default_and_a_lone_ii();
         let routine = Preset::Paper4.routine(3.0);
         Saved::capture(
             &world,
@@ -449,14 +466,7 @@ mod tests {
             assert!(!why.is_empty() && !why.contains('\n'), "{why}");
             assert_eq!(back.world.bodies.len(), 1, "{why}");
             assert_eq!(back.routine, Restored::default().routine);
-            Saved::capture(
-                &back.world,
-                &back.routine,
-                &back.input,
-                back.settings,
-                back.tab,
-            )
-            .store(&mut storage);
+            recaptured(&back).store(&mut storage);
             assert_eq!(storage.0.get(UNREADABLE_KEY), Some(&bad), "{why}");
             assert!(Saved::read(&storage.0[eframe::APP_KEY]).is_ok());
             for key in ["egui", "window"] {
@@ -480,14 +490,7 @@ mod tests {
         assert_eq!(back.world.bodies.len(), 2);
         assert_eq!(back.routine, Preset::Paper4.routine(3.0));
         assert_eq!(back.tab, Tab::Routine);
-        Saved::capture(
-            &back.world,
-            &back.routine,
-            &back.input,
-            back.settings,
-            back.tab,
-        )
-        .store(&mut storage);
+        recaptured(&back).store(&mut storage);
         assert_eq!(storage.0["egui"], "(memory: \"cut sh");
         assert_eq!(storage.0["window"], "\u{0}");
         assert!(!storage.0.contains_key(UNREADABLE_KEY));
@@ -503,13 +506,7 @@ mod tests {
 
     #[test]
     fn the_desktop_still_reads_the_ron_record_older_builds_wrote() {
-        let mut world = World::default();
-        assert_eq!(
-            world.apply(crate::state::world::WorldEdit::AddRobot(
-                ModuleType::II.into()
-            )),
-            Ok(())
-        );
+        let world = default_and_a_lone_ii();
         let routine = Preset::Paper3.routine(2.0);
         let mut old = Saved::capture(
             &world,
@@ -528,14 +525,7 @@ mod tests {
         assert_eq!(back.world.bodies.len(), 2);
         assert_eq!(back.routine, routine);
         // The next save writes this build's JSON, and keeps nothing aside: it was read.
-        Saved::capture(
-            &back.world,
-            &back.routine,
-            &back.input,
-            back.settings,
-            back.tab,
-        )
-        .store(&mut storage);
+        recaptured(&back).store(&mut storage);
         assert!(storage.0[eframe::APP_KEY].starts_with('{'));
         assert!(!storage.0.contains_key(UNREADABLE_KEY));
         // A RON record of any other version is not guessed at.
