@@ -5,7 +5,7 @@
 mod multibody;
 
 use egui::{Slider, SliderClamping, Ui};
-use omnimod_sim::{ContactParams, DockingParams, FloorParams, Model};
+use omnimod_sim::{ContactParams, DockingParams, FloorParams, Model, MultibodyParams};
 
 use super::view::View;
 use crate::command::Command;
@@ -43,10 +43,17 @@ pub enum PhysicsPreset {
     PaperComparison,
     /// No slip, no free play, strong motors: the contact model tracks the kinematic one.
     Ideal,
+    /// What the multibody model was fitted to on the paper's routines 1 and 2.
+    Identified,
 }
 
 impl PhysicsPreset {
-    pub const ALL: [Self; 3] = [Self::Prototype, Self::PaperComparison, Self::Ideal];
+    pub const ALL: [Self; 4] = [
+        Self::Prototype,
+        Self::PaperComparison,
+        Self::Ideal,
+        Self::Identified,
+    ];
 
     #[must_use]
     pub fn label(self) -> &'static str {
@@ -54,6 +61,7 @@ impl PhysicsPreset {
             Self::Prototype => "Prototype",
             Self::PaperComparison => "Paper comparison",
             Self::Ideal => "Ideal",
+            Self::Identified => "Identified (multibody)",
         }
     }
 
@@ -71,20 +79,34 @@ impl PhysicsPreset {
                 "The ideal limit: rollers that never slip, stiff couplings without free \
                  play, strong motors. The contact model then follows the kinematic one."
             }
+            Self::Identified => {
+                "The values the multibody model was fitted to on the paper's routines 1 \
+                 and 2: floor friction 0.3, motors of 2.375 kg cm and 96 rpm, roller \
+                 bearings of 0.67 N mm. The command line's comparison uses them too."
+            }
         }
     }
 }
 
-/// Applies a preset. Only the contact parameters change, and the docking
-/// tolerances for the prototype; the geometry, latch and rollers are kept.
+/// Applies a preset. Only the contact parameters change, with the docking tolerances
+/// and the rollers' bearings and pin play for the prototype, and the bearings for the
+/// identified values; the geometry, latch, rollers and solver settings are kept.
 pub fn preset(params: &mut FloorParams, which: PhysicsPreset) {
     match which {
         PhysicsPreset::Prototype => {
             params.contact = ContactParams::default();
             params.docking = DockingParams::default();
+            // The robot's own values; the step and solver settings stay as set.
+            let built = MultibodyParams::default();
+            params.multibody.roller_bearing_friction = built.roller_bearing_friction;
+            params.multibody.pin_play = built.pin_play;
         }
         PhysicsPreset::PaperComparison => params.contact = ContactParams::paper_comparison(),
         PhysicsPreset::Ideal => params.contact = ContactParams::ideal(),
+        PhysicsPreset::Identified => {
+            params.contact = ContactParams::multibody_comparison();
+            params.multibody = MultibodyParams::paper_comparison();
+        }
     }
 }
 
@@ -362,9 +384,16 @@ mod tests {
         assert_eq!(params.contact, ContactParams::paper_comparison());
         assert_eq!(params.docking, docking, "docking kept");
 
+        preset(&mut params, PhysicsPreset::Identified);
+        assert!(admissible(&params).is_ok());
+        assert_eq!(params.contact, ContactParams::multibody_comparison());
+        assert_eq!(params.multibody, MultibodyParams::paper_comparison());
+        assert_eq!(params.docking, docking, "docking kept");
+
         preset(&mut params, PhysicsPreset::Prototype);
         assert!(admissible(&params).is_ok());
         assert_eq!(params.contact, ContactParams::default());
+        assert_eq!(params.multibody, MultibodyParams::default());
         assert_eq!(params.docking, DockingParams::default());
         assert_eq!(params.rollers.count, 6, "rollers kept");
     }
