@@ -432,7 +432,7 @@ fn bad_exercise_files_and_attempts_are_refused_by_name() {
     assert_eq!(
         v.reasons,
         [
-            "the attempt cannot run: routine[0].twist.vx: must be between -10000 and 10000 mm/s, got 1000000000"
+            "the attempt cannot run: routine[0].twist.vx: must be between -10000 and 10000 mm/s, got 1e9"
         ]
     );
     let q = builtin("lone-rank").unwrap();
